@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.25)
+project(gltutor VERSION 0.1.0 LANGUAGES C CXX)
+
+# One build for the windowed tutor, its headless twin and the tests.
+#
+# The libGL / libOSMesa trap: libOSMesa exports every gl* symbol itself, so one process that
+# links both resolves glLightfv to whichever library comes first. We therefore build core/ and
+# ui/ as static libraries that call gl* but link no GL, and link them twice:
+#   gltutor           GLFW + libGL   (the window)
+#   gltutor-headless  libOSMesa only (render, sweep, tests); `gltutor render` runs it.
+# GLU is not used by core (it pulls in libOpenGL): gluPerspective/gluLookAt are computed in
+# core/glmath.cpp and loaded with glMultMatrixd, as GLU itself does.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(GLTUTOR_WERROR "Treat warnings as errors" OFF)
+option(GLTUTOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLTUTOR_TESTS "Build the tests" ON)
+option(GLTUTOR_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GLTUTOR_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(GLTUTOR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Where the program looks for the DejaVu Sans Mono font (fonts-dejavu-core).
+set(GLTUTOR_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf" CACHE FILEPATH "Monospaced font")
+
+# ---- core: state, command list, executor, reference equation, models, OSMesa, PNG ----------
+add_library(gltutor_core STATIC
+  core/scene.cpp
+  core/params.cpp
+  core/state_json.cpp
+  core/gl_calls.cpp
+  core/glmath.cpp
+  core/execute.cpp
+  core/printer.cpp
+  core/render.cpp
+  core/reference_lighting.cpp
+  core/image.cpp
+  core/offscreen.cpp
+  core/models/builtin.cpp
+  core/models/teapot.cpp
+  core/models/obj_loader.cpp
+)
+target_include_directories(gltutor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# core calls gl* and OSMesa* but links no GL: each executable picks its GL.
+target_include_directories(gltutor_core PUBLIC ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(gltutor_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB
+                      tinyobjloader::tinyobjloader)
+
+# ---- ui: Dear ImGui panels over core ---------------------------------------------------------
+file(GLOB GLTUTOR_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+if(GLTUTOR_UI_SOURCES)
+  add_library(gltutor_ui STATIC ${GLTUTOR_UI_SOURCES})
+  target_include_directories(gltutor_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDE_DIRS})
+  target_compile_definitions(gltutor_ui PUBLIC GLTUTOR_FONT="${GLTUTOR_FONT}")
+  target_link_libraries(gltutor_ui PUBLIC gltutor_core)
+  set(GLTUTOR_HAVE_UI ON)
+endif()
+
+# ---- executables -----------------------------------------------------------------------------
+add_executable(gltutor-headless app/headless_main.cpp app/cli.cpp app/headless.cpp)
+target_link_libraries(gltutor-headless PRIVATE gltutor_core PkgConfig::OSMESA CLI11::CLI11)
+target_compile_definitions(gltutor-headless PRIVATE GLTUTOR_HEADLESS=1)
+
+file(GLOB GLTUTOR_WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/window*.cpp)
+add_executable(gltutor app/main.cpp app/cli.cpp ${GLTUTOR_WINDOW_SOURCES})
+target_link_libraries(gltutor PRIVATE gltutor_core CLI11::CLI11 glfw OpenGL::GL)
+if(GLTUTOR_HAVE_UI)
+  target_link_libraries(gltutor PRIVATE gltutor_ui PkgConfig::IMGUI)
+  target_compile_definitions(gltutor PRIVATE GLTUTOR_HAVE_UI=1)
+  # The headless UI renderer (benchmark, UI screenshots without X) links ImGui with OSMesa.
+  target_link_libraries(gltutor-headless PRIVATE gltutor_ui PkgConfig::IMGUI)
+  target_compile_definitions(gltutor-headless PRIVATE GLTUTOR_HAVE_UI=1)
+endif()
+add_dependencies(gltutor gltutor-headless)
+
+if(GLTUTOR_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GLTUTOR_BENCH)
+  add_subdirectory(bench)
+endif()

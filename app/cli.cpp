@@ -1,0 +1,174 @@
+// cli.cpp: subcommands (CLI11). Errors are one line, "gltutor: error: ...", exit status 2.
+#include "cli.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/params.h"
+#include "core/state_json.h"
+
+#ifdef GLTUTOR_HEADLESS
+#include "app/headless.h"
+#endif
+
+namespace gt {
+
+namespace {
+
+struct BadInput : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+Tutor tutor_from(const std::string& s) {
+    Tutor t;
+    if (!parse_tutor(s, t))
+        throw BadInput("--tutor " + s + ": unknown tutor; legal: lightmaterial, lightposition");
+    return t;
+}
+
+void parse_size(const std::string& s, int& w, int& h) {
+    int a = 0, b = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(s.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
+        throw BadInput("--size " + s + ": expected WIDTHxHEIGHT, e.g. 512x512");
+    if (a < 16 || b < 16 || a > 8192 || b > 8192)
+        throw BadInput("--size " + s + ": each side must be 16..8192 pixels");
+    w = a;
+    h = b;
+}
+
+// The state a command starts from: the tutor's defaults, a state file over them, a model.
+Scene initial_scene(const std::string& tutor, const std::string& state_path, const std::string& model) {
+    Scene s = default_scene(tutor_from(tutor));
+    if (!state_path.empty()) s = load_scene_file(state_path, s.tutor);
+    if (!model.empty()) {
+        const std::string saved = s.model.name;
+        s.model.name = model;
+        // Fail now, with the file's own message, rather than half-way through a render.
+        if (!is_builtin_model(model) && !std::filesystem::exists(model))
+            throw BadInput("--model " + model + ": not a built-in model (see gltutor models) "
+                           "and no such file");
+    }
+    return s;
+}
+
+#ifndef GLTUTOR_HEADLESS
+// `render` and `sweep` need OSMesa; run the headless twin that sits beside this executable.
+[[noreturn]] void exec_headless(int argc, char** argv) {
+    std::error_code ec;
+    auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const auto twin = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "gltutor-headless";
+    std::vector<char*> args(argv, argv + argc);
+    args[0] = const_cast<char*>("gltutor");
+    args.push_back(nullptr);
+    ::execv(twin.c_str(), args.data());
+    std::cerr << "gltutor: error: cannot run " << twin.string()
+              << " (the headless renderer that is built beside gltutor): " << std::strerror(errno)
+              << "\n";
+    std::exit(kExitBadInput);
+}
+#endif
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+    CLI::App app{"gltutor: an interactive tutor for the OpenGL lighting model"};
+    app.name("gltutor");
+    app.require_subcommand(0, 1);
+
+    WindowOptions wo;
+    std::string tutor = "lightmaterial", state_path, model;
+    app.add_option("--tutor", tutor, "lightmaterial or lightposition")->capture_default_str();
+    app.add_option("--state", state_path, "Start from a state file (JSON)");
+    app.add_option("--model", model, "A built-in model name or an OBJ file");
+    app.add_flag("--lecture", wo.lecture, "Projector mode: large text, high contrast");
+    std::string screenshot, save_state;
+    app.add_option("--screenshot", screenshot, "Render, write the window's pixels to a PNG, exit");
+    app.add_option("--frames", wo.frames, "Frames to render before --screenshot")->check(CLI::Range(1, 10000));
+    app.add_option("--save-state-on-exit", save_state, "Write the state as JSON when the window closes");
+    std::string window_size;
+    app.add_option("--window-size", window_size, "Initial window size WIDTHxHEIGHT (default 1280x800)");
+    app.add_flag("--fresh", wo.fresh, "Do not restore the last session");
+
+    // render
+    auto* render = app.add_subcommand("render", "Render a view headless (OSMesa) to a PNG file");
+    std::string r_tutor = "lightmaterial", r_state, r_view = "screen", r_size = "512x512", r_out, r_model;
+    render->add_option("--tutor", r_tutor, "lightmaterial or lightposition")->capture_default_str();
+    render->add_option("--state", r_state, "State file (JSON), as `gltutor state` prints");
+    render->add_option("--view", r_view, "screen or world")->capture_default_str();
+    render->add_option("--size", r_size, "WIDTHxHEIGHT")->capture_default_str();
+    render->add_option("--model", r_model, "A built-in model name or an OBJ file");
+    render->add_option("--out", r_out, "The PNG file to write")->required();
+
+    // state
+    auto* state = app.add_subcommand("state", "Print the default state (or --state FILE, checked) as JSON");
+    std::string s_tutor = "lightmaterial", s_state;
+    state->add_option("--tutor", s_tutor, "lightmaterial or lightposition")->capture_default_str();
+    state->add_option("--state", s_state, "Read, check and print this state file");
+
+    // models
+    auto* models = app.add_subcommand("models", "List the built-in models, one per line");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "gltutor: error: " << e.what() << " (see gltutor --help)\n";
+        return kExitBadInput;
+    }
+
+    try {
+        if (*models) {
+            for (const auto& n : builtin_model_names()) std::cout << n << "\n";
+            return 0;
+        }
+        if (*state) {
+            const Scene s = initial_scene(s_tutor, s_state, "");
+            std::cout << scene_to_json(s);
+            return 0;
+        }
+        if (*render) {
+#ifdef GLTUTOR_HEADLESS
+            RenderRequest rq;
+            rq.scene = initial_scene(r_tutor, r_state, r_model);
+            if (r_view != "screen" && r_view != "world")
+                throw BadInput("--view " + r_view + ": legal: screen, world");
+            rq.world = r_view == "world";
+            parse_size(r_size, rq.width, rq.height);
+            rq.out = r_out;
+            return headless_render(rq);
+#else
+            exec_headless(argc, argv);
+#endif
+        }
+#ifdef GLTUTOR_HEADLESS
+        std::cerr << "gltutor-headless: error: the window is in gltutor; this executable only "
+                     "renders (gltutor render ...)\n";
+        return kExitBadInput;
+#else
+        wo.tutor = tutor_from(tutor);
+        if (!state_path.empty()) wo.state_path = state_path;
+        if (!model.empty()) wo.model = model;
+        if (!screenshot.empty()) wo.screenshot = screenshot;
+        if (!save_state.empty()) wo.save_state_on_exit = save_state;
+        if (!window_size.empty()) parse_size(window_size, wo.width, wo.height);
+        if (wo.state_path) (void)initial_scene(tutor, *wo.state_path, "");  // fail before a window opens
+        return run_window(wo);
+#endif
+    } catch (const std::exception& e) {
+        std::cerr << "gltutor: error: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+}
+
+}  // namespace gt

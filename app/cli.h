@@ -1,0 +1,36 @@
+// cli.h: the gltutor command line, shared by the windowed and the headless executables.
+//
+// `gltutor` (GLFW + libGL) runs the window and the subcommands that need no GL; for `render`
+// and `sweep` it runs `gltutor-headless` (libOSMesa) from its own directory, so one process
+// never links both GL libraries.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/scene.h"
+
+namespace gt {
+
+struct WindowOptions {
+    Tutor tutor = Tutor::LightMaterial;
+    std::optional<std::string> state_path;
+    std::optional<std::string> model;
+    bool lecture = false;
+    std::optional<std::string> screenshot;
+    int frames = 3;
+    std::optional<std::string> save_state_on_exit;
+    int width = 1280, height = 800;
+    bool fresh = false;
+};
+
+// Implemented by app/window.cpp in the windowed build; returns the exit status.
+int run_window(const WindowOptions& opt);
+
+// Parses argv and runs the command; returns the process exit status.
+int run_cli(int argc, char** argv);
+
+// Exit status for bad input, as the command line promises.
+constexpr int kExitBadInput = 2;
+
+}  // namespace gt

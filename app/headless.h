@@ -1,0 +1,20 @@
+// headless.h: rendering without a display, through OSMesa (gltutor-headless only).
+#pragma once
+
+#include <string>
+
+#include "core/scene.h"
+
+namespace gt {
+
+struct RenderRequest {
+    Scene scene;
+    bool world = false;  // the world-space view instead of the screen-space view
+    int width = 512, height = 512;
+    std::string out;
+};
+
+// Renders and writes the PNG atomically; returns the exit status (2 on bad input).
+int headless_render(const RenderRequest& rq);
+
+}  // namespace gt

@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+file(GLOB GLTUTOR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(GLTUTOR_BENCH_SOURCES)
+  add_executable(gltutor_bench ${GLTUTOR_BENCH_SOURCES})
+  target_link_libraries(gltutor_bench PRIVATE gltutor_core PkgConfig::OSMESA benchmark::benchmark)
+  target_compile_definitions(gltutor_bench PRIVATE
+    GLTUTOR_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/models")
+endif()

@@ -1,0 +1,26 @@
+// execute.h: runs a GL command list in the current context. The only place lighting state
+// reaches GL.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "gl_calls.h"
+
+namespace gt {
+
+struct ExecuteOptions {
+    // For the world-space view: skip the Projection section, and make every modelview
+    // glLoadIdentity load this matrix instead, world_camera * inverse(scene_view), so that the
+    // scene's own gluLookAt then yields the world camera and light positions given in the
+    // scene's eye space land where they really are.
+    std::optional<glm::mat4> modelview_base;
+    bool skip_projection = false;
+    bool skip_setup = false;  // glClearColor etc.
+};
+
+void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt = {});
+
+}  // namespace gt

@@ -1,0 +1,29 @@
+// image.h: RGBA8 images and PNG files (stb_image_write / stb_image).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gt {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba;  // top row first
+
+    const uint8_t* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+    uint8_t* at(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+};
+
+// Reads the current GL framebuffer (GL_RGBA, bottom row first) into a top-first Image.
+Image read_gl_pixels(int width, int height);
+
+// Writes atomically: a temporary file beside `path`, then rename, so a failed write never
+// leaves a partial PNG. Throws std::runtime_error with a one-line message naming the path.
+void write_png(const std::string& path, const Image& img);
+Image read_png(const std::string& path);  // throws std::runtime_error
+
+// Writes `data` to `path` atomically (temporary file, fsync, rename). Throws on failure.
+void write_file_atomic(const std::string& path, const std::string& data);
+
+}  // namespace gt

@@ -1,0 +1,282 @@
+// printer.cpp: the GL command list as C source, with the position of every number recorded so
+// the command window can make it draggable.
+#include "printer.h"
+
+#include <GL/gl.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace gt {
+
+std::string format_float(float v, bool round_trip, int decimals) {
+    if (v == 0) v = 0;  // no "-0.00"
+    char buf[64];
+    if (!round_trip) {
+        std::snprintf(buf, sizeof buf, "%.*f", decimals, static_cast<double>(v));
+        std::string s = buf;
+        if (s.rfind("-0.", 0) == 0 && std::strtod(s.c_str(), nullptr) == 0) s.erase(0, 1);
+        return s;
+    }
+    // Shortest %g that reads back to exactly v, written as a float literal.
+    for (int p = 1; p <= 9; ++p) {
+        std::snprintf(buf, sizeof buf, "%.*g", p, static_cast<double>(v));
+        if (std::strtof(buf, nullptr) == v) break;
+    }
+    std::string s = buf;
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s + "f";
+}
+
+namespace {
+
+struct Out {
+    const PrintOptions& opt;
+    CodeText code;
+    bool at_line_start = true;
+    int current_call = -1;
+
+    void put(const std::string& s) {
+        for (char ch : s) {
+            if (at_line_start) {
+                code.text += opt.indent;
+                code.line_call.push_back(current_call);
+                at_line_start = false;
+            }
+            code.text += ch;
+            if (ch == '\n') at_line_start = true;
+        }
+    }
+    void number(float v, const std::string& path, int component) {
+        if (at_line_start) put("");
+        NumberSpan sp;
+        sp.begin = code.text.size();
+        code.text += format_float(v, opt.round_trip, opt.decimals);
+        sp.end = code.text.size();
+        sp.param_path = path;
+        sp.component = component;
+        sp.call_index = current_call;
+        code.spans.push_back(std::move(sp));
+    }
+    void word(const std::string& w, const std::string& path, int component) {
+        if (at_line_start) put("");
+        NumberSpan sp;
+        sp.begin = code.text.size();
+        code.text += w;
+        sp.end = code.text.size();
+        sp.param_path = path;
+        sp.component = component;
+        sp.call_index = current_call;
+        sp.is_bool = true;
+        code.spans.push_back(std::move(sp));
+    }
+};
+
+bool is_vector_call(const GlCall& c) {
+    return c.fn == GlFn::Lightfv || c.fn == GlFn::Materialfv || c.fn == GlFn::LightModelfv;
+}
+bool is_scalar_call(const GlCall& c) {
+    return (c.fn == GlFn::Lightf || c.fn == GlFn::Materialf) && !c.array_name.empty();
+}
+bool declares(const GlCall& c) { return is_vector_call(c) || is_scalar_call(c); }
+
+// Calls that share a declaration block: same function family and target.
+bool same_block(const GlCall& a, const GlCall& b) {
+    auto family = [](GlFn f) {
+        switch (f) {
+        case GlFn::Lightfv:
+        case GlFn::Lightf: return 1;
+        case GlFn::Materialfv:
+        case GlFn::Materialf: return 2;
+        case GlFn::LightModelfv:
+        case GlFn::LightModeli: return 3;
+        default: return 0;
+        }
+    };
+    return family(a.fn) != 0 && family(a.fn) == family(b.fn) && a.target == b.target &&
+           a.section == b.section;
+}
+
+const char* fn_name(GlFn f) {
+    switch (f) {
+    case GlFn::Lightfv: return "glLightfv";
+    case GlFn::Lightf: return "glLightf";
+    case GlFn::Materialfv: return "glMaterialfv";
+    case GlFn::Materialf: return "glMaterialf";
+    case GlFn::LightModelfv: return "glLightModelfv";
+    case GlFn::LightModeli: return "glLightModeli";
+    default: return "";
+    }
+}
+
+void print_call(Out& o, const std::vector<GlCall>& calls, size_t i) {
+    const GlCall& c = calls[i];
+    o.current_call = static_cast<int>(i);
+    const std::string& path = c.param_path;
+    switch (c.fn) {
+    case GlFn::ClearColor:
+        o.put("glClearColor(");
+        for (int k = 0; k < 4; ++k) {
+            if (k) o.put(", ");
+            o.number(c.v[k], path, k);
+        }
+        o.put(");\n");
+        break;
+    case GlFn::MatrixMode: o.put(std::string("glMatrixMode(") + gl_enum_name(c.target) + ");\n"); break;
+    case GlFn::LoadIdentity: o.put("glLoadIdentity();\n"); break;
+    case GlFn::Perspective:
+        o.put("gluPerspective(");
+        o.number(c.v[0], "camera.fovy", 0);
+        o.put(", ");
+        o.number(c.v[1], "", 0);  // the viewport's aspect ratio, not a parameter
+        o.put(", ");
+        o.number(c.v[2], "camera.near", 0);
+        o.put(", ");
+        o.number(c.v[3], "camera.far", 0);
+        o.put(");\n");
+        break;
+    case GlFn::LookAt: {
+        static const char* parts[3] = {"camera.eye", "camera.center", "camera.up"};
+        static const char* notes[3] = {"  /* eye */", "  /* center */", "  /* up */"};
+        for (int r = 0; r < 3; ++r) {
+            o.put(r == 0 ? "gluLookAt(" : "          ");
+            for (int k = 0; k < 3; ++k) {
+                if (k) o.put(", ");
+                o.number(c.v[r * 3 + k], parts[r], k);
+            }
+            o.put(r < 2 ? "," : ");");
+            o.put(std::string(notes[r]) + "\n");
+        }
+        break;
+    }
+    case GlFn::PushMatrix: o.put("glPushMatrix();\n"); break;
+    case GlFn::PopMatrix: o.put("glPopMatrix();\n"); break;
+    case GlFn::Rotatef: {
+        const int axis = c.v[1] != 0 ? 0 : (c.v[2] != 0 ? 1 : 2);
+        o.put("glRotatef(");
+        o.number(c.v[0], path, axis);
+        o.put(", ");
+        for (int k = 1; k < 4; ++k) {
+            if (k > 1) o.put(", ");
+            o.put(format_float(c.v[k], o.opt.round_trip, 1));
+        }
+        o.put(");\n");
+        break;
+    }
+    case GlFn::Translatef:
+    case GlFn::Scalef:
+        o.put(c.fn == GlFn::Translatef ? "glTranslatef(" : "glScalef(");
+        for (int k = 0; k < 3; ++k) {
+            if (k) o.put(", ");
+            o.number(c.v[k], path, k);
+        }
+        o.put(");\n");
+        break;
+    case GlFn::Lightfv:
+    case GlFn::Materialfv:
+        o.put(std::string(fn_name(c.fn)) + "(" + gl_enum_name(c.target) + ", " +
+              gl_enum_name(c.pname) + ", " + c.array_name + ");\n");
+        break;
+    case GlFn::Lightf:
+    case GlFn::Materialf:
+        o.put(std::string(fn_name(c.fn)) + "(" + gl_enum_name(c.target) + ", " +
+              gl_enum_name(c.pname) + ", ");
+        if (c.array_name.empty())
+            o.number(c.v[0], path, 0);
+        else
+            o.put(c.array_name);
+        o.put(");\n");
+        break;
+    case GlFn::LightModelfv:
+        o.put(std::string("glLightModelfv(") + gl_enum_name(c.pname) + ", " + c.array_name + ");\n");
+        break;
+    case GlFn::LightModeli:
+        o.put(std::string("glLightModeli(") + gl_enum_name(c.pname) + ", ");
+        o.word(c.v[0] != 0 ? "GL_TRUE" : "GL_FALSE", path, 0);
+        o.put(");\n");
+        break;
+    case GlFn::Enable:
+    case GlFn::Disable:
+        if (c.target >= GL_LIGHT0 && c.target < GL_LIGHT0 + kMaxLights) {
+            o.word(c.fn == GlFn::Enable ? "glEnable" : "glDisable", path, 0);
+            o.put(std::string("(") + gl_enum_name(c.target) + ");\n");
+        } else {
+            o.put(std::string(c.fn == GlFn::Enable ? "glEnable(" : "glDisable(") +
+                  gl_enum_name(c.target) + ");\n");
+        }
+        break;
+    case GlFn::ShadeModel:
+        o.put("glShadeModel(");
+        o.word(gl_enum_name(c.target), path, 0);
+        o.put(");\n");
+        break;
+    }
+}
+
+void print_declaration(Out& o, const GlCall& c, size_t pad, int index) {
+    o.current_call = index;
+    std::string name = c.array_name + (is_vector_call(c) ? "[]" : "");
+    if (name.size() < pad) name.append(pad - name.size(), ' ');
+    o.put("GLfloat " + name + " = ");
+    if (is_vector_call(c)) {
+        o.put("{ ");
+        for (int k = 0; k < c.n; ++k) {
+            if (k) o.put(" , ");
+            o.number(c.v[k], c.param_path, k);
+        }
+        o.put(" };\n");
+    } else {
+        o.number(c.v[0], c.param_path, 0);
+        o.put(";\n");
+    }
+}
+
+bool visible(const GlCall& c, const PrintOptions& opt) {
+    if (!opt.show_setup && c.section == GlSection::Setup) return false;
+    if (!opt.show_projection && c.section == GlSection::Projection) return false;
+    if (!opt.show_disabled_lights && c.fn == GlFn::Disable && c.target >= GL_LIGHT0 &&
+        c.target < GL_LIGHT0 + kMaxLights)
+        return false;
+    return true;
+}
+
+}  // namespace
+
+CodeText print_code(const std::vector<GlCall>& calls, const PrintOptions& opt) {
+    Out o{opt, {}, true, -1};
+    GlSection last_section = GlSection::Setup;
+    bool first = true;
+    for (size_t i = 0; i < calls.size();) {
+        const GlCall& c = calls[i];
+        if (!visible(c, opt)) {
+            ++i;
+            continue;
+        }
+        if (!first && c.section != last_section) o.put("\n");
+        // A block of light, material or light model calls: declarations first, then calls,
+        // as the classic tutors lay them out.
+        size_t j = i + 1;
+        if (declares(c) || same_block(c, c)) {
+            while (j < calls.size() && same_block(c, calls[j])) ++j;
+        }
+        size_t pad = 0;
+        for (size_t k = i; k < j; ++k)
+            if (declares(calls[k]))
+                pad = std::max(pad, calls[k].array_name.size() + (is_vector_call(calls[k]) ? 2 : 0));
+        bool any_decl = false;
+        for (size_t k = i; k < j; ++k)
+            if (declares(calls[k])) {
+                print_declaration(o, calls[k], pad, static_cast<int>(k));
+                any_decl = true;
+            }
+        for (size_t k = i; k < j; ++k) print_call(o, calls, k);
+        if (any_decl && j < calls.size() && calls[j].section == c.section) o.put("\n");
+        last_section = c.section;
+        first = false;
+        i = j;
+    }
+    return o.code;
+}
+
+}  // namespace gt

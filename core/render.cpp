@@ -1,0 +1,289 @@
+// render.cpp: the render core shared by the window and the headless executable.
+//
+// The screen-space view executes the scene's command list and draws the model. The world-space
+// view executes the same list's lighting under an orbiting camera and adds what the eye cannot
+// see: the eye itself, its frustum, the lights and the axes.
+#include "render.h"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "execute.h"
+#include "glmath.h"
+
+namespace gt {
+
+struct Renderer::Entry {
+    Mesh mesh;
+    GLuint list_with_materials = 0;  // OBJ materials applied per group
+    GLuint list_plain = 0;           // the scene's material for the whole model
+};
+
+glm::mat4 WorldCamera::view() const {
+    const float y = glm::radians(yaw), p = glm::radians(pitch);
+    const glm::vec3 eye(distance * std::cos(p) * std::sin(y), distance * std::sin(p),
+                        distance * std::cos(p) * std::cos(y));
+    return glm::lookAt(eye, glm::vec3(0), glm::vec3(0, 1, 0));
+}
+
+glm::mat4 view_matrix(const Camera& c) {
+    return glm::mat4(glu_look_at(c.eye[0], c.eye[1], c.eye[2], c.center[0], c.center[1],
+                                 c.center[2], c.up[0], c.up[1], c.up[2]));
+}
+
+glm::mat4 projection_matrix(const Camera& c, float aspect) {
+    return glm::mat4(glu_perspective(c.fovy, aspect, c.znear, c.zfar));
+}
+
+Renderer::Renderer() = default;
+Renderer::~Renderer() = default;  // display lists die with their context
+
+void Renderer::clear_cache() {
+    for (auto& [key, e] : cache_) {
+        if (e->list_plain) glDeleteLists(e->list_plain, 1);
+        if (e->list_with_materials) glDeleteLists(e->list_with_materials, 1);
+    }
+    cache_.clear();
+}
+
+namespace {
+
+std::string cache_key(const ModelChoice& m) {
+    return is_builtin_model(m.name) ? m.name + "#" + std::to_string(m.tessellation) : m.name;
+}
+
+void apply_group_material(const Material& m) {
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, m.ambient.data());
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m.diffuse.data());
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, m.specular.data());
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, m.emission.data());
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+}
+
+GLuint compile_mesh(const Mesh& m, bool with_materials) {
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, m.positions.data());
+    glNormalPointer(GL_FLOAT, 0, m.normals.data());
+    for (const MeshGroup& g : m.groups) {
+        if (with_materials && g.material) apply_group_material(*g.material);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.index_count), GL_UNSIGNED_INT,
+                       m.indices.data() + g.first_index);
+    }
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glEndList();
+    return list;
+}
+
+void begin_viewport(const Viewport& vp) {
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(vp.x, vp.y, vp.width, vp.height);
+}
+
+void end_viewport() { glDisable(GL_SCISSOR_TEST); }
+
+}  // namespace
+
+Renderer::Entry& Renderer::entry(const ModelChoice& m) {
+    const std::string key = cache_key(m);
+    auto it = cache_.find(key);
+    if (it != cache_.end()) return *it->second;
+    auto e = std::make_unique<Entry>();
+    e->mesh = load_model(m);  // throws ModelError; nothing is cached then
+    e->list_plain = compile_mesh(e->mesh, false);
+    e->list_with_materials = compile_mesh(e->mesh, true);
+    return *cache_.emplace(key, std::move(e)).first->second;
+}
+
+const Mesh& Renderer::mesh(const ModelChoice& m) { return entry(m).mesh; }
+
+void Renderer::draw_mesh(const Scene& s, Entry& e, bool use_obj_materials) {
+    (void)s;
+    glCallList(use_obj_materials ? e.list_with_materials : e.list_plain);
+}
+
+namespace {
+// lightposition shows an OBJ model in its own materials; lightmaterial's panel material
+// applies to the whole model.
+bool uses_obj_materials(const Scene& s) { return s.tutor == Tutor::LightPosition; }
+}  // namespace
+
+void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
+    Entry& e = entry(s.model);
+    begin_viewport(vp);
+    LowerOptions lo;
+    lo.aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
+    execute(lower(s, lo));
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    draw_mesh(s, e, uses_obj_materials(s));
+    end_viewport();
+}
+
+namespace {
+
+void line(const glm::vec3& a, const glm::vec3& b) {
+    glVertex3fv(glm::value_ptr(a));
+    glVertex3fv(glm::value_ptr(b));
+}
+
+void draw_axes() {
+    glBegin(GL_LINES);
+    glColor3f(0.9f, 0.3f, 0.3f);
+    line({0, 0, 0}, {1.5f, 0, 0});
+    glColor3f(0.3f, 0.9f, 0.3f);
+    line({0, 0, 0}, {0, 1.5f, 0});
+    glColor3f(0.3f, 0.5f, 1.0f);
+    line({0, 0, 0}, {0, 0, 1.5f});
+    glEnd();
+}
+
+// The eye as a small camera glyph, and the frustum as the NDC cube mapped back to the world.
+void draw_eye_and_frustum(const Scene& s, float aspect) {
+    const glm::mat4 view = view_matrix(s.camera);
+    const glm::mat4 eye_to_world = glm::inverse(view);
+    const Camera& cam = s.camera;
+    const glm::vec3 eye(cam.eye[0], cam.eye[1], cam.eye[2]);
+    const float focus = glm::length(glm::vec3(cam.center[0], cam.center[1], cam.center[2]) - eye);
+    const float t = std::tan(glm::radians(cam.fovy) * 0.5f);
+    // Corners of the frustum's cross-section at eye-space depth d, in world coordinates.
+    auto section = [&](float d, glm::vec3 out[4]) {
+        for (int i = 0; i < 4; ++i) {
+            const float sx = (i == 1 || i == 2) ? 1.0f : -1.0f, sy = i >= 2 ? 1.0f : -1.0f;
+            out[i] = glm::vec3(eye_to_world * glm::vec4(sx * d * t * aspect, sy * d * t, -d, 1));
+        }
+    };
+    auto loop = [](const glm::vec3 c[4]) {
+        glBegin(GL_LINE_LOOP);
+        for (int i = 0; i < 4; ++i) glVertex3fv(glm::value_ptr(c[i]));
+        glEnd();
+    };
+    glm::vec3 near_c[4], mid_c[4], far_c[4];
+    section(cam.znear, near_c);
+    const float mid = std::clamp(focus, cam.znear, cam.zfar);
+    section(mid, mid_c);
+    section(cam.zfar, far_c);
+    // Bright up to the point looked at; the rest of the way to the far plane dimmed, so the
+    // far plane (8 units away by default) does not swamp the picture.
+    glColor3f(1.0f, 0.85f, 0.3f);
+    loop(near_c);
+    loop(mid_c);
+    glBegin(GL_LINES);
+    for (int i = 0; i < 4; ++i) line(eye, mid_c[i]);
+    glEnd();
+    glColor3f(0.45f, 0.4f, 0.2f);
+    loop(far_c);
+    glBegin(GL_LINES);
+    for (int i = 0; i < 4; ++i) line(mid_c[i], far_c[i]);
+    // The viewing direction.
+    glColor3f(1.0f, 0.85f, 0.3f);
+    line(eye, eye + glm::vec3(eye_to_world * glm::vec4(0, 0, -mid, 0)));
+    glEnd();
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glPointSize(9);
+    glBegin(GL_POINTS);
+    glVertex3fv(glm::value_ptr(eye));
+    glEnd();
+    glPointSize(1);
+}
+
+void draw_lights(const Scene& s) {
+    const glm::mat4 eye_to_world = glm::inverse(view_matrix(s.camera));
+    for (int i = 0; i < kMaxLights; ++i) {
+        const Light& l = s.lights[i];
+        if (!l.enabled) continue;
+        glm::vec4 p(l.position[0], l.position[1], l.position[2], l.position[3]);
+        glm::vec3 dir(l.spot_direction[0], l.spot_direction[1], l.spot_direction[2]);
+        if (s.light_space == LightSpace::Eye) {
+            p = eye_to_world * p;
+            dir = glm::mat3(eye_to_world) * dir;
+        }
+        glColor3f(1.0f, 1.0f, 0.4f);
+        if (p.w == 0) {
+            // A directional light: a line from far away toward the origin.
+            const glm::vec3 d = glm::length(glm::vec3(p)) > 0 ? glm::normalize(glm::vec3(p))
+                                                              : glm::vec3(0, 0, 1);
+            glBegin(GL_LINES);
+            line(d * 3.0f, glm::vec3(0));
+            glEnd();
+            glPointSize(6);
+            glBegin(GL_POINTS);
+            glVertex3fv(glm::value_ptr(d * 3.0f));
+            glEnd();
+            glPointSize(1);
+            continue;
+        }
+        const glm::vec3 pos = glm::vec3(p) / p.w;
+        // A drop line to the floor (y = 0) helps place the light in depth; the marker on top.
+        glBegin(GL_LINES);
+        glColor3f(0.6f, 0.6f, 0.3f);
+        line(pos, glm::vec3(pos.x, 0, pos.z));
+        glEnd();
+        glColor3f(1.0f, 1.0f, 0.4f);
+        glPointSize(10);
+        glBegin(GL_POINTS);
+        glVertex3fv(glm::value_ptr(pos));
+        glEnd();
+        glPointSize(1);
+        if (l.is_spot() && glm::length(dir) > 0) {
+            // The spot cone: a ring at distance 1.5 along the direction, at the cutoff angle.
+            const glm::vec3 d = glm::normalize(dir);
+            glm::vec3 a = glm::normalize(glm::cross(d, std::abs(d.y) < 0.9f ? glm::vec3(0, 1, 0)
+                                                                           : glm::vec3(1, 0, 0)));
+            glm::vec3 b = glm::cross(d, a);
+            const float len = 1.5f, r = len * std::tan(glm::radians(std::min(l.spot_cutoff, 89.0f)));
+            glColor3f(1.0f, 0.9f, 0.4f);
+            glBegin(GL_LINES);
+            for (int k = 0; k < 8; ++k) {
+                const float t = k * 0.785398f;
+                line(pos, pos + d * len + (a * std::cos(t) + b * std::sin(t)) * r);
+            }
+            glEnd();
+            glBegin(GL_LINE_LOOP);
+            for (int k = 0; k < 32; ++k) {
+                const float t = k * 0.19635f;
+                const glm::vec3 q = pos + d * len + (a * std::cos(t) + b * std::sin(t)) * r;
+                glVertex3fv(glm::value_ptr(q));
+            }
+            glEnd();
+        }
+    }
+}
+
+}  // namespace
+
+void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam,
+                               float screen_aspect) {
+    Entry& e = entry(s.model);
+    begin_viewport(vp);
+    const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f)));
+    // The scene's own lighting code, run under the world camera.
+    ExecuteOptions eo;
+    eo.skip_projection = true;
+    eo.modelview_base = cam.view() * glm::inverse(view_matrix(s.camera));
+    execute(lower(s, {aspect}), eo);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    draw_mesh(s, e, uses_obj_materials(s));
+
+    // Overlays, unlit, in world coordinates.
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(glm::value_ptr(cam.view()));
+    glDisable(GL_LIGHTING);
+    draw_axes();
+    draw_eye_and_frustum(s, screen_aspect);
+    draw_lights(s);
+    glEnable(GL_LIGHTING);
+    end_viewport();
+}
+
+}  // namespace gt

@@ -1,0 +1,98 @@
+// scene.h: the plain data every tutor edits. No GL, no windowing.
+//
+// Field names follow the OpenGL names (spot_cutoff, quadratic_attenuation, ...) so that the
+// JSON state file, the parameter table and the printed C code all speak the same language.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace gt {
+
+using Vec3 = std::array<float, 3>;
+using Vec4 = std::array<float, 4>;
+
+constexpr int kMaxLights = 8;
+
+struct Light {
+    bool enabled = false;
+    Vec4 position{0, 0, 1, 0};
+    Vec4 ambient{0, 0, 0, 1};
+    Vec4 diffuse{0, 0, 0, 1};
+    Vec4 specular{0, 0, 0, 1};
+    Vec3 spot_direction{0, 0, -1};
+    float spot_exponent = 0;
+    float spot_cutoff = 180;
+    float constant_attenuation = 1;
+    float linear_attenuation = 0;
+    float quadratic_attenuation = 0;
+
+    bool is_spot() const { return spot_cutoff != 180.0f; }
+    bool operator==(const Light&) const = default;
+};
+
+struct Material {
+    Vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+    Vec4 diffuse{0.8f, 0.8f, 0.8f, 1};
+    Vec4 specular{0, 0, 0, 1};
+    Vec4 emission{0, 0, 0, 1};
+    float shininess = 0;
+    bool operator==(const Material&) const = default;
+};
+
+struct LightModel {
+    Vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+    bool local_viewer = false;
+    bool two_side = false;
+    bool operator==(const LightModel&) const = default;
+};
+
+struct Camera {
+    Vec3 eye{0, 0, 3};
+    Vec3 center{0, 0, 0};
+    Vec3 up{0, 1, 0};
+    float fovy = 60;   // degrees, gluPerspective
+    float znear = 0.5f;
+    float zfar = 8;
+    bool operator==(const Camera&) const = default;
+};
+
+enum class ShadeModel { Smooth, Flat };
+
+// Where the light position is specified relative to the viewing transform. This is the
+// lesson of the lightposition tutor: the same numbers mean different places.
+enum class LightSpace {
+    World,  // glLightfv(GL_POSITION) after gluLookAt: the light stays put in the world
+    Eye,    // glLightfv(GL_POSITION) before gluLookAt: the light moves with the eye
+};
+
+struct ModelChoice {
+    std::string name = "torus";  // a built-in name or a path to a .obj file
+    int tessellation = 28;       // per-model meaning (torus: sides and rings; teapot: per patch)
+    bool operator==(const ModelChoice&) const = default;
+};
+
+enum class Tutor { LightMaterial, LightPosition };
+
+struct Scene {
+    Tutor tutor = Tutor::LightMaterial;
+    std::array<Light, kMaxLights> lights{};
+    Material front{};
+    Material back{};
+    LightModel light_model{};
+    Camera camera{};
+    ShadeModel shade_model = ShadeModel::Smooth;
+    LightSpace light_space = LightSpace::World;
+    ModelChoice model{};
+    Vec3 rotation{0, 0, 0};  // object rotation in degrees about x, y, z (applied x, then y, then z)
+    Vec4 clear_color{0.2f, 0.2f, 0.2f, 1};
+    bool operator==(const Scene&) const = default;
+};
+
+const char* tutor_name(Tutor t);
+bool parse_tutor(const std::string& s, Tutor& out);
+
+// The classic tutors' starting states.
+Scene default_scene(Tutor t);
+
+}  // namespace gt

@@ -1,0 +1,30 @@
+// state_json.h: the state file. Every field is a row of the parameter table, so the JSON, the
+// widgets and the code printer can never disagree about names or ranges.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "scene.h"
+
+namespace gt {
+
+// One line: "FILE:LINE: field lights[0].spot_cutoff: 95 is out of range; legal: [0, 90] or exactly 180".
+struct StateError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// The scene as JSON text (two-space indent, arrays on one line, floats exact and short).
+std::string scene_to_json(const Scene& s);
+
+// Parses a state. Fields absent from the text keep the tutor's defaults: the tutor named in
+// the text, else `fallback_tutor`. `source` names the file in error messages. Throws StateError.
+Scene scene_from_json(const std::string& text, const std::string& source, Tutor fallback_tutor);
+
+// Reads and parses a file; an unreadable file is a StateError too.
+Scene load_scene_file(const std::string& path, Tutor fallback_tutor);
+
+// Reads a whole file, or throws std::runtime_error naming it ("FILE: No such file or directory").
+std::string read_text_file(const std::string& path, size_t max_bytes = 64u << 20);
+
+}  // namespace gt

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+file(GLOB GLTUTOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(gltutor_tests ${GLTUTOR_TEST_SOURCES})
+target_link_libraries(gltutor_tests PRIVATE gltutor_core PkgConfig::OSMESA GTest::gtest_main)
+target_compile_definitions(gltutor_tests PRIVATE
+  GLTUTOR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  GLTUTOR_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/models"
+  GLTUTOR_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  GLTUTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(gltutor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_dependencies(gltutor_tests gltutor gltutor-headless)
