@@ -56,6 +56,8 @@ add_library(gltutor_core STATIC
   core/execute.cpp
   core/printer.cpp
   core/render.cpp
+  core/phong.cpp
+  core/inspector.cpp
   core/reference_lighting.cpp
   core/image.cpp
   core/offscreen.cpp

@@ -96,7 +96,7 @@ public:
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
         for (const Run& r : runs)
-            if (r.aggregate_name == "median") medians[r.run_name.str()] = r.GetAdjustedRealTime();
+            if (r.aggregate_name == "median") medians[r.run_name.function_name + "/" + r.run_name.args] = r.GetAdjustedRealTime();
     }
 };
 

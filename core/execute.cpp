@@ -1,7 +1,9 @@
 // execute.cpp: runs a GL command list in the current context, call by call.
 #include "execute.h"
 
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "glmath.h"
@@ -48,6 +50,25 @@ void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt) {
         case GlFn::Enable: glEnable(c.target); break;
         case GlFn::Disable: glDisable(c.target); break;
         case GlFn::ShadeModel: glShadeModel(c.target); break;
+        case GlFn::Clear: glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); break;
+        case GlFn::PolygonMode: glPolygonMode(GL_FRONT_AND_BACK, c.target); break;
+        case GlFn::PolygonOffset: glPolygonOffset(c.v[0], c.v[1]); break;
+        case GlFn::Color3f: glColor3f(c.v[0], c.v[1], c.v[2]); break;
+        case GlFn::DrawModel:
+            if (opt.draw_model) opt.draw_model();
+            break;
+        case GlFn::UseProgram:
+            if (opt.phong_program) glUseProgram(c.v[0] != 0 ? opt.phong_program : 0);
+            break;
+        case GlFn::Uniform1i:
+            if (opt.phong_program)
+                glUniform1i(glGetUniformLocation(opt.phong_program, c.array_name.c_str()),
+                            static_cast<GLint>(c.v[0]));
+            break;
+        case GlFn::Scissor:
+            glScissor(static_cast<GLint>(c.v[0]), static_cast<GLint>(c.v[1]),
+                      static_cast<GLsizei>(c.v[2]), static_cast<GLsizei>(c.v[3]));
+            break;
         }
     }
 }

@@ -76,11 +76,73 @@ void material(Builder& b, uint32_t face, const Material& m, const char* prefix,
 
 }  // namespace
 
-std::vector<GlCall> lower(const Scene& s, const LowerOptions& opt) {
+namespace {
+
+// Rotations of the model (and of a light that moves with it).
+void model_rotation(Builder& b, const Scene& s) {
+    static const std::array<std::array<float, 3>, 3> axes = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    for (int a = 0; a < 3; ++a) {
+        if (s.rotation[a] == 0) continue;
+        GlCall& c = b.add(GlFn::Rotatef);
+        c.n = 4;
+        c.v = {s.rotation[a], axes[a][0], axes[a][1], axes[a][2], 0, 0, 0, 0, 0};
+        c.param_path = "rotation";
+    }
+}
+
+// The model drawn once, by fixed function or by the Phong program.
+void draw_with(Builder& b, const Scene& s, bool phong) {
+    if (phong) {
+        b.add(GlFn::UseProgram).v[0] = 1;
+        // GLSL 1.20 has no built-in for these three switches: the program takes them as uniforms.
+        auto uni = [&](const char* name, float v, const char* path) {
+            GlCall& c = b.add(GlFn::Uniform1i);
+            c.n = 1;
+            c.v[0] = v;
+            c.array_name = name;
+            c.param_path = path;
+        };
+        uni("local_viewer", s.light_model.local_viewer, "light_model.local_viewer");
+        uni("two_side", s.light_model.two_side, "light_model.two_side");
+        int mask = 0;
+        for (int i = 0; i < kMaxLights; ++i) mask |= s.lights[i].enabled ? 1 << i : 0;
+        uni("lights_enabled", static_cast<float>(mask), "");
+    }
+    b.add(GlFn::DrawModel);
+    if (phong) b.add(GlFn::UseProgram).v[0] = 0;
+}
+
+void draw_shaded(Builder& b, const Scene& s, const LowerOptions& opt) {
+    if (s.shading != Shading::Split) {
+        draw_with(b, s, s.shading == Shading::Phong);
+        return;
+    }
+    // Left half fixed-function Gouraud, right half per-pixel Phong, on the same viewport.
+    const int half = opt.viewport_width / 2;
+    auto scissor = [&](int x, int w) {
+        GlCall& c = b.add(GlFn::Scissor);
+        c.n = 4;
+        c.v = {static_cast<float>(x), static_cast<float>(opt.viewport_y), static_cast<float>(w),
+               static_cast<float>(opt.viewport_height), 0, 0, 0, 0, 0};
+    };
+    b.add(GlFn::Enable, GL_SCISSOR_TEST);
+    scissor(opt.viewport_x, half);
+    draw_with(b, s, false);
+    scissor(opt.viewport_x + half, opt.viewport_width - half);
+    draw_with(b, s, true);
+    scissor(opt.viewport_x, opt.viewport_width);
+}
+
+}  // namespace
+
+std::vector<GlCall> lower(const Scene& scene, const LowerOptions& opt) {
     Builder b;
+    // Terms switched off are zeroed here, so the code shown is the code that runs.
+    const Scene s = isolate_terms(scene);
 
     b.section = GlSection::Setup;
     b.vec(GlFn::ClearColor, 0, 0, s.clear_color, "", "clear_color");
+    b.add(GlFn::Clear);
     b.add(GlFn::Enable, GL_DEPTH_TEST);
 
     b.section = GlSection::Projection;
@@ -129,6 +191,7 @@ std::vector<GlCall> lower(const Scene& s, const LowerOptions& opt) {
     }
     b.add(GlFn::ShadeModel, s.shade_model == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH).param_path =
         "shade_model";
+    if (s.normalize) b.add(GlFn::Enable, GL_NORMALIZE).param_path = "normalize";
 
     b.section = GlSection::View;
     b.add(GlFn::MatrixMode, GL_MODELVIEW);
@@ -143,15 +206,57 @@ std::vector<GlCall> lower(const Scene& s, const LowerOptions& opt) {
         c.param_path = "camera";
     }
     if (s.light_space == LightSpace::World) light_positions(b, s);
+    if (s.light_space == LightSpace::Object) {
+        // The light moves with the model: position it under the model's own transformation.
+        b.add(GlFn::PushMatrix);
+        model_rotation(b, s);
+        light_positions(b, s);
+        b.add(GlFn::PopMatrix);
+    }
 
     b.section = GlSection::Model;
-    static const std::array<std::array<float, 3>, 3> axes = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-    for (int a = 0; a < 3; ++a) {
-        if (s.rotation[a] == 0) continue;
-        GlCall& c = b.add(GlFn::Rotatef);
-        c.n = 4;
-        c.v = {s.rotation[a], axes[a][0], axes[a][1], axes[a][2], 0, 0, 0, 0, 0};
-        c.param_path = "rotation";
+    model_rotation(b, s);
+    if (s.model_scale != Vec3{1, 1, 1}) {
+        GlCall& c = b.add(GlFn::Scalef);
+        c.n = 3;
+        c.v = {s.model_scale[0], s.model_scale[1], s.model_scale[2], 0, 0, 0, 0, 0, 0};
+        c.param_path = "model_scale";
+    }
+    switch (s.polygon_mode) {
+    case PolygonMode::Fill: draw_shaded(b, s, opt); break;
+    case PolygonMode::Line:
+        b.add(GlFn::PolygonMode, GL_LINE).param_path = "polygon_mode";
+        draw_shaded(b, s, opt);
+        b.add(GlFn::PolygonMode, GL_FILL);
+        break;
+    case PolygonMode::FillAndLine: {
+        // Push the filled surface back a little so the lines drawn on top win the depth test.
+        b.add(GlFn::Enable, GL_POLYGON_OFFSET_FILL).param_path = "polygon_mode";
+        GlCall& off = b.add(GlFn::PolygonOffset);
+        off.n = 2;
+        off.v[0] = 1;
+        off.v[1] = 1;
+        draw_shaded(b, s, opt);
+        b.add(GlFn::Disable, GL_POLYGON_OFFSET_FILL);
+        b.add(GlFn::Disable, GL_LIGHTING);
+        GlCall& col = b.add(GlFn::Color3f);
+        col.n = 3;
+        col.v[0] = col.v[1] = col.v[2] = 0.9f;
+        b.add(GlFn::PolygonMode, GL_LINE);
+        b.add(GlFn::DrawModel);
+        b.add(GlFn::PolygonMode, GL_FILL);
+        b.add(GlFn::Enable, GL_LIGHTING);
+        break;
+    }
+    }
+    // Values the isolation zeroed are not the scene's: they cannot be dragged.
+    for (GlCall& c : b.calls) {
+        const std::string& p = c.param_path;
+        const bool off = (!scene.terms.emission && p.ends_with(".emission")) ||
+                         (!scene.terms.ambient && p.starts_with("material.") && p.ends_with(".ambient")) ||
+                         (!scene.terms.diffuse && p.starts_with("material.") && p.ends_with(".diffuse")) ||
+                         (!scene.terms.specular && p.starts_with("material.") && p.ends_with(".specular"));
+        if (off) c.param_path.clear();
     }
     return b.calls;
 }
@@ -191,6 +296,10 @@ const char* gl_enum_name(uint32_t e) {
     case GL_FLAT: return "GL_FLAT";
     case GL_PROJECTION: return "GL_PROJECTION";
     case GL_MODELVIEW: return "GL_MODELVIEW";
+    case GL_LINE: return "GL_LINE";
+    case GL_FILL: return "GL_FILL";
+    case GL_POLYGON_OFFSET_FILL: return "GL_POLYGON_OFFSET_FILL";
+    case GL_SCISSOR_TEST: return "GL_SCISSOR_TEST";
     default: return "GL_INVALID_ENUM";
     }
 }

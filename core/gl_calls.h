@@ -32,6 +32,14 @@ enum class GlFn : uint8_t {
     Enable,         // target = capability
     Disable,
     ShadeModel,     // target = GL_SMOOTH / GL_FLAT
+    Clear,          // glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    PolygonMode,    // glPolygonMode(GL_FRONT_AND_BACK, target = GL_FILL / GL_LINE)
+    PolygonOffset,  // v0 factor, v1 units
+    Color3f,        // v0..2 (unlit drawing: the wireframe overlay)
+    DrawModel,      // draw_model(): the model's triangles (a display list of vertex arrays)
+    UseProgram,     // v0 != 0: the per-pixel Phong program; 0: fixed function
+    Uniform1i,      // array_name = uniform name, v0 = value (Phong program's switches)
+    Scissor,        // v0..3 = x, y, width, height (the Gouraud | Phong split)
 };
 
 // Which part of the program a call belongs to. The world-space view runs the lighting part
@@ -51,6 +59,8 @@ struct GlCall {
 
 struct LowerOptions {
     float aspect = 1.0f;  // viewport width / height, for gluPerspective
+    // The viewport in window coordinates, for the scissor rectangles of the split view.
+    int viewport_x = 0, viewport_y = 0, viewport_width = 512, viewport_height = 512;
 };
 
 // The complete list of GL calls that set up and light one screen-space frame of `scene`:

@@ -169,15 +169,42 @@ std::vector<ParamDesc> build_table() {
         [](const Scene& s) { return static_cast<int>(s.shade_model); },
         [](Scene& s, int v) { s.shade_model = static_cast<ShadeModel>(v); }));
     t.push_back(choice(
-        "light_space", {"world", "eye"}, "",
-        "Where GL_POSITION is given: after gluLookAt (world: the light stays put) or before "
-        "it (eye: the light moves with the eye).",
+        "light_space", {"world", "eye", "object"}, "",
+        "Where GL_POSITION is given: after gluLookAt (world: the light stays put), before it "
+        "(eye: the light moves with the eye) or with the model's rotation (object).",
         [](const Scene& s) { return static_cast<int>(s.light_space); },
         [](Scene& s, int v) { s.light_space = static_cast<LightSpace>(v); }));
     t.push_back(choice(
         "tutor", {"lightmaterial", "lightposition"}, "", "Which tutor this state belongs to.",
         [](const Scene& s) { return static_cast<int>(s.tutor); },
         [](Scene& s, int v) { s.tutor = static_cast<Tutor>(v); }));
+    t.push_back(choice(
+        "polygon_mode", {"fill", "line", "fill_and_line"}, "GL_POLYGON_MODE",
+        "Specifies how polygons are rasterized: filled, as lines, or filled with the wireframe "
+        "on top (glPolygonOffset).",
+        [](const Scene& s) { return static_cast<int>(s.polygon_mode); },
+        [](Scene& s, int v) { s.polygon_mode = static_cast<PolygonMode>(v); }));
+    t.push_back(choice(
+        "shading", {"fixed", "phong", "split"}, "",
+        "Who evaluates the lighting: fixed function per vertex (Gouraud), GLSL per pixel "
+        "(Phong), or both side by side.",
+        [](const Scene& s) { return static_cast<int>(s.shading); },
+        [](Scene& s, int v) { s.shading = static_cast<Shading>(v); }));
+    t.push_back(flag("terms.emission", "", "Shows the emission term (off: material emission zeroed).",
+                     [](Scene& s) { return &s.terms.emission; }));
+    t.push_back(flag("terms.ambient", "", "Shows the ambient terms (off: material ambient zeroed).",
+                     [](Scene& s) { return &s.terms.ambient; }));
+    t.push_back(flag("terms.diffuse", "", "Shows the diffuse terms (off: material diffuse zeroed).",
+                     [](Scene& s) { return &s.terms.diffuse; }));
+    t.push_back(flag("terms.specular", "", "Shows the specular terms (off: material specular zeroed).",
+                     [](Scene& s) { return &s.terms.specular; }));
+    t.push_back(flag("normalize", "GL_NORMALIZE",
+                     "If enabled, normal vectors are scaled to unit length after transformation.",
+                     [](Scene& s) { return &s.normalize; }));
+    t.push_back(floats("model_scale", 3, 0.1f, 4, 0.01f, "",
+                       "Scales the model (glScalef): the normals scale too, unless GL_NORMALIZE "
+                       "is enabled.",
+                       [](Scene& s) { return s.model_scale.data(); }));
     {
         ParamDesc p;
         p.path = "model.name";

@@ -129,7 +129,10 @@ void print_call(Out& o, const std::vector<GlCall>& calls, size_t i) {
         o.put("gluPerspective(");
         o.number(c.v[0], "camera.fovy", 0);
         o.put(", ");
-        o.number(c.v[1], "", 0);  // the viewport's aspect ratio, not a parameter
+        if (o.opt.perspective_aspect.empty())
+            o.number(c.v[1], "", 0);  // the viewport's aspect ratio, not a parameter
+        else
+            o.put(o.opt.perspective_aspect);
         o.put(", ");
         o.number(c.v[2], "camera.near", 0);
         o.put(", ");
@@ -198,7 +201,7 @@ void print_call(Out& o, const std::vector<GlCall>& calls, size_t i) {
         break;
     case GlFn::Enable:
     case GlFn::Disable:
-        if (c.target >= GL_LIGHT0 && c.target < GL_LIGHT0 + kMaxLights) {
+        if ((c.target >= GL_LIGHT0 && c.target < GL_LIGHT0 + kMaxLights) || c.target == GL_NORMALIZE) {
             o.word(c.fn == GlFn::Enable ? "glEnable" : "glDisable", path, 0);
             o.put(std::string("(") + gl_enum_name(c.target) + ");\n");
         } else {
@@ -210,6 +213,37 @@ void print_call(Out& o, const std::vector<GlCall>& calls, size_t i) {
         o.put("glShadeModel(");
         o.word(gl_enum_name(c.target), path, 0);
         o.put(");\n");
+        break;
+    case GlFn::Clear: o.put("glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n"); break;
+    case GlFn::PolygonMode:
+        o.put(std::string("glPolygonMode(GL_FRONT_AND_BACK, ") + gl_enum_name(c.target) + ");\n");
+        break;
+    case GlFn::PolygonOffset:
+        o.put("glPolygonOffset(" + format_float(c.v[0], o.opt.round_trip, 1) + ", " +
+              format_float(c.v[1], o.opt.round_trip, 1) + ");\n");
+        break;
+    case GlFn::Color3f:
+        o.put("glColor3f(");
+        for (int k = 0; k < 3; ++k) {
+            if (k) o.put(", ");
+            o.put(format_float(c.v[k], o.opt.round_trip, o.opt.decimals));
+        }
+        o.put(");\n");
+        break;
+    case GlFn::DrawModel: o.put("draw_model();\n"); break;
+    case GlFn::UseProgram: o.put(c.v[0] != 0 ? "glUseProgram(phong_program);\n" : "glUseProgram(0);\n"); break;
+    case GlFn::Uniform1i:
+        o.put("glUniform1i(glGetUniformLocation(phong_program, \"" + c.array_name + "\"), ");
+        if (c.param_path.empty())
+            o.put(std::to_string(static_cast<int>(c.v[0])));
+        else
+            o.word(c.v[0] != 0 ? "GL_TRUE" : "GL_FALSE", c.param_path, 0);
+        o.put(");\n");
+        break;
+    case GlFn::Scissor:
+        o.put("glScissor(" + std::to_string(static_cast<int>(c.v[0])) + ", " +
+              std::to_string(static_cast<int>(c.v[1])) + ", " + std::to_string(static_cast<int>(c.v[2])) +
+              ", " + std::to_string(static_cast<int>(c.v[3])) + ");\n");
         break;
     }
 }

@@ -25,6 +25,9 @@ struct PrintOptions {
     bool show_setup = true;             // glClearColor, glEnable(GL_DEPTH_TEST)
     bool show_projection = true;
     std::string indent;                 // prefixed to every line
+    // When set, printed in place of gluPerspective's aspect number: a C expression such as
+    // "(GLfloat) width / (GLfloat) height" for an exported program's reshape function.
+    std::string perspective_aspect;
 };
 
 struct CodeText {

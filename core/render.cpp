@@ -5,7 +5,9 @@
 // see: the eye itself, its frustum, the lights and the axes.
 #include "render.h"
 
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +17,7 @@
 
 #include "execute.h"
 #include "glmath.h"
+#include "phong.h"
 
 namespace gt {
 
@@ -36,12 +39,26 @@ glm::mat4 view_matrix(const Camera& c) {
                                  c.center[2], c.up[0], c.up[1], c.up[2]));
 }
 
+glm::mat4 model_rotation_matrix(const Scene& s) {
+    // glRotatef about x, then y, then z: M = Rx * Ry * Rz.
+    glm::mat4 m(1.0f);
+    m = glm::rotate(m, glm::radians(s.rotation[0]), glm::vec3(1, 0, 0));
+    m = glm::rotate(m, glm::radians(s.rotation[1]), glm::vec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(s.rotation[2]), glm::vec3(0, 0, 1));
+    return m;
+}
+
+glm::mat4 model_matrix(const Scene& s) {
+    return model_rotation_matrix(s) *
+           glm::scale(glm::mat4(1.0f), glm::vec3(s.model_scale[0], s.model_scale[1], s.model_scale[2]));
+}
+
 glm::mat4 projection_matrix(const Camera& c, float aspect) {
     return glm::mat4(glu_perspective(c.fovy, aspect, c.znear, c.zfar));
 }
 
-Renderer::Renderer() = default;
-Renderer::~Renderer() = default;  // display lists die with their context
+Renderer::Renderer() : phong_vs_(gt::phong_vertex_source()), phong_fs_(gt::phong_fragment_source()) {}
+Renderer::~Renderer() = default;  // display lists and programs die with their context
 
 void Renderer::clear_cache() {
     for (auto& [key, e] : cache_) {
@@ -49,6 +66,37 @@ void Renderer::clear_cache() {
         if (e->list_with_materials) glDeleteLists(e->list_with_materials, 1);
     }
     cache_.clear();
+    if (phong_program_) glDeleteProgram(phong_program_);
+    phong_program_ = 0;
+    phong_tried_ = false;
+}
+
+unsigned Renderer::phong_program() {
+    if (!phong_tried_) {
+        phong_tried_ = true;
+        ShaderBuild b = build_program(phong_vs_, phong_fs_);
+        phong_program_ = b.program;
+        phong_log_ = b.log;
+    }
+    return phong_program_;
+}
+
+void Renderer::set_phong_sources(std::string vertex, std::string fragment) {
+    if (phong_program_) glDeleteProgram(phong_program_);
+    phong_program_ = 0;
+    phong_tried_ = false;
+    phong_vs_ = std::move(vertex);
+    phong_fs_ = std::move(fragment);
+}
+
+std::vector<GlCall> Renderer::screen_calls(const Scene& s, const Viewport& vp) {
+    LowerOptions lo;
+    lo.aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
+    lo.viewport_x = vp.x;
+    lo.viewport_y = vp.y;
+    lo.viewport_width = vp.width;
+    lo.viewport_height = vp.height;
+    return lower(s, lo);
 }
 
 namespace {
@@ -106,10 +154,6 @@ Renderer::Entry& Renderer::entry(const ModelChoice& m) {
 
 const Mesh& Renderer::mesh(const ModelChoice& m) { return entry(m).mesh; }
 
-void Renderer::draw_mesh(const Scene& s, Entry& e, bool use_obj_materials) {
-    (void)s;
-    glCallList(use_obj_materials ? e.list_with_materials : e.list_plain);
-}
 
 namespace {
 // lightposition shows an OBJ model in its own materials; lightmaterial's panel material
@@ -119,13 +163,18 @@ bool uses_obj_materials(const Scene& s) { return s.tutor == Tutor::LightPosition
 
 void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
     Entry& e = entry(s.model);
+    // Every frame starts from GL's defaults, as a fresh context would: what the list does not
+    // set is not left over from the previous frame, so the echo is the whole truth.
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
     begin_viewport(vp);
-    LowerOptions lo;
-    lo.aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
-    execute(lower(s, lo));
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    draw_mesh(s, e, uses_obj_materials(s));
+    ExecuteOptions eo;
+    const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
+    eo.draw_model = [list] { glCallList(list); };
+    if (s.shading != Shading::FixedFunction) eo.phong_program = phong_program();
+    execute(screen_calls(s, vp), eo);
+    glUseProgram(0);
     end_viewport();
+    glPopAttrib();
 }
 
 namespace {
@@ -205,6 +254,10 @@ void draw_lights(const Scene& s) {
         if (s.light_space == LightSpace::Eye) {
             p = eye_to_world * p;
             dir = glm::mat3(eye_to_world) * dir;
+        } else if (s.light_space == LightSpace::Object) {
+            const glm::mat4 r = model_rotation_matrix(s);
+            p = r * p;
+            dir = glm::mat3(r) * dir;
         }
         glColor3f(1.0f, 1.0f, 0.4f);
         if (p.w == 0) {
@@ -261,19 +314,25 @@ void draw_lights(const Scene& s) {
 }  // namespace
 
 void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam,
-                               float screen_aspect) {
+                               float screen_aspect, bool show_model) {
     Entry& e = entry(s.model);
     begin_viewport(vp);
     const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(glm::value_ptr(glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f)));
-    // The scene's own lighting code, run under the world camera.
+    // The scene's own lighting code, run under the world camera. The split view is a screen
+    // view matter; the world view shows the fixed-function half.
+    Scene ws = s;
+    if (ws.shading == Shading::Split) ws.shading = Shading::FixedFunction;
     ExecuteOptions eo;
     eo.skip_projection = true;
     eo.modelview_base = cam.view() * glm::inverse(view_matrix(s.camera));
-    execute(lower(s, {aspect}), eo);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    draw_mesh(s, e, uses_obj_materials(s));
+    const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
+    if (show_model) eo.draw_model = [list] { glCallList(list); };
+    if (ws.shading == Shading::Phong) eo.phong_program = phong_program();
+    execute(screen_calls(ws, vp), eo);
+    glUseProgram(0);
 
     // Overlays, unlit, in world coordinates.
     glMatrixMode(GL_MODELVIEW);
@@ -282,8 +341,8 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     draw_axes();
     draw_eye_and_frustum(s, screen_aspect);
     draw_lights(s);
-    glEnable(GL_LIGHTING);
     end_viewport();
+    glPopAttrib();
 }
 
 }  // namespace gt

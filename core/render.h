@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 
@@ -43,20 +44,38 @@ public:
     // The scene from outside: axes, the eye and its frustum, the light(s), the model.
     // screen_aspect: the screen view's width / height, for the frustum drawn.
     void draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam,
-                         float screen_aspect = 1.0f);
+                         float screen_aspect = 1.0f, bool show_model = true);
 
-    // Drops cached geometry (call with the owning context current).
+    // Drops cached geometry and programs (call with the owning context current).
     void clear_cache();
 
+    // The per-pixel Phong program, built on first use. 0 when it failed to compile or link:
+    // Phong calls then fall back to fixed function and phong_log() says why.
+    unsigned phong_program();
+    const std::string& phong_log() const { return phong_log_; }
+    // Replaces the shader sources (the shader panel; tests of the failure path).
+    void set_phong_sources(std::string vertex, std::string fragment);
+    std::string phong_vertex_source() const { return phong_vs_; }
+    std::string phong_fragment_source() const { return phong_fs_; }
+
+    // The command list the screen view executes for this viewport (what the echo shows).
+    static std::vector<GlCall> screen_calls(const Scene& s, const Viewport& vp);
+
 private:
+    unsigned phong_program_ = 0;
+    bool phong_tried_ = false;
+    std::string phong_log_;
+    std::string phong_vs_, phong_fs_;
     struct Entry;
     std::map<std::string, std::unique_ptr<Entry>> cache_;
     Entry& entry(const ModelChoice& m);
-    void draw_mesh(const Scene& s, Entry& e, bool use_obj_materials);
 };
 
 // The scene camera's viewing matrix (gluLookAt) and projection (gluPerspective).
 glm::mat4 view_matrix(const Camera& c);
 glm::mat4 projection_matrix(const Camera& c, float aspect);
+// The model's rotation (glRotatef x, y, z), and with its glScalef: what the Model section does.
+glm::mat4 model_rotation_matrix(const Scene& s);
+glm::mat4 model_matrix(const Scene& s);
 
 }  // namespace gt

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace gt {
 
@@ -62,8 +63,28 @@ enum class ShadeModel { Smooth, Flat };
 // Where the light position is specified relative to the viewing transform. This is the
 // lesson of the lightposition tutor: the same numbers mean different places.
 enum class LightSpace {
-    World,  // glLightfv(GL_POSITION) after gluLookAt: the light stays put in the world
-    Eye,    // glLightfv(GL_POSITION) before gluLookAt: the light moves with the eye
+    World,   // glLightfv(GL_POSITION) after gluLookAt: the light stays put in the world
+    Eye,     // glLightfv(GL_POSITION) before gluLookAt: the light moves with the eye
+    Object,  // between glPushMatrix/glPopMatrix with the model's rotation: it moves with the model
+};
+
+// How the model's polygons are drawn (glPolygonMode), and the lecture's overlay of the lit
+// surface with its wireframe on top, separated with glPolygonOffset so the lines do not z-fight.
+enum class PolygonMode { Fill, Line, FillAndLine };
+
+// Who evaluates the lighting equation: the fixed-function pipeline per vertex (Gouraud), a
+// GLSL 1.20 program per pixel (Phong) reading the same gl_LightSource[] state, or both side by
+// side (left half fixed function, right half Phong).
+enum class Shading { FixedFunction, Phong, Split };
+
+// Term isolation: a term switched off is zeroed in the scene that is lowered, so the echo
+// shows the zeros that really run.
+struct Terms {
+    bool emission = true;
+    bool ambient = true;
+    bool diffuse = true;
+    bool specular = true;
+    bool operator==(const Terms&) const = default;
 };
 
 struct ModelChoice {
@@ -86,6 +107,11 @@ struct Scene {
     ModelChoice model{};
     Vec3 rotation{0, 0, 0};  // object rotation in degrees about x, y, z (applied x, then y, then z)
     Vec4 clear_color{0.2f, 0.2f, 0.2f, 1};
+    PolygonMode polygon_mode = PolygonMode::Fill;
+    Shading shading = Shading::FixedFunction;
+    Terms terms{};
+    bool normalize = false;        // glEnable(GL_NORMALIZE)
+    Vec3 model_scale{1, 1, 1};     // glScalef on the model: non-unit normals without GL_NORMALIZE
     bool operator==(const Scene&) const = default;
 };
 
@@ -94,5 +120,13 @@ bool parse_tutor(const std::string& s, Tutor& out);
 
 // The classic tutors' starting states.
 Scene default_scene(Tutor t);
+
+// The scene that is actually lowered: terms switched off are zeroed.
+Scene isolate_terms(const Scene& s);
+
+// Named starting points for lecture demonstrations ("two-lights-teapot", ...).
+const std::vector<std::string>& scene_preset_names();
+// Applies a preset over `s`; false when the name is unknown.
+bool apply_scene_preset(Scene& s, const std::string& name);
 
 }  // namespace gt

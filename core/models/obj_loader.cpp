@@ -7,9 +7,10 @@
 // parser, whose vertices and faces are then turned into a Mesh:
 //   * polygons are fan-triangulated (linear in the number of corners, so a face with tens of
 //     thousands of vertices costs no more than as many triangles);
-//   * faces without normals get smoothed vertex normals: each position's incident faces are
-//     clustered by facet normal, faces meeting at the crease angle (90 degrees, as the classic
-//     GLM reader used) or more are split, so a cube gets 24 vertices with facet normals;
+//   * faces without normals get smoothed vertex normals: faces sharing an edge are smoothed
+//     together unless their normals differ by the crease angle (90 degrees, as the classic GLM
+//     reader used) or more, where the vertex is split, so a cube gets 24 vertices with facet
+//     normals while an octahedron stays smooth;
 //   * triangles are grouped by material; a face with no usemtl in effect takes the material
 //     its group ("g" or the old "group" keyword) was last given, the GLM reader's rule that the
 //     classic al.obj relies on (its usemtl lines all come at the end of the file).
@@ -49,7 +50,6 @@ constexpr size_t kMaxLineBytes = size_t(1) << 20;        // a longer line is not
 constexpr uintmax_t kMaxObjBytes = uintmax_t(1) << 30;   // indices are 32-bit anyway
 constexpr uintmax_t kMaxMtlBytes = uintmax_t(64) << 20;
 constexpr double kCreaseDegrees = 90;
-constexpr size_t kMaxClustersPerVertex = 32;  // bounds the smoothing cost at any valence
 constexpr size_t kMaxMaterialWarnings = 8;
 
 // Text for a one-line message: control bytes become '?', long strings are cut.
@@ -151,8 +151,8 @@ void for_each_line(std::string_view text, F&& f) {
     size_t line = 1, pos = 0;
     const size_t n = text.size();
     while (pos < n) {
-        size_t end = text.find_first_of("\r\n", pos);
-        if (end == std::string_view::npos) end = n;
+        size_t end = pos;
+        while (end < n && text[end] != '\n' && text[end] != '\r') ++end;
         f(line, text.substr(pos, end - pos));
         if (end < n && text[end] == '\r' && end + 1 < n && text[end + 1] == '\n') ++end;
         pos = end + 1;
@@ -164,13 +164,15 @@ void for_each_line(std::string_view text, F&& f) {
 struct Tokens {
     std::string_view rest;
     bool next(std::string_view& tok) {
-        size_t b = rest.find_first_not_of(" \t");
-        if (b == std::string_view::npos) {
+        const size_t n = rest.size();
+        size_t b = 0;
+        while (b < n && (rest[b] == ' ' || rest[b] == '\t')) ++b;
+        if (b == n) {
             rest = {};
             return false;
         }
-        size_t e = rest.find_first_of(" \t", b);
-        if (e == std::string_view::npos) e = rest.size();
+        size_t e = b;
+        while (e < n && rest[e] != ' ' && rest[e] != '\t') ++e;
         tok = rest.substr(b, e - b);
         rest = rest.substr(e);
         return true;
@@ -624,11 +626,12 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
         }
     }
 
-    // Corners without: cluster each position's faces by facet normal. A face joins the first
-    // cluster whose first face is within the crease angle; the cluster's vertex gets the
-    // area-weighted mean of its faces' normals. Incident corners are found through a
-    // counting sort by position (linear), and the cluster count per position is capped, so
-    // the work stays linear even for a vertex shared by thousands of faces.
+    // Corners without: around each position, faces that share an edge are smoothed together
+    // when their facet normals differ by less than the crease angle (union-find over those
+    // edges); each resulting fan gets one vertex with the area-weighted mean of its faces'
+    // normals, so a crease edge splits the vertex and a smooth fan shares it. Incident corners
+    // come from a counting sort by position and each position's edges are sorted locally, so
+    // the cost is O(corners log valence) even for a vertex shared by thousands of faces.
     {
         std::vector<uint32_t> start(nv + 1, 0);
         for (size_t f = 0; f < nf; ++f)
@@ -642,60 +645,58 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
                 for (size_t k = face_start[f]; k < face_start[f + 1]; ++k)
                     incident[fill[c.corner_v[k]]++] = {uint32_t(k), uint32_t(f)};
 
+        // Normals closer than this (plus a hair for rounding) are smooth: exactly 90 degrees,
+        // a cube's edge, is a crease.
         const double cos_crease = std::cos(kCreaseDegrees * std::numbers::pi / 180) + 1e-5;
-        struct Cluster {
-            glm::dvec3 seed, sum;
+        std::vector<glm::dvec3> unit(nf);
+        for (size_t f = 0; f < nf; ++f) {
+            const double len = glm::length(facet[f]);
+            unit[f] = len > 0 ? facet[f] / len : glm::dvec3(0);
+        }
+        std::vector<std::pair<uint32_t, uint32_t>> edges;  // (other end, local corner)
+        std::vector<uint32_t> parent, fan_vertex;
+        std::vector<glm::dvec3> fan_sum;
+        auto find = [&](uint32_t x) {
+            while (parent[x] != x) x = parent[x] = parent[parent[x]];
+            return x;
         };
-        std::vector<Cluster> clusters;
-        std::vector<uint32_t> corner_cluster;
         for (uint32_t p = 0; p < nv; ++p) {
-            const uint32_t b = start[p], e = start[p + 1];
-            if (b == e) continue;
-            clusters.clear();
-            corner_cluster.assign(e - b, UINT32_MAX);
-            for (uint32_t i = b; i < e; ++i) {
-                const glm::dvec3& n = facet[incident[i].second];
-                const double len = glm::length(n);
-                if (!(len > 0)) continue;  // a degenerate face: placed below
-                const glm::dvec3 u = n / len;
-                uint32_t best = UINT32_MAX;
-                double best_dot = -2;
-                for (uint32_t k = 0; k < clusters.size(); ++k) {
-                    const double d = glm::dot(clusters[k].seed, u);
-                    if (d > cos_crease) {
-                        best = k;
-                        break;
-                    }
-                    if (d > best_dot) best_dot = d, best = k;
-                }
-                const bool joins = best != UINT32_MAX &&
-                                   (glm::dot(clusters[best].seed, u) > cos_crease ||
-                                    clusters.size() >= kMaxClustersPerVertex);
-                if (!joins) {
-                    best = uint32_t(clusters.size());
-                    clusters.push_back({u, glm::dvec3(0)});
-                }
-                clusters[best].sum += n;
-                corner_cluster[i - b] = best;
+            const uint32_t b = start[p], d = start[p + 1] - b;
+            if (d == 0) continue;
+            edges.clear();
+            parent.resize(d);
+            for (uint32_t i = 0; i < d; ++i) {
+                parent[i] = i;
+                const auto [k, f] = incident[b + i];
+                const size_t fb = face_start[f], fe = face_start[f + 1];
+                const size_t prev = k == fb ? fe - 1 : k - 1, next = k + 1 == fe ? fb : k + 1;
+                edges.emplace_back(c.corner_v[prev], i);
+                edges.emplace_back(c.corner_v[next], i);
             }
-            std::vector<uint32_t> cluster_vertex(clusters.size());
-            for (size_t k = 0; k < clusters.size(); ++k) {
-                // Opposite faces can cancel out; the first face's normal is then the answer.
-                const glm::dvec3& sum = clusters[k].sum;
-                cluster_vertex[k] = add_vertex(p, glm::length(sum) > 0 ? sum : clusters[k].seed);
-            }
-            uint32_t lone = UINT32_MAX;
-            for (uint32_t i = b; i < e; ++i) {
-                uint32_t v;
-                if (corner_cluster[i - b] != UINT32_MAX) {
-                    v = cluster_vertex[corner_cluster[i - b]];
-                } else if (!clusters.empty()) {
-                    v = cluster_vertex[0];
-                } else {
-                    if (lone == UINT32_MAX) lone = add_vertex(p, glm::dvec3(0, 0, 1));
-                    v = lone;
+            std::sort(edges.begin(), edges.end());
+            for (size_t e = 0; e < edges.size();) {
+                size_t e2 = e + 1;
+                while (e2 < edges.size() && edges[e2].first == edges[e].first) ++e2;
+                // Corners meeting along the edge (p, q): a manifold edge has two.
+                for (size_t x = e + 1; x < e2; ++x) {
+                    const uint32_t i = edges[e].second, j = edges[x].second;
+                    const double dot = glm::dot(unit[incident[b + i].second], unit[incident[b + j].second]);
+                    if (dot > cos_crease) parent[find(i)] = find(j);
                 }
-                corner_vertex[incident[i].first] = v;
+                e = e2;
+            }
+            fan_sum.assign(d, glm::dvec3(0));
+            fan_vertex.assign(d, UINT32_MAX);
+            for (uint32_t i = 0; i < d; ++i) fan_sum[find(i)] += facet[incident[b + i].second];
+            for (uint32_t i = 0; i < d; ++i) {
+                const uint32_t r = find(i);
+                if (fan_vertex[r] == UINT32_MAX) {
+                    // Opposite faces can cancel out; this face's own normal is then the answer,
+                    // and a degenerate face's corner gets (0, 0, 1) from add_vertex.
+                    const glm::dvec3& sum = fan_sum[r];
+                    fan_vertex[r] = add_vertex(p, glm::length(sum) > 0 ? sum : facet[incident[b + i].second]);
+                }
+                corner_vertex[incident[b + i].first] = fan_vertex[r];
             }
         }
     }
