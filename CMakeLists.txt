@@ -27,6 +27,11 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(GLTUTOR_WERROR)
   add_compile_options(-Werror)
 endif()
+if(GLTUTOR_FUZZ)
+  # Coverage instrumentation for everything the fuzzers reach, with ASan and UBSan watching.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(GLTUTOR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -55,9 +60,13 @@ add_library(gltutor_core STATIC
   core/glmath.cpp
   core/execute.cpp
   core/printer.cpp
+  core/export.cpp
   core/render.cpp
   core/phong.cpp
   core/inspector.cpp
+  core/editor.cpp
+  core/sweep.cpp
+  core/text.cpp
   core/reference_lighting.cpp
   core/image.cpp
   core/offscreen.cpp
@@ -66,6 +75,9 @@ add_library(gltutor_core STATIC
   core/models/obj_loader.cpp
 )
 target_include_directories(gltutor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(gltutor_core PRIVATE GLTUTOR_FONT="${GLTUTOR_FONT}")
+# The exported code's header comment names the version that wrote it.
+set_source_files_properties(core/export.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
 # core calls gl* and OSMesa* but links no GL: each executable picks its GL.
 target_include_directories(gltutor_core PUBLIC ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(gltutor_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB
@@ -104,4 +116,14 @@ if(GLTUTOR_TESTS)
 endif()
 if(GLTUTOR_BENCH)
   add_subdirectory(bench)
+endif()
+
+# ---- fuzzers (clang, libFuzzer): -DGLTUTOR_FUZZ=ON in a build of their own -----------------
+option(GLTUTOR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(GLTUTOR_FUZZ)
+  foreach(target fuzz_state fuzz_obj)
+    add_executable(${target} tests/fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE gltutor_core)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

@@ -7,7 +7,10 @@
 #include "core/image.h"
 #include "core/mesh.h"
 #include "core/offscreen.h"
+#include "core/inspector.h"
 #include "core/render.h"
+
+#include <nlohmann/json.hpp>
 
 namespace gt {
 
@@ -29,6 +32,50 @@ int headless_render(const RenderRequest& rq) {
     const Image img = ctx.read_pixels();
     renderer.clear_cache();
     write_png(rq.out, img);  // atomic: no partial file on failure
+    return 0;
+}
+
+int headless_inspect(const Scene& s, int width, int height, int x, int y) {
+    OffscreenContext ctx(width, height);
+    Renderer renderer;
+    const Mesh* mesh = nullptr;
+    try {
+        mesh = &renderer.mesh(s.model);
+    } catch (const ModelError& e) {
+        std::cerr << "gltutor: error: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    renderer.draw_screen_view(s, {0, 0, width, height});
+    const Image img = ctx.read_pixels();
+    using nlohmann::json;
+    auto v3 = [](const glm::vec3& v) { return json::array({v.x, v.y, v.z}); };
+    json out;
+    const uint8_t* px = img.at(x, y);
+    out["pixel"] = {x, y};
+    out["screen"] = json::array({px[0] / 255.0, px[1] / 255.0, px[2] / 255.0});
+    const auto r = inspect_pixel(s, *mesh, x + 0.5f, y + 0.5f, width, height);
+    out["hit"] = r.has_value();
+    if (r) {
+        out["eye_point"] = v3(r->eye_point);
+        out["eye_normal"] = v3(r->eye_normal);
+        out["front_facing"] = r->front_facing;
+        out["emission"] = v3(r->at_point.emission);
+        out["global_ambient"] = v3(r->at_point.global_ambient);
+        json lights = json::array();
+        for (int i = 0; i < kMaxLights; ++i) {
+            if (!s.lights[i].enabled) continue;
+            const LightTerms& t = r->at_point.lights[i];
+            lights.push_back({{"light", i}, {"attenuation", t.attenuation}, {"spot", t.spot},
+                              {"ambient", v3(t.ambient)}, {"diffuse", v3(t.diffuse)},
+                              {"specular", v3(t.specular)}, {"sum", v3(t.sum)}});
+        }
+        out["lights"] = lights;
+        out["equation"] = v3(glm::vec3(r->at_point.color));
+        out["expected"] = v3(glm::vec3(r->expected));
+        out["difference"] = v3(glm::vec3(px[0], px[1], px[2]) / 255.0f - glm::vec3(r->expected));
+    }
+    std::cout << out.dump(2) << "\n";
+    renderer.clear_cache();
     return 0;
 }
 

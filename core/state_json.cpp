@@ -211,12 +211,15 @@ struct Located {
     const std::string& text;
     const std::string& source;
     const std::map<std::string, size_t>& where;
+    std::string prefix;  // where the scene sits in the document ("lightmaterial.state.")
 
     int line_at(size_t pos) const {
         pos = std::min(pos, text.size());
         return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
     }
-    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    [[noreturn]] void fail(const std::string& rel, const std::string& what) const {
+        std::string path = prefix + rel;
+        if (!path.empty() && path.back() == '.') path.pop_back();
         std::string loc = source;
         if (auto it = where.find(path); it != where.end())
             loc += ":" + std::to_string(line_at(it->second > 0 ? it->second - 1 : 0));
@@ -358,23 +361,26 @@ std::string scene_to_json(const Scene& scene) {
     return out + "\n";
 }
 
-Scene scene_from_json(const std::string& text, const std::string& source, Tutor fallback_tutor) {
+namespace {
+
+json parse_located(const std::string& text, const std::string& source, std::map<std::string, size_t>& where) {
     size_t consumed = 0;
     LocatingSax sax;
     sax.consumed = &consumed;
     CountingIterator first{text.data(), &consumed}, last{text.data() + text.size(), &consumed};
     const bool ok = json::sax_parse(first, last, &sax, json::input_format_t::json, true, true);
-    const std::map<std::string, size_t>& where = sax.where;
-    Located loc{text, source, where};
+    where = std::move(sax.where);
     if (!ok) {
+        Located loc{text, source, where, ""};
         const int line = loc.line_at(sax.error_pos > 0 ? sax.error_pos - 1 : 0);
         throw StateError(source + ":" + std::to_string(line) + ": " +
                          (sax.error_text.empty() ? "malformed JSON" : sax.error_text));
     }
-    const json& root = sax.root;
-    if (!root.is_object())
-        throw StateError(source + ":1: expected a JSON object with the state's fields, got " + describe(root));
+    return std::move(sax.root);
+}
 
+Scene scene_from_node(const json& root, const Located& loc, Tutor fallback_tutor) {
+    if (!root.is_object()) loc.fail("", "expected a JSON object with the state's fields, got " + describe(root));
     Tutor tutor = fallback_tutor;
     if (root.contains("tutor")) {
         const json& t = root["tutor"];
@@ -386,6 +392,85 @@ Scene scene_from_json(const std::string& text, const std::string& source, Tutor 
     apply_node(s, root, "", loc, containers);
     validate_scene(s, loc);
     return s;
+}
+
+}  // namespace
+
+Scene scene_from_json(const std::string& text, const std::string& source, Tutor fallback_tutor) {
+    std::map<std::string, size_t> where;
+    const json root = parse_located(text, source, where);
+    Located loc{text, source, where, ""};
+    if (!root.is_object())
+        throw StateError(source + ":1: expected a JSON object with the state's fields, got " + describe(root));
+    return scene_from_node(root, loc, fallback_tutor);
+}
+
+std::string session_to_json(const Session& ses) {
+    json root = json::object();
+    root["gltutor_session"] = 1;
+    root["active"] = tutor_name(ses.active);
+    root["lecture"] = ses.lecture;
+    for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
+        json part = json::object();
+        part["page"] = ses.pages[static_cast<size_t>(t)];
+        part["state"] = json::parse(scene_to_json(ses.scenes[static_cast<size_t>(t)]));
+        root[tutor_name(t)] = std::move(part);
+    }
+    std::string out;
+    write_value(out, root, 0);
+    return out + "\n";
+}
+
+Session session_from_json(const std::string& text, const std::string& source) {
+    std::map<std::string, size_t> where;
+    const json root = parse_located(text, source, where);
+    Located top{text, source, where, ""};
+    if (!root.is_object() || !root.contains("gltutor_session"))
+        throw StateError(source + ":1: not a gltutor session (no \"gltutor_session\" field); "
+                         "a state file goes to --state");
+    if (root["gltutor_session"] != 1)
+        top.fail("gltutor_session", describe(root["gltutor_session"]) + " is not a version this gltutor reads; legal: 1");
+    Session ses;
+    for (auto it = root.begin(); it != root.end(); ++it) {
+        const std::string& k = it.key();
+        if (k == "gltutor_session") continue;
+        if (k == "active") {
+            if (!it->is_string() || !parse_tutor(it->get<std::string>(), ses.active))
+                top.fail(k, describe(*it) + " is not a tutor; legal: one of lightmaterial, lightposition");
+        } else if (k == "lecture") {
+            if (!it->is_boolean()) top.fail(k, "expected true or false, got " + describe(*it));
+            ses.lecture = it->get<bool>();
+        } else if (Tutor t; parse_tutor(k, t)) {
+            const json& part = *it;
+            if (!part.is_object()) top.fail(k, "expected an object with \"page\" and \"state\"");
+            for (auto p = part.begin(); p != part.end(); ++p) {
+                if (p.key() == "page") {
+                    if (!p->is_string()) top.fail(k + ".page", "expected a page name, got " + describe(*p));
+                    ses.pages[static_cast<size_t>(t)] = p->get<std::string>();
+                } else if (p.key() == "state") {
+                    Located loc{text, source, where, k + ".state."};
+                    Scene sc = scene_from_node(*p, loc, t);
+                    sc.tutor = t;
+                    ses.scenes[static_cast<size_t>(t)] = sc;
+                } else {
+                    top.fail(k + "." + p.key(), "unknown field");
+                }
+            }
+        } else {
+            top.fail(k, "unknown field");
+        }
+    }
+    return ses;
+}
+
+Session load_session_file(const std::string& path) {
+    std::string text;
+    try {
+        text = read_text_file(path, 16u << 20);
+    } catch (const std::runtime_error& e) {
+        throw StateError(e.what());
+    }
+    return session_from_json(text, path);
 }
 
 std::string read_text_file(const std::string& path, size_t max_bytes) {

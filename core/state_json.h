@@ -2,6 +2,7 @@
 // widgets and the code printer can never disagree about names or ranges.
 #pragma once
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,18 @@ std::string scene_to_json(const Scene& s);
 // Parses a state. Fields absent from the text keep the tutor's defaults: the tutor named in
 // the text, else `fallback_tutor`. `source` names the file in error messages. Throws StateError.
 Scene scene_from_json(const std::string& text, const std::string& source, Tutor fallback_tutor);
+
+// A whole session: both tutors' states, the page each shows, the lecture setting.
+struct Session {
+    Tutor active = Tutor::LightMaterial;
+    bool lecture = false;
+    std::array<Scene, 2> scenes{default_scene(Tutor::LightMaterial), default_scene(Tutor::LightPosition)};
+    std::array<std::string, 2> pages{"material", "position"};
+    bool operator==(const Session&) const = default;
+};
+std::string session_to_json(const Session& s);
+Session session_from_json(const std::string& text, const std::string& source);  // throws StateError
+Session load_session_file(const std::string& path);
 
 // Reads and parses a file; an unreadable file is a StateError too.
 Scene load_scene_file(const std::string& path, Tutor fallback_tutor);

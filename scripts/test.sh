@@ -1,6 +1,42 @@
 #!/usr/bin/env bash
-# Builds gltutor and runs every test (ctest). Window tests run under xvfb-run.
+# Builds gltutor and runs every test (ctest), then runs the suite once more under
+# AddressSanitizer and UndefinedBehaviorSanitizer, then each libFuzzer target for a bounded
+# time on its seed corpus. Window tests run under xvfb-run.
+#   GLTUTOR_QUICK=1 scripts/test.sh     only the first part (a normal build and ctest)
+#   GLTUTOR_FUZZ_SECONDS=N               seconds per fuzzer (default 60)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
-ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
+jobs=$(nproc)
+echo "== tests"
+ctest --test-dir build --output-on-failure -j"$jobs" "$@"
+[[ -n ${GLTUTOR_QUICK:-} ]] && exit 0
+
+werror=OFF
+[[ -n ${CI:-} ]] && werror=ON
+echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLTUTOR_SANITIZE=ON -DGLTUTOR_BENCH=OFF \
+  -DGLTUTOR_WERROR=$werror >/dev/null
+cmake --build build-asan -j"$jobs"
+# Mesa's own allocations are not ours to answer for; ASan still reports every memory error.
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" "$@"
+
+echo "== fuzzers"
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLTUTOR_FUZZ=ON \
+  -DGLTUTOR_TESTS=OFF -DGLTUTOR_BENCH=OFF >/dev/null
+cmake --build build-fuzz -j"$jobs" --target fuzz_state fuzz_obj
+seconds=${GLTUTOR_FUZZ_SECONDS:-60}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/state" "$work/obj"
+cp tests/fuzz/corpus/state/* "$work/state/"
+cp tests/fuzz/corpus/obj/* tests/data/bad_obj/* "$work/obj/"
+for f in state obj; do
+  echo "-- fuzz_$f for ${seconds}s"
+  build-fuzz/fuzz_$f -max_total_time="$seconds" -max_len=16384 -timeout=20 -print_final_stats=1 \
+    "$work/$f" 2>&1 | grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|ERROR|SUMMARY" || true
+  # libFuzzer exits non-zero on a crash; PIPESTATUS keeps that.
+  [[ ${PIPESTATUS[0]} -eq 0 ]] || { echo "fuzz_$f found a crash"; exit 1; }
+done
+echo "== all tests passed"
