@@ -10,12 +10,17 @@
 #include <iostream>
 #include <vector>
 
+#include "core/export.h"
 #include "core/mesh.h"
 #include "core/params.h"
 #include "core/state_json.h"
 
 #ifdef GLTUTOR_HEADLESS
+#include <thread>
+
 #include "app/headless.h"
+#include "core/image.h"
+#include "core/sweep.h"
 #endif
 
 namespace gt {
@@ -116,6 +121,41 @@ int run_cli(int argc, char** argv) {
     // models
     auto* models = app.add_subcommand("models", "List the built-in models, one per line");
 
+    // export: the code that makes the picture, as a snippet or a complete GLUT program (no GL)
+    auto* exp = app.add_subcommand("export", "Write the C code that draws the screen view (no display needed)");
+    std::string e_tutor = "lightmaterial", e_state, e_model, e_format = "snippet", e_size = "512x512", e_out;
+    exp->add_option("--tutor", e_tutor, "lightmaterial or lightposition")->capture_default_str();
+    exp->add_option("--state", e_state, "State file (JSON), as `gltutor state` prints");
+    exp->add_option("--model", e_model, "A built-in model name or an OBJ file");
+    exp->add_option("--format", e_format, "snippet (code for a function body) or glut (a whole program)")
+        ->capture_default_str();
+    exp->add_option("--size", e_size, "The view's WIDTHxHEIGHT (aspect ratio; the glut window)")
+        ->capture_default_str();
+    exp->add_option("--out", e_out, "The .c file to write (- for standard output)")->required();
+
+    // sweep: a labelled contact sheet for slides (OSMesa, one context per core)
+    auto* sweep = app.add_subcommand("sweep", "Render a labelled contact sheet of one parameter's values");
+    std::string w_tutor = "lightmaterial", w_state, w_param, w_size = "256x256", w_out;
+    float w_from = 0, w_to = 1;
+    int w_steps = 8, w_cols = 4;
+    sweep->add_option("--param", w_param, "A parameter path, e.g. material.front.shininess or lights[0].position[0]")->required();
+    sweep->add_option("--from", w_from, "First value")->required();
+    sweep->add_option("--to", w_to, "Last value")->required();
+    sweep->add_option("--steps", w_steps, "Number of images (1..256)")->capture_default_str();
+    sweep->add_option("--cols", w_cols, "Images per row")->capture_default_str();
+    sweep->add_option("--tutor", w_tutor, "lightmaterial or lightposition")->capture_default_str();
+    sweep->add_option("--state", w_state, "State file (JSON) to start from");
+    sweep->add_option("--size", w_size, "Each image's WIDTHxHEIGHT")->capture_default_str();
+    sweep->add_option("--out", w_out, "The PNG file to write")->required();
+
+    // inspect: every term of the lighting equation at one pixel of the screen view
+    auto* inspect = app.add_subcommand("inspect", "Explain one pixel: every term of the lighting equation, as JSON");
+    std::string i_tutor = "lightmaterial", i_state, i_size = "512x512", i_at;
+    inspect->add_option("--tutor", i_tutor, "lightmaterial or lightposition")->capture_default_str();
+    inspect->add_option("--state", i_state, "State file (JSON)");
+    inspect->add_option("--size", i_size, "The view's WIDTHxHEIGHT")->capture_default_str();
+    inspect->add_option("--at", i_at, "The pixel X,Y (origin top left)")->required();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -136,6 +176,62 @@ int run_cli(int argc, char** argv) {
             const Scene s = initial_scene(s_tutor, s_state, "");
             std::cout << scene_to_json(s);
             return 0;
+        }
+        if (*exp) {
+            ExportOptions eo;
+            if (!parse_export_format(e_format, eo.format))
+                throw BadInput("--format " + e_format + ": legal: snippet, glut");
+            parse_size(e_size, eo.width, eo.height);
+            const Scene s = initial_scene(e_tutor, e_state, e_model);
+            std::string code;
+            if (eo.format == ExportFormat::Glut) {
+                const Mesh mesh = load_model(s.model);  // CPU only; throws ModelError (one line)
+                for (const auto& w : mesh.warnings) std::cerr << "gltutor: " << w << "\n";
+                code = export_glut_program(s, mesh, eo);
+            } else {
+                code = export_snippet(s, eo);
+            }
+            if (e_out == "-")
+                std::cout << code;
+            else
+                write_export_file(e_out, code);  // atomic: no partial file on failure
+            return 0;
+        }
+        if (*sweep) {
+#ifdef GLTUTOR_HEADLESS
+            SweepRequest rq;
+            rq.base = initial_scene(w_tutor, w_state, "");
+            rq.param = w_param;
+            rq.from = w_from;
+            rq.to = w_to;
+            rq.steps = w_steps;
+            rq.columns = std::min(w_cols, std::max(w_steps, 1));
+            parse_size(w_size, rq.cell_width, rq.cell_height);
+            rq.threads = static_cast<int>(std::max(1u, std::min(std::thread::hardware_concurrency(), 8u)));
+            try {
+                validate_sweep(rq);
+            } catch (const std::invalid_argument& e) {
+                throw BadInput(e.what());
+            }
+            write_png(w_out, render_sweep(rq));
+            return 0;
+#else
+            exec_headless(argc, argv);
+#endif
+        }
+        if (*inspect) {
+#ifdef GLTUTOR_HEADLESS
+            const Scene s = initial_scene(i_tutor, i_state, "");
+            int w = 0, h = 0;
+            parse_size(i_size, w, h);
+            int x = -1, y = -1;
+            char extra = 0;
+            if (std::sscanf(i_at.c_str(), "%d,%d%c", &x, &y, &extra) != 2 || x < 0 || y < 0 || x >= w || y >= h)
+                throw BadInput("--at " + i_at + ": expected X,Y inside the " + i_size + " view");
+            return headless_inspect(s, w, h, x, y);
+#else
+            exec_headless(argc, argv);
+#endif
         }
         if (*render) {
 #ifdef GLTUTOR_HEADLESS

@@ -6,3 +6,9 @@ if(GLTUTOR_BENCH_SOURCES)
   target_compile_definitions(gltutor_bench PRIVATE
     GLTUTOR_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/models")
 endif()
+
+# The whole UI (ImGui over the render core) drawn offscreen: frame-time median and p95.
+if(TARGET gltutor_ui)
+  add_executable(gltutor_ui_bench ui_bench.cpp)
+  target_link_libraries(gltutor_ui_bench PRIVATE gltutor_ui PkgConfig::IMGUI PkgConfig::OSMESA)
+endif()

@@ -19,10 +19,19 @@ std::string format_float(float v, bool round_trip, int decimals) {
         if (s.rfind("-0.", 0) == 0 && std::strtod(s.c_str(), nullptr) == 0) s.erase(0, 1);
         return s;
     }
-    // Shortest %g that reads back to exactly v, written as a float literal.
-    for (int p = 1; p <= 9; ++p) {
+    // The shortest text that reads back to exactly v, written as a float literal: plain
+    // decimals where they read naturally ("60.0f", not the shortest %g's "6e+01f"), else %g.
+    const double a = std::fabs(static_cast<double>(v));
+    bool done = false;
+    if (a >= 1e-4 && a < 1e7) {
+        for (int d = 0; d <= 16 && !done; ++d) {
+            std::snprintf(buf, sizeof buf, "%.*f", d, static_cast<double>(v));
+            done = std::strtof(buf, nullptr) == v;
+        }
+    }
+    for (int p = 1; p <= 9 && !done; ++p) {
         std::snprintf(buf, sizeof buf, "%.*g", p, static_cast<double>(v));
-        if (std::strtof(buf, nullptr) == v) break;
+        done = std::strtof(buf, nullptr) == v;
     }
     std::string s = buf;
     if (s.find_first_of(".e") == std::string::npos) s += ".0";
@@ -37,19 +46,22 @@ struct Out {
     bool at_line_start = true;
     int current_call = -1;
 
+    // Starts a line if one is due: the indent, and which call the line belongs to.
+    void begin_line() {
+        if (!at_line_start) return;
+        code.text += opt.indent;
+        code.line_call.push_back(current_call);
+        at_line_start = false;
+    }
     void put(const std::string& s) {
         for (char ch : s) {
-            if (at_line_start) {
-                code.text += opt.indent;
-                code.line_call.push_back(current_call);
-                at_line_start = false;
-            }
+            begin_line();
             code.text += ch;
             if (ch == '\n') at_line_start = true;
         }
     }
     void number(float v, const std::string& path, int component) {
-        if (at_line_start) put("");
+        begin_line();
         NumberSpan sp;
         sp.begin = code.text.size();
         code.text += format_float(v, opt.round_trip, opt.decimals);
@@ -60,7 +72,7 @@ struct Out {
         code.spans.push_back(std::move(sp));
     }
     void word(const std::string& w, const std::string& path, int component) {
-        if (at_line_start) put("");
+        begin_line();
         NumberSpan sp;
         sp.begin = code.text.size();
         code.text += w;

@@ -7,6 +7,14 @@ target_compile_definitions(gltutor_tests PRIVATE
   GLTUTOR_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/models"
   GLTUTOR_BINARY_DIR="${PROJECT_BINARY_DIR}"
   GLTUTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The code export tests compile C as a student would (the GLUT programs) and against
+# libOSMesa alone (the snippet harness, tests/harness/).
+list(JOIN OSMESA_CFLAGS " " GLTUTOR_OSMESA_CFLAGS_TEXT)
+list(JOIN OSMESA_LDFLAGS " " GLTUTOR_OSMESA_LDFLAGS_TEXT)
+target_compile_definitions(gltutor_tests PRIVATE
+  GLTUTOR_C_COMPILER="${CMAKE_C_COMPILER}"
+  GLTUTOR_OSMESA_CFLAGS="${GLTUTOR_OSMESA_CFLAGS_TEXT}"
+  GLTUTOR_OSMESA_LDFLAGS="${GLTUTOR_OSMESA_LDFLAGS_TEXT}")
 include(GoogleTest)
 gtest_discover_tests(gltutor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_dependencies(gltutor_tests gltutor gltutor-headless)

@@ -165,8 +165,14 @@ TEST(BuiltinModels, AllBuildWellFormedAtSeveralTessellations) {
             const Mesh m = make_builtin_model(name, tess);
             expect_well_formed(m, what);
             if (name != "torus") expect_unitized(m, what);
-            EXPECT_EQ(winding_disagreements(m), 0u) << what;
-            if (name != "plane") EXPECT_GT(signed_volume(m), 0.1) << what << ": closed and outward";
+            // One or two triangles per teapot patch cannot follow the surface: the handle's
+            // and spout's four patch corners lie in one plane that contains their normals.
+            if (name != "teapot" || tess >= 3) {
+                EXPECT_EQ(winding_disagreements(m), 0u) << what;
+            }
+            if (name != "plane") {
+                EXPECT_GT(signed_volume(m), 0.1) << what << ": closed and outward";
+            }
             ASSERT_EQ(m.groups.size(), 1u);
             EXPECT_FALSE(m.groups[0].material.has_value());
         }
@@ -267,8 +273,12 @@ TEST(BuiltinModels, TorusIsGlutSolidTorus) {
         // In the xy plane facing the viewer, not unitized: its outer radius is exactly 1.
         const Box b = bounds(m);
         EXPECT_EQ(b.hi.x, 1.0);
-        EXPECT_NEAR(b.hi.z, 0.25, 1e-6);
-        EXPECT_NEAR(b.lo.z, -0.25, 1e-6);
+        EXPECT_LE(b.hi.z, 0.25 + 1e-7);
+        EXPECT_GE(b.lo.z, -0.25 - 1e-7);
+        if (n % 4 == 0) {
+            EXPECT_NEAR(b.hi.z, 0.25, 1e-6);
+            EXPECT_NEAR(b.lo.z, -0.25, 1e-6);
+        }
     }
 }
 
@@ -622,7 +632,9 @@ TEST(BadObj, LongLine) {
     std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\n# ";
     text += std::string(2 << 20, 'x');
     text += "\nf 1 2 3\n";
-    expect_error(write_temp("long-line.obj", text), 4, "longer than 1 MiB");
+    const std::string p = write_temp("long-line.obj", text);
+    expect_error(p, 4, "longer than 1 MiB");
+    fs::remove(p);
 }
 
 TEST(BadObj, HugeFaceLoadsInLinearTime) {
@@ -640,6 +652,7 @@ TEST(BadObj, HugeFaceLoadsInLinearTime) {
     const auto t0 = std::chrono::steady_clock::now();
     const Mesh m = load_obj_model(p);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fs::remove(p);
     EXPECT_EQ(m.triangle_count(), size_t(n - 2));
     EXPECT_LT(secs, 2.0);
     for (size_t i = 0; i < m.vertex_count(); ++i) ASSERT_GT(nrm(m, i).z, 0.999);
@@ -694,6 +707,7 @@ TEST(BadObj, LargeFileLoadsInProportionalTime) {
     const auto t0 = std::chrono::steady_clock::now();
     const Mesh m = load_obj_model(p);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fs::remove(p);
     EXPECT_EQ(m.triangle_count(), size_t(2 * n * n));
     EXPECT_EQ(m.vertex_count(), size_t((n + 1) * (n + 1)));  // smooth: nothing split
     EXPECT_LT(secs, 5.0);

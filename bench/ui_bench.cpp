@@ -1,0 +1,108 @@
+// ui_bench.cpp: the cost of the whole window, drawn offscreen (OSMesa) with no platform
+// backend: 300 full frames of the UI (menu bar, command window, both views) at 1280x800 and
+// 1920x1080, each with a drag in progress so every frame re-lowers, re-prints and re-renders,
+// beside 300 frames of the two views alone. Prints the median and 95th percentile frame time
+// and the ratio of the medians. Goal: p95 <= 8 ms at 1920x1080 on software GL.
+//
+//   build/bench/gltutor_ui_bench [--frames N] [--lecture]
+#include <GL/gl.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/offscreen.h"
+#include "ui/tutor_app.h"
+
+using namespace gt;
+
+namespace {
+
+struct Stats {
+    double median = 0, p95 = 0;
+};
+
+Stats stats(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    Stats s;
+    s.median = ms[ms.size() / 2];
+    s.p95 = ms[std::min(ms.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(ms.size())))];
+    return s;
+}
+
+double now_ms() {
+    using namespace std::chrono;
+    return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+// One size: returns {full UI, views only}.
+std::pair<Stats, Stats> run(int w, int h, int frames, bool lecture) {
+    OffscreenContext ctx(w, h);
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+    io.DeltaTime = 1.0f / 60;
+    std::vector<double> full, views;
+    {
+        ui::AppOptions ao;
+        ao.lecture = lecture;
+        ui::TutorApp app(ao);
+        for (int i = 0; i < 5; ++i) app.frame(w, h);  // fonts, display lists, layout
+        // Press on the light's x and drag it back and forth: every frame is a real edit.
+        ImVec2 at(0, 0);
+        for (const auto& hit : app.command_window().hits())
+            if (hit.param_path == "lights[0].position" && hit.component == 0)
+                at = ImVec2(hit.rect.x + hit.rect.w / 2, hit.rect.y + hit.rect.h / 2);
+        io.MousePos = at;
+        io.MouseDown[0] = true;
+        app.frame(w, h);
+        for (int i = 0; i < frames; ++i) {
+            io.MousePos.x = at.x + static_cast<float>((i / 20) % 2 ? 20 - i % 20 : i % 20);
+            const double t0 = now_ms();
+            app.frame(w, h);
+            glFinish();
+            full.push_back(now_ms() - t0);
+        }
+        io.MouseDown[0] = false;
+        app.frame(w, h);
+        const std::string moved = app.layout_json();
+        for (int i = 0; i < frames; ++i) {
+            const double t0 = now_ms();
+            app.draw_views_only(w, h);
+            glFinish();
+            views.push_back(now_ms() - t0);
+        }
+        if (moved.find("lights[0].position") == std::string::npos)
+            std::fprintf(stderr, "ui-bench: warning: the drag target was not found\n");
+    }
+    ImGui::DestroyContext();
+    return {stats(full), stats(views)};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int frames = 300;
+    bool lecture = false;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(10, std::atoi(argv[++i]));
+        else if (!std::strcmp(argv[i], "--lecture")) lecture = true;
+        else {
+            std::fprintf(stderr, "usage: gltutor_ui_bench [--frames N] [--lecture]\n");
+            return 2;
+        }
+    }
+    const int sizes[][2] = {{1280, 800}, {1920, 1080}};
+    for (const auto& sz : sizes) {
+        const auto [full, views] = run(sz[0], sz[1], frames, lecture);
+        std::printf("ui-bench %dx%d%s: full UI median %.2f ms, p95 %.2f ms; views only median "
+                    "%.2f ms, p95 %.2f ms; ratio %.2f (%d frames)\n",
+                    sz[0], sz[1], lecture ? " lecture" : "", full.median, full.p95, views.median,
+                    views.p95, full.median / views.median, frames);
+    }
+    return 0;
+}

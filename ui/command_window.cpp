@@ -1,0 +1,307 @@
+// command_window.cpp: drawing the printed code and turning the mouse into edits.
+#include "command_window.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+namespace gt::ui {
+
+float drag_start(const ParamDesc& p, float value) {
+    if (p.cutoff_special && value > 90) return 90 + p.step;
+    return value;
+}
+
+float drag_clamp(const ParamDesc& p, float acc) {
+    if (std::isnan(acc)) return p.min;
+    if (p.cutoff_special) return std::clamp(acc, 0.0f, 90 + p.step);
+    return std::clamp(acc, p.min, p.max);  // infinite max: only the minimum binds
+}
+
+float drag_to_value(const ParamDesc& p, float acc) {
+    if (p.cutoff_special && acc > 90) return 180;
+    return acc;
+}
+
+namespace {
+
+struct Line {
+    size_t begin, end;  // byte range without the newline
+};
+
+std::vector<Line> split_lines(const std::string& text) {
+    std::vector<Line> lines;
+    size_t b = 0;
+    while (b < text.size()) {
+        size_t e = text.find('\n', b);
+        if (e == std::string::npos) e = text.size();
+        lines.push_back({b, e});
+        b = e + 1;
+    }
+    return lines;
+}
+
+float text_width(const CodeStyle& st, const char* b, const char* e) {
+    return st.font->CalcTextSizeA(st.font_px, FLT_MAX, 0, b, e).x;
+}
+
+std::string span_key(const NumberSpan& sp) { return sp.param_path + "#" + std::to_string(sp.component); }
+
+ImU32 with_alpha(ImU32 c, float a) {
+    return (c & ~IM_COL32_A_MASK) | (static_cast<ImU32>(a * 255) << IM_COL32_A_SHIFT);
+}
+
+}  // namespace
+
+CodeSize measure_code(const std::string& text, const CodeStyle& st) {
+    CodeSize sz;
+    const auto lines = split_lines(text);
+    for (const Line& l : lines)
+        sz.width = std::max(sz.width, text_width(st, text.data() + l.begin, text.data() + l.end));
+    // Room for a colour swatch after the longest declaration.
+    sz.width += 3 * text_width(st, "0", nullptr);
+    sz.height = static_cast<float>(lines.size()) * st.line_height;
+    return sz;
+}
+
+void CommandWindow::cancel(Editor& ed) {
+    if (!drag_path_.empty()) ed.end();
+    drag_path_.clear();
+    type_path_.clear();
+    if (!picker_path_.empty()) {
+        ed.end();
+        picker_path_.clear();
+        ImGui::CloseCurrentPopup();
+    }
+}
+
+void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st) {
+    ImGuiIO& io = ImGui::GetIO();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const Scene& scene = ed.scene();
+    const CodePalette& pal = st.palette;
+    const float char_w = text_width(st, "0", nullptr);
+    // Drag targets: the number and some of the space around it; the whole line's height.
+    const float pad = (st.lecture ? 0.6f : 0.3f) * char_w;
+    const float text_dy = (st.line_height - st.font_px) * 0.5f;
+
+    hits_.clear();
+    help_.clear();
+    const auto lines = split_lines(code.text);
+    const std::string& t = code.text;
+
+    struct Deco {
+        ImVec2 a, b;
+        ImU32 col;
+    };
+    std::vector<Deco> backgrounds;
+    std::vector<size_t> span_line(code.spans.size(), 0);
+    size_t li = 0;
+    for (size_t i = 0; i < code.spans.size(); ++i) {
+        while (li + 1 < lines.size() && code.spans[i].begin > lines[li].end) ++li;
+        span_line[i] = li;
+    }
+
+    // Interaction first, so this frame's hover is drawn this frame.
+    for (size_t i = 0; i < code.spans.size(); ++i) {
+        const NumberSpan& sp = code.spans[i];
+        const Line& ln = lines[span_line[i]];
+        const float x0 = origin.x + text_width(st, t.data() + ln.begin, t.data() + sp.begin);
+        const float x1 = x0 + text_width(st, t.data() + sp.begin, t.data() + sp.end);
+        const float y0 = origin.y + static_cast<float>(span_line[i]) * st.line_height;
+        const ImVec2 a(x0 - pad, y0), b(x1 + pad, y0 + st.line_height);
+        const ParamDesc* p = sp.param_path.empty() ? nullptr : find_param(sp.param_path);
+        hits_.push_back({Rect{a.x, a.y, b.x - a.x, b.y - a.y}, sp.param_path, sp.component, sp.is_bool,
+                         t.substr(sp.begin, sp.end - sp.begin)});
+        if (!p) continue;  // printed but not a parameter (the viewport's aspect ratio)
+        const std::string key = span_key(sp);
+
+        if (type_path_ == key) {
+            // Typing a value in place of the number.
+            ImGui::SetCursorScreenPos(ImVec2(x0 - pad, y0));
+            ImGui::PushFont(st.font);
+            ImGui::SetNextItemWidth(std::max(b.x - a.x, 8 * char_w));
+            if (type_focus_) {
+                ImGui::SetKeyboardFocusHere();
+                type_focus_ = false;
+            }
+            const bool enter = ImGui::InputText("##type", type_buf_, sizeof type_buf_,
+                                                ImGuiInputTextFlags_EnterReturnsTrue |
+                                                    ImGuiInputTextFlags_AutoSelectAll |
+                                                    ImGuiInputTextFlags_CharsScientific);
+            const bool done = ImGui::IsItemDeactivated();
+            ImGui::PopFont();
+            if (enter) {
+                char* end = nullptr;
+                const float v = std::strtof(type_buf_, &end);
+                if (end == type_buf_ || std::isnan(v) || std::isinf(v)) {
+                    error_ = std::string("'") + type_buf_ + "' is not a number; legal: " + p->range_text();
+                } else {
+                    ed.begin("type " + sp.param_path);
+                    ed.set(*p, sp.component, v);
+                    ed.end();
+                    error_.clear();
+                }
+                type_path_.clear();
+            } else if (done || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+                type_path_.clear();  // Esc or a click elsewhere: the value stays as it was
+            }
+            help_ = p->help + "  Enter: set; Esc: cancel. Legal: " + p->range_text();
+            continue;
+        }
+
+        ImGui::SetCursorScreenPos(a);
+        ImGui::PushID(key.c_str());
+        ImGui::InvisibleButton("##n", ImVec2(b.x - a.x, b.y - a.y));
+        const bool hovered = ImGui::IsItemHovered();
+        const bool active = ImGui::IsItemActive();
+        if (sp.is_bool || p->kind != ParamKind::Float) {
+            if (ImGui::IsItemActivated()) {
+                // GL_TRUE <-> GL_FALSE, glEnable <-> glDisable, GL_SMOOTH <-> GL_FLAT.
+                const float v = param_value(scene, *p, sp.component);
+                const float next = p->kind == ParamKind::Choice
+                                       ? std::fmod(v + 1, static_cast<float>(p->choices.size()))
+                                       : 1 - v;
+                ed.begin("toggle " + sp.param_path);
+                ed.set(*p, sp.component, next);
+                ed.end();
+            }
+            if (hovered) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+        } else {
+            if (ImGui::IsItemActivated()) {
+                if (io.KeyCtrl || io.MouseDoubleClicked[0]) {
+                    if (!drag_path_.empty()) ed.end();
+                    drag_path_.clear();
+                    type_path_ = key;
+                    type_component_ = sp.component;
+                    type_focus_ = true;
+                    std::snprintf(type_buf_, sizeof type_buf_, "%g",
+                                  static_cast<double>(param_value(scene, *p, sp.component)));
+                } else {
+                    drag_path_ = key;
+                    drag_component_ = sp.component;
+                    drag_acc_ = drag_start(*p, param_value(scene, *p, sp.component));
+                    ed.begin("drag " + sp.param_path);
+                    error_.clear();
+                }
+            }
+            if (active && drag_path_ == key) {
+                const float d = io.MouseDelta.x - io.MouseDelta.y;  // right or up: more
+                if (d != 0) {
+                    const float fine = io.KeyShift ? 0.1f : 1.0f;
+                    drag_acc_ = drag_clamp(*p, drag_acc_ + d * p->step * fine / st.content_scale);
+                    ed.set(*p, sp.component, drag_to_value(*p, drag_acc_));
+                }
+            }
+            if (ImGui::IsItemDeactivated() && drag_path_ == key) {
+                ed.end();
+                drag_path_.clear();
+            }
+            if (hovered || active) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+            if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && is_colour(*p)) {
+                picker_path_ = sp.param_path;
+                picker_open_requested_ = true;
+            }
+        }
+        ImGui::PopID();
+        const bool dragging_this = drag_path_ == key;
+        if (dragging_this || (hovered && drag_path_.empty()))
+            backgrounds.push_back({a, b, dragging_this ? pal.number_active_bg : pal.number_hover_bg});
+        if ((hovered && drag_path_.empty()) || dragging_this) {
+            help_ = p->help + "  Legal: " + p->range_text() + ".";
+            if (is_colour(*p)) help_ += "  Right-click: colour picker.";
+        }
+    }
+
+    // Colour swatches after each colour declaration; clicking one opens the picker too.
+    for (size_t i = 0; i < code.spans.size(); ++i) {
+        const NumberSpan& sp = code.spans[i];
+        if (sp.component != 0 || sp.is_bool || sp.param_path.empty()) continue;
+        const ParamDesc* p = find_param(sp.param_path);
+        if (!p || !is_colour(*p)) continue;
+        const Line& ln = lines[span_line[i]];
+        const float x = origin.x + text_width(st, t.data() + ln.begin, t.data() + ln.end) + char_w;
+        const float y = origin.y + static_cast<float>(span_line[i]) * st.line_height;
+        const float side = st.line_height * 0.72f;
+        const ImVec2 a(x, y + (st.line_height - side) * 0.5f), b(x + side * 1.6f, a.y + side);
+        const float* c = p->floats_of(scene);
+        dl->AddRectFilled(a, b, ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], 1)));
+        dl->AddRect(a, b, with_alpha(pal.text, 0.8f), 0, 0, st.lecture ? 2.0f : 1.0f);
+        ImGui::SetCursorScreenPos(a);
+        ImGui::PushID(("sw" + sp.param_path).c_str());
+        if (ImGui::InvisibleButton("##swatch", ImVec2(b.x - a.x, b.y - a.y),
+                                   ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight)) {
+            picker_path_ = sp.param_path;
+            picker_open_requested_ = true;
+        }
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+            if (drag_path_.empty()) help_ = p->help + "  Click: colour picker.";
+        }
+        ImGui::PopID();
+    }
+
+    // Backgrounds, then the text in segments: plain text, numbers, GL words.
+    for (const Deco& d : backgrounds) dl->AddRectFilled(d.a, d.b, d.col, st.lecture ? 4.0f : 2.0f);
+    size_t si = 0;
+    for (size_t l = 0; l < lines.size(); ++l) {
+        const Line& ln = lines[l];
+        const float y = origin.y + static_cast<float>(l) * st.line_height + text_dy;
+        size_t pos = ln.begin;
+        float x = origin.x;
+        auto put = [&](size_t from, size_t to, ImU32 col) {
+            if (to <= from) return;
+            dl->AddText(st.font, st.font_px, ImVec2(x, y), col, t.data() + from, t.data() + to);
+            x += text_width(st, t.data() + from, t.data() + to);
+        };
+        while (si < code.spans.size() && code.spans[si].begin < ln.end) {
+            const NumberSpan& sp = code.spans[si];
+            put(pos, sp.begin, pal.text);
+            put(sp.begin, sp.end, sp.is_bool ? pal.bool_word : pal.number);
+            pos = sp.end;
+            ++si;
+        }
+        put(pos, ln.end, pal.text);
+    }
+
+    draw_colour_picker(ed);
+
+    // Advance the layout past the code (the enclosing child scrolls if it is too big).
+    ImGui::SetCursorScreenPos(origin);
+    const CodeSize sz = measure_code(code.text, st);
+    ImGui::Dummy(ImVec2(sz.width, sz.height));
+}
+
+void CommandWindow::draw_colour_picker(Editor& ed) {
+    if (picker_open_requested_) {
+        picker_open_requested_ = false;
+        if (!drag_path_.empty()) {
+            ed.end();
+            drag_path_.clear();
+        }
+        ImGui::OpenPopup("##colour_picker");
+        ed.begin("colour " + picker_path_);  // the whole picking session is one step
+    }
+    if (picker_path_.empty()) return;
+    const ParamDesc* p = find_param(picker_path_);
+    if (p && ImGui::BeginPopup("##colour_picker")) {
+        float c[4];
+        const float* cur = p->floats_of(ed.scene());
+        std::copy(cur, cur + 4, c);
+        ImGui::TextUnformatted((p->path + (p->gl_name.empty() ? "" : "  (" + p->gl_name + ")")).c_str());
+        if (ImGui::ColorPicker4("##picker", c, ImGuiColorEditFlags_AlphaBar | ImGuiColorEditFlags_DisplayRGB))
+            for (int k = 0; k < 4; ++k) ed.set(*p, k, c[k]);
+        ImGui::EndPopup();
+    } else {
+        ed.end();
+        picker_path_.clear();
+    }
+}
+
+}  // namespace gt::ui

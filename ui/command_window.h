@@ -1,0 +1,87 @@
+// command_window.h: the "command manipulation window": C code whose numbers you drag.
+//
+// Demonstrates laying text out by hand with ImGui's draw list so that every number the printer
+// reported (gt::NumberSpan) gets a hit rectangle, an invisible button and its parameter's help
+// line. Drag horizontally or vertically to change a number (Shift: fine steps), double-click or
+// Ctrl-click to type one, click GL_TRUE/GL_FALSE to toggle, right-click a colour (or click its
+// swatch) for a colour picker. Every change goes through the tutor's gt::Editor.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/printer.h"
+#include "ui/edit.h"
+#include "ui/layout.h"
+#include "ui/theme.h"
+
+struct ImFont;
+
+namespace gt::ui {
+
+// Where one span was drawn this frame, for hit-testing by tests (window coordinates).
+struct SpanHit {
+    Rect rect;   // the hit rectangle (the number plus its padding)
+    std::string param_path;
+    int component = 0;
+    bool is_bool = false;
+    std::string text;  // as printed
+};
+
+struct CodeStyle {
+    ImFont* font = nullptr;
+    float font_px = 16;       // the font's pixel height, after the layout's scale
+    float line_height = 19;
+    float content_scale = 1;  // drag steps are per logical pixel, divided by this
+    bool lecture = false;     // larger drag targets
+    CodePalette palette{};
+};
+
+// The pixel size of printed code in a font: the longest line and the number of lines.
+struct CodeSize {
+    float width = 0, height = 0;
+};
+CodeSize measure_code(const std::string& text, const CodeStyle& st);
+
+class CommandWindow {
+public:
+    // Draws `code` at the current ImGui cursor (inside a window or child) and handles the
+    // mouse. Call once per frame; `ed` is the tutor's editor.
+    void draw(const CodeText& code, Editor& ed, const CodeStyle& st);
+
+    // The help line for what is under the mouse (or being dragged), empty if nothing.
+    const std::string& help() const { return help_; }
+    // A problem to show in the help line (a typed value that is not a number).
+    const std::string& error() const { return error_; }
+    const std::vector<SpanHit>& hits() const { return hits_; }
+    bool dragging() const { return !drag_path_.empty(); }
+    bool typing() const { return !type_path_.empty(); }
+    bool picking_colour() const { return !picker_path_.empty(); }
+    // Ends any drag, typing or picker (tutor switch, reset).
+    void cancel(Editor& ed);
+
+private:
+    void draw_colour_picker(Editor& ed);
+    std::vector<SpanHit> hits_;
+    std::string help_, error_;
+    // The drag in progress: which value, and where it is in "drag space" (see drag_start).
+    std::string drag_path_;
+    int drag_component_ = 0;
+    float drag_acc_ = 0;
+    // Typing a value in place.
+    std::string type_path_;
+    int type_component_ = 0;
+    char type_buf_[32] = {};
+    bool type_focus_ = false;
+    // The colour picker open, on which parameter.
+    std::string picker_path_;
+    bool picker_open_requested_ = false;
+};
+
+// A drag works in "drag space": the spot cutoff's 180 sits just above 90 there, so dragging
+// down from "off" goes straight to 90 and dragging up past 90 turns the spotlight off.
+float drag_start(const ParamDesc& p, float value);
+float drag_to_value(const ParamDesc& p, float acc);
+float drag_clamp(const ParamDesc& p, float acc);
+
+}  // namespace gt::ui

@@ -1,0 +1,68 @@
+// layout.cpp: the three-part split.
+#include "layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gt::ui {
+
+namespace {
+
+struct Candidate {
+    Layout layout;
+    float score = 0;  // the side of the largest square that fits in the smaller view
+};
+
+Candidate below(const LayoutInput& in, float top, float content_h, float scale) {
+    Candidate c;
+    Layout& l = c.layout;
+    l.command_below = true;
+    l.code_scale = scale;
+    const float cmd_h = std::min(std::round(in.code_height * scale + in.chrome_height), content_h);
+    const float views_h = content_h - cmd_h;
+    const float half = std::floor(in.width / 2);
+    // World on the left, screen on the right, as the classic tutors have them.
+    l.world = {0, top, half, views_h};
+    l.screen = {half, top, in.width - half, views_h};
+    l.command = {0, top + views_h, in.width, cmd_h};
+    c.score = std::min(half, views_h);
+    return c;
+}
+
+Candidate beside(const LayoutInput& in, float top, float content_h, float scale) {
+    Candidate c;
+    Layout& l = c.layout;
+    l.command_below = false;
+    l.code_scale = scale;
+    const float cmd_w = std::min(std::round(in.code_width * scale + in.chrome_width), in.width);
+    const float views_w = in.width - cmd_w;
+    const float half = std::floor(content_h / 2);
+    // The screen view on top: it is the picture the code makes.
+    l.screen = {0, top, views_w, half};
+    l.world = {0, top + half, views_w, content_h - half};
+    l.command = {views_w, top, cmd_w, content_h};
+    c.score = std::min(views_w, half);
+    return c;
+}
+
+Candidate best_at(const LayoutInput& in, float top, float content_h, float scale) {
+    Candidate b = below(in, top, content_h, scale), s = beside(in, top, content_h, scale);
+    // Prefer the classic arrangement unless beside is clearly better.
+    return b.score >= 0.85f * s.score ? b : s;
+}
+
+}  // namespace
+
+Layout compute_layout(const LayoutInput& in) {
+    const float top = std::min(in.menu_height, in.height);
+    const float content_h = std::max(in.height - top, 0.0f);
+    // Views smaller than this (a share of the window) are not worth having: shrink the code.
+    const float min_view = 0.25f * std::min(in.width, content_h);
+    Candidate c = best_at(in, top, content_h, 1.0f);
+    for (float scale = 0.95f; c.score < min_view && scale >= 0.5f; scale -= 0.05f)
+        c = best_at(in, top, content_h, scale);
+    c.layout.menu = {0, 0, in.width, top};
+    return c.layout;
+}
+
+}  // namespace gt::ui

@@ -1,0 +1,525 @@
+// tutor_app.cpp: the menu bar, the command window and the two views of both tutors.
+#include "tutor_app.h"
+
+#include <GL/gl.h>
+#include <imgui.h>
+#include <backends/imgui_impl_opengl2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/mesh.h"
+#include "core/params.h"
+
+namespace gt::ui {
+
+namespace {
+
+const ParamDesc& param(const char* path) {
+    const ParamDesc* p = find_param(path);
+    IM_ASSERT(p && "a parameter the UI needs is missing from the table");
+    return *p;
+}
+
+nlohmann::json rect_json(const Rect& r) { return {r.x, r.y, r.w, r.h}; }
+
+// Wraps a rotation angle into the parameter's (-360, 360) so that the model can spin forever.
+float wrap_degrees(float a) { return std::fmod(a, 360.0f); }
+
+}  // namespace
+
+TutorApp::TutorApp(const AppOptions& opt)
+    : lecture_(opt.lecture), content_scale_(opt.content_scale > 0 ? opt.content_scale : 1),
+      font_path_(opt.font_path) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is computed, not remembered
+    io.LogFilename = nullptr;
+    ImGui_ImplOpenGL2_Init();
+
+    active_ = opt.state ? opt.state->tutor : opt.tutor;
+    for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
+        Scene s = opt.state && opt.state->tutor == t ? *opt.state : default_scene(t);
+        if (opt.model && t == active_) s.model.name = *opt.model;
+        auto ts = std::make_unique<TutorState>(s);
+        ts->page = tutor_pages(t).front();
+        ts->last_good_model = default_scene(t).model.name;
+        tutors_[static_cast<int>(t)] = std::move(ts);
+    }
+}
+
+TutorApp::~TutorApp() {
+    renderer_.clear_cache();
+    ImGui_ImplOpenGL2_Shutdown();
+}
+
+void TutorApp::set_content_scale(float s) {
+    if (s <= 0 || s == content_scale_) return;
+    content_scale_ = s;
+    fonts_dirty_ = true;
+}
+
+void TutorApp::set_lecture(bool on) {
+    if (on == lecture_) return;
+    lecture_ = on;
+    fonts_dirty_ = true;  // only the style and the default font change; the atlas has both
+    extra_frames_ = 2;
+}
+
+void TutorApp::set_tutor(Tutor t) {
+    if (t == active_) return;
+    command_.cancel(active().editor);
+    active_ = t;
+    extra_frames_ = 2;
+}
+
+Requests TutorApp::take_requests() {
+    Requests r = requests_;
+    requests_ = {};
+    return r;
+}
+
+void TutorApp::apply_fonts_if_needed() {
+    if (!fonts_dirty_) return;
+    if (!fonts_.ui || fonts_.scale != content_scale_) {
+        fonts_ = build_fonts(content_scale_, font_path_);
+        ImGui_ImplOpenGL2_DestroyFontsTexture();  // NewFrame uploads the new atlas
+    }
+    apply_style(lecture_, content_scale_);
+    ImGui::GetIO().FontDefault = lecture_ ? fonts_.ui_lecture : fonts_.ui;
+    fonts_dirty_ = false;
+}
+
+void TutorApp::key(Key k) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || command_.typing()) return;  // the key is text for a field
+    TutorState& ts = active();
+    const bool lm = active_ == Tutor::LightMaterial;
+    extra_frames_ = 2;
+    switch (k) {
+    case Key::M:
+        if (lm)
+            ts.page = Page::Material;
+        else
+            ts.show_model_in_world = !ts.show_model_in_world;
+        break;
+    case Key::L:
+        if (lm) ts.page = Page::LightModel;
+        break;
+    case Key::S:
+        if (lm) {
+            ts.page = Page::Spotlight;
+        } else {
+            // The lesson of lightposition: the same numbers, given before gluLookAt, are in
+            // eye coordinates and the light moves with the eye.
+            command_.cancel(ts.editor);
+            const ParamDesc& p = param("light_space");
+            const LightSpace next = ts.scene().light_space == LightSpace::World ? LightSpace::Eye : LightSpace::World;
+            ts.editor.set(p, 0, static_cast<float>(next));
+        }
+        break;
+    case Key::R: reset(); break;
+    case Key::T:
+        set_tutor(lm ? Tutor::LightPosition : Tutor::LightMaterial);
+        break;
+    case Key::Escape:
+        if (command_.picking_colour() || open_dialog_ || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+            break;  // Esc closes the popup (ImGui sees the key too), it does not quit
+        requests_.quit = true;
+        break;
+    case Key::Lecture: set_lecture(!lecture_); break;
+    case Key::Fullscreen: requests_.toggle_fullscreen = true; break;
+    }
+}
+
+void TutorApp::drop_file(const std::string& path) {
+    pending_model_ = path;
+    extra_frames_ = 2;
+}
+
+void TutorApp::set_status(std::string s) {
+    status_ = std::move(s);
+    status_scene_ = active().scene();
+}
+
+void TutorApp::reset() {
+    TutorState& ts = active();
+    command_.cancel(ts.editor);
+    ts.editor.replace(ts.initial, "reset");
+    ts.world_camera = WorldCamera{};
+    ts.show_model_in_world = true;
+    status_.clear();
+}
+
+void TutorApp::apply_preset(const std::string& name) {
+    const auto m = find_preset(name);
+    if (!m) return;
+    Editor& ed = active().editor;
+    command_.cancel(ed);
+    // The classic presets give Ka, Kd, Ks and Se; the emission stays the student's.
+    ed.begin("material " + name);
+    for (int k = 0; k < 4; ++k) {
+        ed.set(param("material.front.ambient"), k, m->ambient[k]);
+        ed.set(param("material.front.diffuse"), k, m->diffuse[k]);
+        ed.set(param("material.front.specular"), k, m->specular[k]);
+    }
+    ed.set(param("material.front.shininess"), 0, m->shininess);
+    ed.end();
+}
+
+// Loads a model before it becomes the state, so a bad file leaves the previous model intact
+// and says why in the help line.
+void TutorApp::open_model(const std::string& path) {
+    TutorState& ts = active();
+    ModelChoice choice = ts.scene().model;
+    choice.name = path;
+    try {
+        const Mesh& m = renderer_.mesh(choice);
+        command_.cancel(ts.editor);
+        ts.editor.set_text(param("model.name"), path);
+        ts.last_good_model = path;
+        set_status(m.warnings.empty() ? std::string() : m.warnings.front());
+    } catch (const std::exception& e) {
+        set_status(e.what());
+    }
+}
+
+// A state file may name a model that does not load; fall back rather than draw nothing.
+void TutorApp::check_model(TutorState& ts) {
+    try {
+        renderer_.mesh(ts.scene().model);
+        ts.last_good_model = ts.scene().model.name;
+    } catch (const std::exception& e) {
+        ts.editor.set_text(param("model.name"), ts.last_good_model);
+        set_status(e.what());
+    }
+}
+
+CodeStyle TutorApp::code_style(float scale) const {
+    CodeStyle st;
+    st.font = lecture_ ? fonts_.code_lecture : fonts_.code;
+    st.font_px = st.font->FontSize * scale;
+    st.line_height = std::round(st.font_px * (lecture_ ? 1.12f : 1.2f));
+    st.content_scale = content_scale_;
+    st.lecture = lecture_;
+    st.palette = code_palette(lecture_);
+    return st;
+}
+
+Viewport TutorApp::to_gl(const Rect& r, int fb_w, int fb_h) const {
+    const ImGuiIO& io = ImGui::GetIO();
+    const float sx = io.DisplaySize.x > 0 ? static_cast<float>(fb_w) / io.DisplaySize.x : 1;
+    const float sy = io.DisplaySize.y > 0 ? static_cast<float>(fb_h) / io.DisplaySize.y : 1;
+    Viewport vp;
+    vp.x = static_cast<int>(std::lround(r.x * sx));
+    vp.width = std::max(1, static_cast<int>(std::lround((r.x + r.w) * sx)) - vp.x);
+    const int top = static_cast<int>(std::lround(r.y * sy));
+    const int bottom = static_cast<int>(std::lround((r.y + r.h) * sy));
+    vp.y = fb_h - bottom;  // GL's origin is bottom left
+    vp.height = std::max(1, bottom - top);
+    return vp;
+}
+
+void TutorApp::frame(int fb_width, int fb_height) {
+    fb_width_ = fb_width;
+    fb_height_ = fb_height;
+    apply_fonts_if_needed();
+    ImGui_ImplOpenGL2_NewFrame();
+    ImGui::NewFrame();
+    if (pending_model_) {
+        open_model(*pending_model_);
+        pending_model_.reset();
+    }
+    check_model(active());
+    if (!status_.empty() && active().scene() != status_scene_) status_.clear();  // until the next edit
+    build_ui();
+    ImGui::Render();
+
+    // The menu bar's and the command window's backgrounds are cleared rather than drawn by
+    // ImGui: on software GL a blended, textured quad over a third of the window costs more
+    // than everything else in the frame. The views clear their own rectangles.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    clear_rect(layout_.menu, style.Colors[ImGuiCol_MenuBarBg], fb_width, fb_height);
+    clear_rect(layout_.command, style.Colors[ImGuiCol_WindowBg], fb_width, fb_height);
+    draw_views_only(fb_width, fb_height);
+    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    ++frame_count_;
+    if (extra_frames_ > 0) --extra_frames_;
+}
+
+void TutorApp::clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const {
+    const Viewport vp = to_gl(r, fb_w, fb_h);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(vp.x, vp.y, vp.width, vp.height);
+    glClearColor(colour.x, colour.y, colour.z, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void TutorApp::draw_views_only(int fb_width, int fb_height) {
+    TutorState& ts = active();
+    const Viewport screen = to_gl(layout_.screen, fb_width, fb_height);
+    const Viewport world = to_gl(layout_.world, fb_width, fb_height);
+    renderer_.draw_screen_view(ts.scene(), screen);
+    renderer_.draw_world_view(ts.scene(), world, ts.world_camera,
+                              static_cast<float>(screen.width) / static_cast<float>(screen.height),
+                              ts.show_model_in_world);
+}
+
+void TutorApp::build_ui() {
+    TutorState& ts = active();
+    const ImGuiIO& io = ImGui::GetIO();
+    const ImGuiStyle& style = ImGui::GetStyle();
+
+    // Measure the command window from the code of every page of this tutor, so switching
+    // pages does not move the views.
+    const CodeStyle unit = code_style(1.0f);
+    CodeSize code{0, 0};
+    for (Page p : tutor_pages(active_)) {
+        const CodeSize s = measure_code(page_code(ts.scene(), p, Viewport{}).text, unit);
+        code.width = std::max(code.width, s.width);
+        code.height = std::max(code.height, s.height);
+    }
+    const float ui_line = ImGui::GetTextLineHeightWithSpacing();
+    const float chrome_h = 2 * style.WindowPadding.y + ImGui::GetFrameHeightWithSpacing() +
+                           2 * ui_line + 2 * style.ItemSpacing.y + style.ScrollbarSize;
+    LayoutInput li;
+    li.width = io.DisplaySize.x;
+    li.height = io.DisplaySize.y;
+    li.menu_height = ImGui::GetFrameHeight();
+    li.code_width = code.width;
+    li.code_height = code.height;
+    // The chrome (tabs, help line, padding) keeps its size when the code is scaled to fit.
+    li.chrome_width = 2 * style.WindowPadding.x + style.ScrollbarSize;
+    li.chrome_height = chrome_h;
+    layout_ = compute_layout(li);
+    screen_viewport_ = to_gl(layout_.screen, fb_width_, fb_height_);
+
+    menu_bar();
+    command_panel();
+    view_panel("##screen_view", layout_.screen, true);
+    view_panel("##world_view", layout_.world, false);
+    open_model_dialog();
+}
+
+void TutorApp::menu_bar() {
+    TutorState& ts = active();
+    // Transparent: frame() clears the bar's rectangle (see there).
+    ImGui::PushStyleColor(ImGuiCol_MenuBarBg, ImVec4(0, 0, 0, 0));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0, 0, 0, 0));
+    const bool open = ImGui::BeginMainMenuBar();
+    ImGui::PopStyleColor(2);
+    if (!open) return;
+    // The two tutors, as tabs: each keeps its own state.
+    for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
+        const bool selected = active_ == t;
+        if (ImGui::MenuItem(tutor_name(t), nullptr, selected)) set_tutor(t);
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        tutor_tab_rects_[static_cast<int>(t)] = {a.x, a.y, b.x - a.x, b.y - a.y};
+    }
+    ImGui::TextDisabled("|");
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
+        if (ImGui::MenuItem("Reset", "r")) reset();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit", "Esc")) requests_.quit = true;
+        ImGui::EndMenu();
+    }
+    if (active_ == Tutor::LightMaterial && ImGui::BeginMenu("Page")) {
+        const char* keys[] = {"m", "l", "s"};
+        int i = 0;
+        for (Page p : tutor_pages(active_))
+            if (ImGui::MenuItem(page_title(p), keys[i++], ts.page == p)) ts.page = p;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Material")) {
+        for (const MaterialPreset& m : material_presets())
+            if (ImGui::MenuItem(m.name)) apply_preset(m.name);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Model")) {
+        for (const std::string& n : builtin_model_names())
+            if (ImGui::MenuItem(n.c_str(), nullptr, ts.scene().model.name == n)) open_model(n);
+        ImGui::Separator();
+        if (!is_builtin_model(ts.scene().model.name))
+            ImGui::MenuItem(ts.scene().model.name.c_str(), nullptr, true, false);
+        if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        if (ImGui::MenuItem("Lecture mode", "F5", lecture_)) set_lecture(!lecture_);
+        if (ImGui::MenuItem("Fullscreen", "F11")) requests_.toggle_fullscreen = true;
+        ImGui::MenuItem("Model in world view", active_ == Tutor::LightPosition ? "m" : nullptr,
+                        &ts.show_model_in_world);
+        if (ImGui::MenuItem("Reset world view")) ts.world_camera = WorldCamera{};
+        ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+}
+
+void TutorApp::command_panel() {
+    TutorState& ts = active();
+    const Rect& r = layout_.command;
+    ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+    ImGui::SetNextWindowSize(ImVec2(r.w, r.h));
+    // No background: frame() clears the rectangle, which is far cheaper on software GL.
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    ImGui::Begin("##command", nullptr, fixed);
+    // Page tabs (lightmaterial) or what the page teaches (lightposition).
+    if (active_ == Tutor::LightMaterial) {
+        const char* keys[] = {" (m)", " (l)", " (s)"};
+        int i = 0;
+        for (Page p : tutor_pages(active_)) {
+            if (i) ImGui::SameLine();
+            const std::string label = std::string(page_title(p)) + keys[i++];
+            if (ImGui::Selectable(label.c_str(), ts.page == p, 0,
+                                  ImVec2(ImGui::CalcTextSize(label.c_str()).x, 0)))
+                ts.page = p;
+        }
+    } else {
+        ImGui::TextUnformatted(ts.scene().light_space == LightSpace::World
+                                   ? "Light given after gluLookAt: it stays put in the world. (s: swap)"
+                                   : "Light given before gluLookAt: it moves with the eye. (s: swap)");
+    }
+    const float help_h = 2 * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
+    ImGui::BeginChild("##code", ImVec2(0, -help_h), false, ImGuiWindowFlags_HorizontalScrollbar);
+    shown_code_ = page_code(ts.scene(), ts.page, screen_viewport_);
+    command_.draw(shown_code_, ts.editor, code_style(layout_.code_scale));
+    ImGui::EndChild();
+    ImGui::Separator();
+    ImGui::PushTextWrapPos(0);
+    const CodePalette pal = code_palette(lecture_);
+    if (!command_.error().empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, pal.error);
+        ImGui::TextUnformatted(command_.error().c_str());
+        ImGui::PopStyleColor();
+    } else if (!status_.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, pal.error);
+        ImGui::TextUnformatted(status_.c_str());
+        ImGui::PopStyleColor();
+    } else if (!command_.help().empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, pal.help);
+        ImGui::TextUnformatted(command_.help().c_str());
+        ImGui::PopStyleColor();
+    } else {
+        ImGui::TextDisabled("%s",
+                            "Drag a number (Shift: fine). Double-click or Ctrl-click: type it. "
+                            "Right-click a colour: picker. r: reset, t: other tutor, F5: lecture.");
+    }
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+}
+
+void TutorApp::view_panel(const char* id, const Rect& r, bool screen) {
+    TutorState& ts = active();
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+    ImGui::SetNextWindowSize(ImVec2(r.w, r.h));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
+    // Transparent: the render core draws the view under it; the window only takes the mouse.
+    ImGui::Begin(id, nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse |
+                     ImGuiWindowFlags_NoFocusOnAppearing);
+    ImGui::InvisibleButton("##area", ImVec2(std::max(r.w, 1.0f), std::max(r.h, 1.0f)));
+    const bool active = ImGui::IsItemActive();
+    const ImVec2 d = io.MouseDelta;
+    if (screen) {
+        // Dragging the picture turns the model (glRotatef), one edit step per drag.
+        if (ImGui::IsItemActivated()) ts.editor.begin("rotate model");
+        if (active && (d.x != 0 || d.y != 0)) {
+            const ParamDesc& rot = param("rotation");
+            const float k = 0.5f / content_scale_;
+            ts.editor.set(rot, 1, wrap_degrees(ts.scene().rotation[1] + d.x * k));
+            ts.editor.set(rot, 0, wrap_degrees(ts.scene().rotation[0] + d.y * k));
+        }
+        if (ImGui::IsItemDeactivated()) ts.editor.end();
+    } else {
+        // Orbiting the world view is a way of looking, not an edit of the scene.
+        if (active && (d.x != 0 || d.y != 0)) {
+            ts.world_camera.yaw -= d.x * 0.4f / content_scale_;
+            ts.world_camera.pitch = std::clamp(ts.world_camera.pitch + d.y * 0.4f / content_scale_, -89.0f, 89.0f);
+        }
+        if (ImGui::IsItemHovered() && io.MouseWheel != 0)
+            ts.world_camera.distance =
+                std::clamp(ts.world_camera.distance * std::pow(0.9f, io.MouseWheel), 2.0f, 60.0f);
+    }
+    if (ImGui::IsItemHovered() || active)
+        ImGui::SetMouseCursor(active ? ImGuiMouseCursor_ResizeAll : ImGuiMouseCursor_Hand);
+    // The view's name in its corner, with a shadow so it reads on any clear colour.
+    const char* label = screen ? "Screen-space view (drag: rotate the model)"
+                               : "World-space view (drag: orbit, wheel: zoom)";
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 at(r.x + 8, r.y + 6);
+    dl->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), label);
+    dl->AddText(at, IM_COL32(255, 255, 255, 230), label);
+    ImGui::End();
+    ImGui::PopStyleVar(2);
+}
+
+void TutorApp::open_model_dialog() {
+    if (open_dialog_) {
+        ImGui::OpenPopup("Open OBJ");
+        open_dialog_ = false;
+    }
+    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36, 0), ImGuiCond_Appearing);
+    if (ImGui::BeginPopupModal("Open OBJ", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+        ImGui::TextUnformatted("A Wavefront .obj file (or drop one on the window):");
+        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+        ImGui::SetNextItemWidth(-1);
+        const bool enter = ImGui::InputText("##path", path_buf_, sizeof path_buf_,
+                                            ImGuiInputTextFlags_EnterReturnsTrue);
+        if (!status_.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, code_palette(lecture_).error);
+            ImGui::TextWrapped("%s", status_.c_str());
+            ImGui::PopStyleColor();
+        }
+        if (ImGui::Button("Open") || enter) {
+            open_model(path_buf_);
+            if (status_.empty() || active().scene().model.name == path_buf_) ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+            ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+}
+
+std::string TutorApp::layout_json() const {
+    using nlohmann::json;
+    const ImGuiIO& io = ImGui::GetIO();
+    json j;
+    j["frame"] = frame_count_;
+    j["tutor"] = tutor_name(active_);
+    const TutorState& ts = *tutors_[static_cast<int>(active_)];
+    j["page"] = page_title(ts.page);
+    j["lecture"] = lecture_;
+    j["content_scale"] = content_scale_;
+    j["window"] = {io.DisplaySize.x, io.DisplaySize.y};
+    j["menu"] = rect_json(layout_.menu);
+    j["screen"] = rect_json(layout_.screen);
+    j["world"] = rect_json(layout_.world);
+    j["command"] = rect_json(layout_.command);
+    j["command_below"] = layout_.command_below;
+    const CodeStyle st = code_style(layout_.code_scale);
+    j["code_font_px"] = st.font_px;
+    j["code_line_height"] = st.line_height;
+    j["monospaced_ttf"] = fonts_.monospaced_ttf;
+    j["tabs"] = {{"lightmaterial", rect_json(tutor_tab_rects_[0])},
+                 {"lightposition", rect_json(tutor_tab_rects_[1])}};
+    json spans = json::array();
+    for (const SpanHit& h : command_.hits())
+        spans.push_back({{"path", h.param_path}, {"component", h.component}, {"bool", h.is_bool},
+                         {"text", h.text}, {"rect", rect_json(h.rect)}});
+    j["spans"] = spans;
+    j["code"] = shown_code_.text;
+    j["help"] = command_.help();
+    j["undo_depth"] = ts.editor.undo_depth();
+    return j.dump();
+}
+
+}  // namespace gt::ui
