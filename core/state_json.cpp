@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -18,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "params.h"
+#include "image.h"
 #include "printer.h"
 
 namespace gt {
@@ -471,6 +474,22 @@ Session load_session_file(const std::string& path) {
         throw StateError(e.what());
     }
     return session_from_json(text, path);
+}
+
+std::string default_session_path() {
+    const char* xdg = std::getenv("XDG_CONFIG_HOME");
+    if (xdg && *xdg) return std::string(xdg) + "/gltutor/session.json";
+    const char* home = std::getenv("HOME");
+    if (home && *home) return std::string(home) + "/.config/gltutor/session.json";
+    return "";
+}
+
+void save_session_file(const std::string& path, const Session& s) {
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(dir.string() + ": cannot create: " + ec.message());
+    write_file_atomic(path, session_to_json(s));
 }
 
 std::string read_text_file(const std::string& path, size_t max_bytes) {

@@ -34,6 +34,14 @@ std::string session_to_json(const Session& s);
 Session session_from_json(const std::string& text, const std::string& source);  // throws StateError
 Session load_session_file(const std::string& path);
 
+// Where the last session is kept: $XDG_CONFIG_HOME/gltutor/session.json, else
+// ~/.config/gltutor/session.json. Empty when neither variable is set.
+std::string default_session_path();
+
+// Writes the session atomically (temporary file, fsync, rename), creating the directory.
+// Throws std::runtime_error with one line naming the file.
+void save_session_file(const std::string& path, const Session& s);
+
 // Reads and parses a file; an unreadable file is a StateError too.
 Scene load_scene_file(const std::string& path, Tutor fallback_tutor);
 
