@@ -33,8 +33,13 @@ WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGet
 
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     WindowState& ws = state_of(w);
-    if (!ws.app || action != GLFW_PRESS) return;
-    if (mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) return;
+    if (!ws.app || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
+    if (mods & GLFW_MOD_CONTROL) {
+        if (key == GLFW_KEY_Z) ws.app->key((mods & GLFW_MOD_SHIFT) ? ui::Key::Redo : ui::Key::Undo);
+        if (key == GLFW_KEY_Y) ws.app->key(ui::Key::Redo);
+        return;
+    }
+    if (action == GLFW_REPEAT || (mods & (GLFW_MOD_ALT | GLFW_MOD_SUPER))) return;
     switch (key) {
     case GLFW_KEY_M: ws.app->key(ui::Key::M); break;
     case GLFW_KEY_L: ws.app->key(ui::Key::L); break;
@@ -89,6 +94,8 @@ int run_window(const WindowOptions& opt) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // HiDPI: the initial size in points
+    // No stencil: nothing uses it, and software GL clears depth faster without it.
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
     GLFWwindow* win = glfwCreateWindow(opt.width, opt.height, "gltutor", nullptr, nullptr);
     if (!win) {
         std::cerr << "gltutor: error: cannot open an OpenGL 2.1 window\n";

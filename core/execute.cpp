@@ -31,8 +31,10 @@ void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt) {
             glMultMatrixd(glm::value_ptr(glu_perspective(c.v[0], c.v[1], c.v[2], c.v[3])));
             break;
         case GlFn::LookAt:
-            glMultMatrixd(glm::value_ptr(
-                glu_look_at(c.v[0], c.v[1], c.v[2], c.v[3], c.v[4], c.v[5], c.v[6], c.v[7], c.v[8])));
+            // Exactly what libGLU's gluLookAt does: a float rotation, then glTranslated(-eye).
+            glMultMatrixf(glm::value_ptr(
+                glu_look_at_rotation(c.v[0], c.v[1], c.v[2], c.v[3], c.v[4], c.v[5], c.v[6], c.v[7], c.v[8])));
+            glTranslated(-static_cast<double>(c.v[0]), -static_cast<double>(c.v[1]), -static_cast<double>(c.v[2]));
             break;
         case GlFn::PushMatrix: glPushMatrix(); break;
         case GlFn::PopMatrix: glPopMatrix(); break;

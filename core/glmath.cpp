@@ -8,13 +8,56 @@
 namespace gt {
 
 glm::dmat4 glu_perspective(double fovy_deg, double aspect, double znear, double zfar) {
-    const double f = 1.0 / std::tan(fovy_deg * M_PI / 360.0);
-    glm::dmat4 m(0.0);
-    m[0][0] = f / aspect;
-    m[1][1] = f;
-    m[2][2] = (zfar + znear) / (znear - zfar);
-    m[2][3] = -1.0;
-    m[3][2] = 2.0 * zfar * znear / (znear - zfar);
+    // libGLU's expressions in libGLU's order (cos / sin, not 1 / tan), so the doubles it
+    // passes to glMultMatrixd are these, bit for bit.
+    const double radians = fovy_deg / 2 * M_PI / 180;
+    const double delta_z = zfar - znear, sine = std::sin(radians);
+    glm::dmat4 m(1.0);
+    if (delta_z == 0 || sine == 0 || aspect == 0) return m;  // GLU leaves the matrix alone
+    const double cotangent = std::cos(radians) / sine;
+    m[0][0] = cotangent / aspect;
+    m[1][1] = cotangent;
+    m[2][2] = -(zfar + znear) / delta_z;
+    m[2][3] = -1;
+    m[3][2] = -2 * znear * zfar / delta_z;
+    m[3][3] = 0;
+    return m;
+}
+
+namespace {
+
+// libGLU's helpers: float arithmetic, sqrt in double, a zero vector left alone.
+void glu_normalize(float v[3]) {
+    const float r = static_cast<float>(std::sqrt(static_cast<double>(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])));
+    if (r == 0.0f) return;
+    v[0] /= r;
+    v[1] /= r;
+    v[2] /= r;
+}
+
+void glu_cross(const float a[3], const float b[3], float out[3]) {
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+}  // namespace
+
+glm::mat4 glu_look_at_rotation(double ex, double ey, double ez, double cx, double cy, double cz,
+                               double ux, double uy, double uz) {
+    float forward[3] = {static_cast<float>(cx - ex), static_cast<float>(cy - ey), static_cast<float>(cz - ez)};
+    float up[3] = {static_cast<float>(ux), static_cast<float>(uy), static_cast<float>(uz)};
+    float side[3];
+    glu_normalize(forward);
+    glu_cross(forward, up, side);
+    glu_normalize(side);
+    glu_cross(side, forward, up);
+    glm::mat4 m(1.0f);
+    for (int i = 0; i < 3; ++i) {
+        m[i][0] = side[i];
+        m[i][1] = up[i];
+        m[i][2] = -forward[i];
+    }
     return m;
 }
 

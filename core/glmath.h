@@ -6,9 +6,16 @@
 
 namespace gt {
 
-// Column-major, as glMultMatrixd takes it.
+// Column-major, as glMultMatrixd takes it. glu_perspective is libGLU's matrix bit for bit.
 glm::dmat4 glu_perspective(double fovy_deg, double aspect, double znear, double zfar);
 glm::dmat4 glu_look_at(double ex, double ey, double ez, double cx, double cy, double cz,
                        double ux, double uy, double uz);
+
+// What gluLookAt really hands GL: libGLU (SGI's reference GLU, Debian's libglu1-mesa) works
+// in float, loads this rotation with glMultMatrixf and then calls glTranslated(-eye). The
+// executor makes the same two calls, so an exported program that calls the real gluLookAt
+// draws the tutor's pixels exactly (glu_look_at above differs in the last bits).
+glm::mat4 glu_look_at_rotation(double ex, double ey, double ez, double cx, double cy, double cz,
+                               double ux, double uy, double uz);
 
 }  // namespace gt

@@ -18,3 +18,8 @@ target_compile_definitions(gltutor_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(gltutor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_dependencies(gltutor_tests gltutor gltutor-headless)
+# The UI tests draw the whole window offscreen (ImGui over OSMesa, test_ui.cpp) and drive the
+# real window under Xvfb with xdotool (test_window.cpp).
+if(TARGET gltutor_ui)
+  target_link_libraries(gltutor_tests PRIVATE gltutor_ui PkgConfig::IMGUI)
+endif()

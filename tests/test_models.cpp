@@ -61,7 +61,8 @@ void expect_well_formed(const Mesh& m, const std::string& what) {
     for (float p : m.positions) ASSERT_TRUE(std::isfinite(p));
     for (size_t i = 0; i < m.vertex_count(); ++i) {
         const glm::dvec3 n = nrm(m, i);
-        ASSERT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)) << "vertex " << i;
+        ASSERT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z))
+            << "vertex " << i;
         ASSERT_NEAR(glm::length(n), 1.0, 1e-5) << "vertex " << i;
     }
 }
@@ -113,7 +114,9 @@ std::string load_error(const std::string& path) {
     return "";
 }
 
-std::string bad(const std::string& name) { return std::string(GLTUTOR_TEST_DATA_DIR) + "/bad_obj/" + name; }
+std::string bad(const std::string& name) {
+    return std::string(GLTUTOR_TEST_DATA_DIR) + "/bad_obj/" + name;
+}
 
 // A one-line error naming the file, with ":LINE:" when a line is given, and the phrase.
 void expect_error(const std::string& path, int line, const std::string& phrase) {
@@ -180,8 +183,10 @@ TEST(BuiltinModels, AllBuildWellFormedAtSeveralTessellations) {
 }
 
 TEST(BuiltinModels, TessellationIsClampedNotRejected) {
-    EXPECT_EQ(make_builtin_model("teapot", 0).triangle_count(), make_builtin_model("teapot", 1).triangle_count());
-    EXPECT_EQ(make_builtin_model("teapot", 99).triangle_count(), make_builtin_model("teapot", 64).triangle_count());
+    EXPECT_EQ(make_builtin_model("teapot", 0).triangle_count(),
+              make_builtin_model("teapot", 1).triangle_count());
+    EXPECT_EQ(make_builtin_model("teapot", 99).triangle_count(),
+              make_builtin_model("teapot", 64).triangle_count());
     EXPECT_EQ(make_builtin_model("torus", 1).vertex_count(), 9u);  // at least 3 x 3
 }
 
@@ -247,7 +252,8 @@ TEST(BuiltinModels, IcosahedronLevels) {
     const Mesh m = make_builtin_model("icosahedron", 1);
     for (size_t t = 0; t < m.triangle_count(); ++t) {
         const uint32_t a = m.indices[3 * t], b = m.indices[3 * t + 1], c = m.indices[3 * t + 2];
-        const glm::dvec3 f = glm::normalize(glm::cross(pos(m, b) - pos(m, a), pos(m, c) - pos(m, a)));
+        const glm::dvec3 f =
+            glm::normalize(glm::cross(pos(m, b) - pos(m, a), pos(m, c) - pos(m, a)));
         for (uint32_t v : {a, b, c}) EXPECT_GT(glm::dot(f, nrm(m, v)), 0.99999);
     }
 }
@@ -261,11 +267,14 @@ TEST(BuiltinModels, TorusIsGlutSolidTorus) {
         EXPECT_EQ(m.triangle_count(), size_t(2 * n * n));
         for (int j : {0, 1, n / 2, n - 1}) {
             for (int i : {0, 1, n / 3, n - 1}) {
-                const double psi = 2 * std::numbers::pi * j / n, phi = -2 * std::numbers::pi * i / n;
+                const double psi = 2 * std::numbers::pi * j / n,
+                             phi = -2 * std::numbers::pi * i / n;
                 const size_t v = size_t(j * n + i);
                 const glm::dvec3 p(std::cos(psi) * (0.75 + 0.25 * std::cos(phi)),
-                                   std::sin(psi) * (0.75 + 0.25 * std::cos(phi)), 0.25 * std::sin(phi));
-                const glm::dvec3 q(std::cos(psi) * std::cos(phi), std::sin(psi) * std::cos(phi), std::sin(phi));
+                                   std::sin(psi) * (0.75 + 0.25 * std::cos(phi)),
+                                   0.25 * std::sin(phi));
+                const glm::dvec3 q(std::cos(psi) * std::cos(phi), std::sin(psi) * std::cos(phi),
+                                   std::sin(phi));
                 EXPECT_NEAR(glm::length(pos(m, v) - p), 0, 1e-6) << n << " " << j << " " << i;
                 EXPECT_NEAR(glm::length(nrm(m, v) - q), 0, 1e-6) << n << " " << j << " " << i;
             }
@@ -416,7 +425,8 @@ f 1 4 6
     expect_well_formed(m, "octahedron");
     EXPECT_EQ(m.vertex_count(), 6u);
     EXPECT_EQ(m.triangle_count(), 8u);
-    for (size_t i = 0; i < m.vertex_count(); ++i) EXPECT_GT(glm::dot(nrm(m, i), pos(m, i)), 0.99999);
+    for (size_t i = 0; i < m.vertex_count(); ++i)
+        EXPECT_GT(glm::dot(nrm(m, i), pos(m, i)), 0.99999);
     EXPECT_GT(signed_volume(m), 0);
 }
 
@@ -519,10 +529,12 @@ usemtl blue
 
 TEST(ObjLoader, UndefinedMaterialIsAWarning) {
     write_temp("some.mtl", "newmtl red\nKd 1 0 0\n");
-    const Mesh m = load_obj_model(write_temp("undefined.obj", "mtllib some.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
-                                                               "usemtl green\nf 1 2 3\n"));
+    const Mesh m =
+        load_obj_model(write_temp("undefined.obj", "mtllib some.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                                   "usemtl green\nf 1 2 3\n"));
     ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_NE(m.warnings[0].find("undefined.obj:5: warning: material 'green'"), std::string::npos) << m.warnings[0];
+    EXPECT_NE(m.warnings[0].find("undefined.obj:5: warning: material 'green'"), std::string::npos)
+        << m.warnings[0];
     ASSERT_EQ(m.groups.size(), 1u);
     EXPECT_EQ(m.groups[0].material_name, "green");
     EXPECT_FALSE(m.groups[0].material.has_value());
@@ -530,7 +542,8 @@ TEST(ObjLoader, UndefinedMaterialIsAWarning) {
 
 TEST(ObjLoader, SharedSoccerball) {
     const std::string path = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/soccerball.obj";
-    if (!fs::exists(path)) GTEST_SKIP() << "shared models not found at " << GLTUTOR_SHARED_MODELS_DIR;
+    if (!fs::exists(path))
+        GTEST_SKIP() << "shared models not found at " << GLTUTOR_SHARED_MODELS_DIR;
     const Mesh m = load_obj_model(path);
     expect_well_formed(m, "soccerball");
     expect_unitized(m, "soccerball");
@@ -547,7 +560,8 @@ TEST(ObjLoader, SharedSoccerball) {
 
 TEST(ObjLoader, SharedAl) {
     const std::string path = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/al.obj";
-    if (!fs::exists(path)) GTEST_SKIP() << "shared models not found at " << GLTUTOR_SHARED_MODELS_DIR;
+    if (!fs::exists(path))
+        GTEST_SKIP() << "shared models not found at " << GLTUTOR_SHARED_MODELS_DIR;
     const Mesh m = load_obj_model(path);
     expect_well_formed(m, "al");
     expect_unitized(m, "al");
@@ -571,7 +585,8 @@ TEST(BadObj, MissingMtlLoadsWithAWarning) {
     const Mesh m = load_obj_model(bad("missing-mtl.obj"));
     EXPECT_EQ(m.triangle_count(), 1u);
     ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_NE(m.warnings[0].find("does-not-exist.mtl: warning: "), std::string::npos) << m.warnings[0];
+    EXPECT_NE(m.warnings[0].find("does-not-exist.mtl: warning: "), std::string::npos)
+        << m.warnings[0];
     EXPECT_EQ(m.warnings[0].find('\n'), std::string::npos);
     ASSERT_EQ(m.groups.size(), 1u);
     EXPECT_FALSE(m.groups[0].material.has_value());
@@ -581,7 +596,8 @@ TEST(BadObj, MalformedMtlLoadsWithAWarning) {
     const Mesh m = load_obj_model(bad("malformed-mtl.obj"));
     EXPECT_EQ(m.triangle_count(), 1u);
     ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_NE(m.warnings[0].find("malformed-mtl.mtl:4: warning: "), std::string::npos) << m.warnings[0];
+    EXPECT_NE(m.warnings[0].find("malformed-mtl.mtl:4: warning: "), std::string::npos)
+        << m.warnings[0];
     EXPECT_NE(m.warnings[0].find("not a finite number"), std::string::npos) << m.warnings[0];
     ASSERT_EQ(m.groups.size(), 1u);
     EXPECT_FALSE(m.groups[0].material.has_value());
@@ -589,10 +605,12 @@ TEST(BadObj, MalformedMtlLoadsWithAWarning) {
 
 TEST(BadObj, BinaryMtlLoadsWithAWarning) {
     write_temp("binary.mtl", std::string("newmtl a\nKd 1 1 1\n\0\0\x01\x02", 22));
-    const Mesh m = load_obj_model(write_temp("binary-mtl.obj", "mtllib binary.mtl\nusemtl a\nv 0 0 0\nv 1 0 0\n"
-                                                               "v 0 1 0\nf 1 2 3\n"));
+    const Mesh m = load_obj_model(write_temp("binary-mtl.obj",
+                                             "mtllib binary.mtl\nusemtl a\nv 0 0 0\nv 1 0 0\n"
+                                             "v 0 1 0\nf 1 2 3\n"));
     ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_NE(m.warnings[0].find("binary.mtl:3: warning: NUL byte"), std::string::npos) << m.warnings[0];
+    EXPECT_NE(m.warnings[0].find("binary.mtl:3: warning: NUL byte"), std::string::npos)
+        << m.warnings[0];
     EXPECT_FALSE(m.groups[0].material.has_value());
 }
 
@@ -600,7 +618,9 @@ TEST(BadObj, Empty) { expect_error(bad("empty.obj"), 0, ": empty file"); }
 
 TEST(BadObj, NoFaces) { expect_error(bad("no-faces.obj"), 0, "no faces"); }
 
-TEST(BadObj, IndexOutOfRange) { expect_error(bad("index-out-of-range.obj"), 6, "vertex index 9 out of range"); }
+TEST(BadObj, IndexOutOfRange) {
+    expect_error(bad("index-out-of-range.obj"), 6, "vertex index 9 out of range");
+}
 
 TEST(BadObj, NegativeIndexOutOfRange) {
     expect_error(bad("negative-index-out-of-range.obj"), 6, "vertex index -4 out of range");
@@ -611,12 +631,14 @@ TEST(BadObj, NanCoordinates) { expect_error(bad("nan-coords.obj"), 3, "not a fin
 TEST(BadObj, InfCoordinates) { expect_error(bad("inf-coords.obj"), 4, "not a finite number"); }
 
 TEST(BadObj, OverflowingCoordinates) {
-    expect_error(write_temp("overflow.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n"), 2, "not a finite number");
+    expect_error(write_temp("overflow.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n"), 2,
+                 "not a finite number");
     // Finite as a double but not as the float the mesh stores.
     expect_error(write_temp("overflow-float.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n"), 2,
                  "not a finite number");
     // Underflow is just zero.
-    EXPECT_EQ(load_error(write_temp("underflow.obj", "v 0 0 1e-999\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")), "");
+    EXPECT_EQ(load_error(write_temp("underflow.obj", "v 0 0 1e-999\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")),
+              "");
 }
 
 TEST(BadObj, BinaryJunk) {
@@ -625,7 +647,8 @@ TEST(BadObj, BinaryJunk) {
     junk += "\nf 1 2 3\n";
     // 0x7f is a control byte too, so the line is named either way.
     expect_error(write_temp("binary-junk.obj", junk), 3, "binary data");
-    expect_error(write_temp("binary-nul2.obj", std::string("v 0 0 0\nv 1 0\0 0\n", 17)), 2, "NUL byte");
+    expect_error(write_temp("binary-nul2.obj", std::string("v 0 0 0\nv 1 0\0 0\n", 17)), 2,
+                 "NUL byte");
 }
 
 TEST(BadObj, LongLine) {
@@ -651,7 +674,8 @@ TEST(BadObj, HugeFaceLoadsInLinearTime) {
     const std::string p = write_temp("huge-face.obj", text);
     const auto t0 = std::chrono::steady_clock::now();
     const Mesh m = load_obj_model(p);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fs::remove(p);
     EXPECT_EQ(m.triangle_count(), size_t(n - 2));
     EXPECT_LT(secs, 2.0);
@@ -670,15 +694,19 @@ TEST(BadObj, OtherMalformedLines) {
     const std::string v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
     expect_error(write_temp("index-zero.obj", v3 + "f 0 1 2\n"), 4, "index 0");
     expect_error(write_temp("two-vertex-face.obj", v3 + "f 1 2\n"), 4, "face has 2 vertices");
-    expect_error(write_temp("bad-token.obj", v3 + "f 1 2 3/4/5/6\n"), 4, "malformed face vertex '3/4/5/6'");
+    expect_error(write_temp("bad-token.obj", v3 + "f 1 2 3/4/5/6\n"), 4,
+                 "malformed face vertex '3/4/5/6'");
     expect_error(write_temp("bad-token2.obj", v3 + "f 1 2 x\n"), 4, "malformed face vertex 'x'");
     expect_error(write_temp("short-vertex.obj", "v 0 0\n"), 1, "vertex needs 3 numbers, found 2");
     expect_error(write_temp("word-vertex.obj", "v 0 zero 0\n"), 1, "'zero' is not a number");
-    expect_error(write_temp("normal-range.obj", v3 + "vn 0 0 1\nf 1//1 2//2 3//1\n"), 5, "normal index 2 out of range");
-    expect_error(write_temp("texcoord-range.obj", v3 + "f 1/1 2/1 3/1\n"), 4, "texture coordinate index 1 out of range");
+    expect_error(write_temp("normal-range.obj", v3 + "vn 0 0 1\nf 1//1 2//2 3//1\n"), 5,
+                 "normal index 2 out of range");
+    expect_error(write_temp("texcoord-range.obj", v3 + "f 1/1 2/1 3/1\n"), 4,
+                 "texture coordinate index 1 out of range");
     expect_error(write_temp("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), 5,
                  "vertex index 4 out of range");
-    expect_error(write_temp("huge-index.obj", v3 + "f 1 2 99999999999999999999\n"), 4, "out of range");
+    expect_error(write_temp("huge-index.obj", v3 + "f 1 2 99999999999999999999\n"), 4,
+                 "out of range");
     expect_error(write_temp("degenerate.obj", v3 + "f 1 1 1\nf 2 2 3\n"), 0, "no usable faces");
     // A forward reference that is defined later is fine.
     EXPECT_EQ(load_error(write_temp("forward-ok.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n")), "");
@@ -706,11 +734,13 @@ TEST(BadObj, LargeFileLoadsInProportionalTime) {
     const std::string p = write_temp("large.obj", text);
     const auto t0 = std::chrono::steady_clock::now();
     const Mesh m = load_obj_model(p);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fs::remove(p);
     EXPECT_EQ(m.triangle_count(), size_t(2 * n * n));
     EXPECT_EQ(m.vertex_count(), size_t((n + 1) * (n + 1)));  // smooth: nothing split
     EXPECT_LT(secs, 5.0);
     expect_well_formed(m, "large");
-    std::printf("[ info     ] %.1f MB OBJ loaded in %.3f s\n", double(text.size()) / (1 << 20), secs);
+    std::printf("[ info     ] %.1f MB OBJ loaded in %.3f s\n", double(text.size()) / (1 << 20),
+                secs);
 }

@@ -135,7 +135,8 @@ TEST(ModelsRender, NoModelPixelIsBlackForLackOfANormal) {
                     if (luminance(p) < 70) ++dark;
                 }
             SCOPED_TRACE(c.model + " @" + std::to_string(c.tess) + " rotated " +
-                         std::to_string(rot[0]) + "," + std::to_string(rot[1]) + "," + std::to_string(rot[2]));
+                         std::to_string(rot[0]) + "," + std::to_string(rot[1]) + "," +
+                         std::to_string(rot[2]));
             EXPECT_GT(model_pixels, 2000);
             EXPECT_EQ(dark, 0);
         }
@@ -155,16 +156,20 @@ TEST(ModelsRender, TeapotLidTopIsLitSmoothly) {
         size_t top = 0;
         for (size_t i = 0; i < m.vertex_count(); ++i)
             if (m.positions[3 * i + 1] > m.positions[3 * top + 1]) top = i;
-        const glm::vec4 apex(m.positions[3 * top], m.positions[3 * top + 1], m.positions[3 * top + 2], 1);
+        const glm::vec4 apex(m.positions[3 * top], m.positions[3 * top + 1],
+                             m.positions[3 * top + 2], 1);
         const glm::mat4 model = glm::rotate(glm::mat4(1), glm::radians(90.0f), glm::vec3(1, 0, 0));
-        const glm::vec4 clip = projection_matrix(s.camera, float(kW) / kH) * view_matrix(s.camera) * model * apex;
-        const int px = int((clip.x / clip.w + 1) / 2 * kW), py = int((1 - (clip.y / clip.w + 1) / 2) * kH);
+        const glm::vec4 clip =
+            projection_matrix(s.camera, float(kW) / kH) * view_matrix(s.camera) * model * apex;
+        const int px = int((clip.x / clip.w + 1) / 2 * kW),
+                  py = int((1 - (clip.y / clip.w + 1) / 2) * kH);
         ASSERT_TRUE(px > 10 && px < kW - 10 && py > 10 && py < kH - 10) << px << "," << py;
 
         float lo = 1e9f, hi = -1, brightest = 0;
         for (int y = 0; y < kH; ++y)
             for (int x = 0; x < kW; ++x)
-                if (!is_background(img.at(x, y))) brightest = std::max(brightest, luminance(img.at(x, y)));
+                if (!is_background(img.at(x, y)))
+                    brightest = std::max(brightest, luminance(img.at(x, y)));
         // The knob is about 20 pixels across here: look at its middle few.
         for (int y = py - 2; y <= py + 2; ++y)
             for (int x = px - 2; x <= px + 2; ++x) {

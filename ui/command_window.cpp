@@ -272,6 +272,13 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st) 
 
     draw_colour_picker(ed);
 
+    // A drag whose number vanished (the page changed under it) or whose release ImGui did not
+    // report still ends its edit step.
+    if (!drag_path_.empty() && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        ed.end();
+        drag_path_.clear();
+    }
+
     // Advance the layout past the code (the enclosing child scrolls if it is too big).
     ImGui::SetCursorScreenPos(origin);
     const CodeSize sz = measure_code(code.text, st);

@@ -80,11 +80,7 @@ CodeText page_code(const Scene& s, Page page, const Viewport& screen_view) {
     if (page == Page::Position) {
         // The viewing transform and the light position, in the order they execute: the lesson
         // of lightposition is that this order decides where the light is.
-        return print_code(matching(all, [](const GlCall& c) {
-                              return c.section == GlSection::View &&
-                                     !(c.fn == GlFn::Lightfv && c.pname == GL_SPOT_DIRECTION);
-                          }),
-                          po);
+        return print_code(matching(all, [](const GlCall& c) { return c.section == GlSection::View; }), po);
     }
     CodeText code = print_code(light0_calls(all, {GL_POSITION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR}), po);
     std::vector<GlCall> own;

@@ -68,7 +68,9 @@ void TutorApp::set_lecture(bool on) {
 
 void TutorApp::set_tutor(Tutor t) {
     if (t == active_) return;
+    // A drag in progress ends here: it belongs to the tutor being left.
     command_.cancel(active().editor);
+    active().editor.end();
     active_ = t;
     extra_frames_ = 2;
 }
@@ -99,16 +101,16 @@ void TutorApp::key(Key k) {
     switch (k) {
     case Key::M:
         if (lm)
-            ts.page = Page::Material;
+            set_page(Page::Material);
         else
             ts.show_model_in_world = !ts.show_model_in_world;
         break;
     case Key::L:
-        if (lm) ts.page = Page::LightModel;
+        if (lm) set_page(Page::LightModel);
         break;
     case Key::S:
         if (lm) {
-            ts.page = Page::Spotlight;
+            set_page(Page::Spotlight);
         } else {
             // The lesson of lightposition: the same numbers, given before gluLookAt, are in
             // eye coordinates and the light moves with the eye.
@@ -129,7 +131,25 @@ void TutorApp::key(Key k) {
         break;
     case Key::Lecture: set_lecture(!lecture_); break;
     case Key::Fullscreen: requests_.toggle_fullscreen = true; break;
+    case Key::Undo: undo(false); break;
+    case Key::Redo: undo(true); break;
     }
+}
+
+void TutorApp::set_page(Page p) {
+    TutorState& ts = active();
+    if (ts.page == p) return;
+    command_.cancel(ts.editor);  // the number being dragged is not on the new page
+    ts.page = p;
+}
+
+void TutorApp::undo(bool redo) {
+    TutorState& ts = active();
+    command_.cancel(ts.editor);
+    if (redo)
+        ts.editor.redo();
+    else
+        ts.editor.undo();
 }
 
 void TutorApp::drop_file(const std::string& path) {
@@ -260,6 +280,8 @@ void TutorApp::draw_views_only(int fb_width, int fb_height) {
     TutorState& ts = active();
     const Viewport screen = to_gl(layout_.screen, fb_width, fb_height);
     const Viewport world = to_gl(layout_.world, fb_width, fb_height);
+    // Lecture: lines a projector does not wash out (the render core leaves the width alone).
+    glLineWidth(lecture_ ? 2.5f * content_scale_ : content_scale_);
     renderer_.draw_screen_view(ts.scene(), screen);
     renderer_.draw_world_view(ts.scene(), world, ts.world_camera,
                               static_cast<float>(screen.width) / static_cast<float>(screen.height),
@@ -273,13 +295,22 @@ void TutorApp::build_ui() {
 
     // Measure the command window from the code of every page of this tutor, so switching
     // pages does not move the views.
+    // pages does not move the views; and with the light given before and after gluLookAt, so
+    // s does not either. The extent only grows (a number gaining a digit) until the font changes.
     const CodeStyle unit = code_style(1.0f);
-    CodeSize code{0, 0};
-    for (Page p : tutor_pages(active_)) {
-        const CodeSize s = measure_code(page_code(ts.scene(), p, Viewport{}).text, unit);
-        code.width = std::max(code.width, s.width);
-        code.height = std::max(code.height, s.height);
+    if (ts.code_extent_font_px != unit.font_px) {
+        ts.code_extent = {0, 0};
+        ts.code_extent_font_px = unit.font_px;
     }
+    Scene swapped = ts.scene();
+    swapped.light_space = swapped.light_space == LightSpace::World ? LightSpace::Eye : LightSpace::World;
+    for (const Scene* variant : {&ts.scene(), static_cast<const Scene*>(&swapped)})
+        for (Page p : tutor_pages(active_)) {
+            const CodeSize s = measure_code(page_code(*variant, p, Viewport{}).text, unit);
+            ts.code_extent.width = std::max(ts.code_extent.width, s.width);
+            ts.code_extent.height = std::max(ts.code_extent.height, s.height);
+        }
+    const CodeSize code = ts.code_extent;
     const float ui_line = ImGui::GetTextLineHeightWithSpacing();
     const float chrome_h = 2 * style.WindowPadding.y + ImGui::GetFrameHeightWithSpacing() +
                            2 * ui_line + 2 * style.ItemSpacing.y + style.ScrollbarSize;
@@ -296,6 +327,12 @@ void TutorApp::build_ui() {
     screen_viewport_ = to_gl(layout_.screen, fb_width_, fb_height_);
 
     menu_bar();
+    // Thin lines between the three parts.
+    ImDrawList* bg = ImGui::GetBackgroundDrawList();
+    const ImU32 line = ImGui::GetColorU32(ImGuiCol_Border, lecture_ ? 1.0f : 0.6f);
+    const float lw = lecture_ ? 2.0f : 1.0f;
+    for (const Rect* r : {&layout_.screen, &layout_.world, &layout_.command})
+        bg->AddRect(ImVec2(r->x, r->y), ImVec2(r->x + r->w, r->y + r->h), line, 0, 0, lw);
     command_panel();
     view_panel("##screen_view", layout_.screen, true);
     view_panel("##world_view", layout_.world, false);
@@ -325,11 +362,17 @@ void TutorApp::menu_bar() {
         if (ImGui::MenuItem("Quit", "Esc")) requests_.quit = true;
         ImGui::EndMenu();
     }
+    if (ImGui::BeginMenu("Edit")) {
+        const std::string u = "Undo " + ts.editor.undo_label(), r = "Redo " + ts.editor.redo_label();
+        if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, ts.editor.can_undo())) undo(false);
+        if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, ts.editor.can_redo())) undo(true);
+        ImGui::EndMenu();
+    }
     if (active_ == Tutor::LightMaterial && ImGui::BeginMenu("Page")) {
         const char* keys[] = {"m", "l", "s"};
         int i = 0;
         for (Page p : tutor_pages(active_))
-            if (ImGui::MenuItem(page_title(p), keys[i++], ts.page == p)) ts.page = p;
+            if (ImGui::MenuItem(page_title(p), keys[i++], ts.page == p)) set_page(p);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Material")) {
@@ -376,12 +419,16 @@ void TutorApp::command_panel() {
             const std::string label = std::string(page_title(p)) + keys[i++];
             if (ImGui::Selectable(label.c_str(), ts.page == p, 0,
                                   ImVec2(ImGui::CalcTextSize(label.c_str()).x, 0)))
-                ts.page = p;
+                set_page(p);
         }
     } else {
-        ImGui::TextUnformatted(ts.scene().light_space == LightSpace::World
-                                   ? "Light given after gluLookAt: it stays put in the world. (s: swap)"
-                                   : "Light given before gluLookAt: it moves with the eye. (s: swap)");
+        const char* what = "";
+        switch (ts.scene().light_space) {
+        case LightSpace::World: what = "The light is given after gluLookAt: it stays put in the world. (s: swap)"; break;
+        case LightSpace::Eye: what = "The light is given before gluLookAt: it moves with the eye. (s: swap)"; break;
+        case LightSpace::Object: what = "The light is given with the model's rotation: it turns with the model. (s: swap)"; break;
+        }
+        ImGui::TextUnformatted(what);
     }
     const float help_h = 2 * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
     ImGui::BeginChild("##code", ImVec2(0, -help_h), false, ImGuiWindowFlags_HorizontalScrollbar);
@@ -404,9 +451,15 @@ void TutorApp::command_panel() {
         ImGui::TextUnformatted(command_.help().c_str());
         ImGui::PopStyleColor();
     } else {
-        ImGui::TextDisabled("%s",
-                            "Drag a number (Shift: fine). Double-click or Ctrl-click: type it. "
-                            "Right-click a colour: picker. r: reset, t: other tutor, F5: lecture.");
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[lecture_ ? ImGuiCol_Text : ImGuiCol_TextDisabled]);
+        ImGui::TextUnformatted(active_ == Tutor::LightMaterial
+                                   ? "Drag a number (Shift: fine). Double-click or Ctrl-click: type it. "
+                                     "Right-click a colour: picker. m l s: pages, r: reset, t: lightposition, "
+                                     "F5: lecture, Ctrl+Z: undo."
+                                   : "Drag a number (Shift: fine). Double-click or Ctrl-click: type it. "
+                                     "s: swap the order, m: model in the world view, r: reset, "
+                                     "t: lightmaterial, F5: lecture, Ctrl+Z: undo.");
+        ImGui::PopStyleColor();
     }
     ImGui::PopTextWrapPos();
     ImGui::End();

@@ -28,7 +28,7 @@ struct ImVec4;
 namespace gt::ui {
 
 // Shortcut keys, as the platform reports them (it maps its own key codes to these).
-enum class Key { M, L, S, R, T, Escape, Lecture /* F5 */, Fullscreen /* F11 */ };
+enum class Key { M, L, S, R, T, Escape, Lecture /* F5 */, Fullscreen /* F11 */, Undo, Redo };
 
 struct AppOptions {
     Tutor tutor = Tutor::LightMaterial;
@@ -55,6 +55,8 @@ struct TutorState {
     WorldCamera world_camera{};
     bool show_model_in_world = true;
     std::string last_good_model;  // the model to fall back to when a new one fails to load
+    CodeSize code_extent{};        // the largest code of its pages so far, at code scale 1
+    float code_extent_font_px = 0; //   measured in this font size
 };
 
 class TutorApp {
@@ -88,6 +90,8 @@ public:
     const Layout& layout() const { return layout_; }
     const CommandWindow& command_window() const { return command_; }
     const std::string& status() const { return status_; }
+    // One of the 19 classic materials (Ka, Kd, Ks, Se), as one undoable step.
+    void apply_preset(const std::string& name);
 
     // The last frame's layout, span hit rectangles, menu items and code, as JSON (for tests
     // that drive the real window with xdotool; see app/window.cpp GLTUTOR_LAYOUT_FILE).
@@ -102,7 +106,8 @@ private:
     void check_model(TutorState& ts);
     void open_model(const std::string& path);
     void reset();
-    void apply_preset(const std::string& name);
+    void set_page(Page p);
+    void undo(bool redo);
     void apply_fonts_if_needed();
     Viewport to_gl(const Rect& r, int fb_w, int fb_h) const;
     void clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const;

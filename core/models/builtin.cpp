@@ -112,7 +112,8 @@ Mesh make_sphere(int tess) {
         const double theta = kPi * i / stacks;
         for (int j = 0; j <= slices; ++j) {
             const double phi = 2 * kPi * (j % slices) / slices;
-            dvec3 p(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
+            dvec3 p(std::sin(theta) * std::sin(phi), std::cos(theta),
+                    std::sin(theta) * std::cos(phi));
             if (i == 0) p = {0, 1, 0};
             if (i == stacks) p = {0, -1, 0};
             b.vertex(p, p);
@@ -206,7 +207,8 @@ Mesh make_cone(int tess) {
         return dvec3(height * std::sin(phi), radius, height * std::cos(phi));
     };
     const uint32_t apex = b.vertex_count();
-    for (int j = 0; j < slices; ++j) b.vertex(dvec3(0, 1, 0), side_normal(2 * kPi * (j + 0.5) / slices));
+    for (int j = 0; j < slices; ++j)
+        b.vertex(dvec3(0, 1, 0), side_normal(2 * kPi * (j + 0.5) / slices));
     const uint32_t base = b.vertex_count();
     for (int i = 1; i <= stacks; ++i) {
         const double t = double(i) / stacks;  // 0 at the apex, 1 at the base
@@ -260,7 +262,8 @@ Mesh make_plane(int tess) {
     MeshBuilder b;
     b.reserve(size_t((n + 1) * (n + 1)), size_t(2 * n * n));
     for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) b.vertex(dvec3(2.0 * i / n - 1, 2.0 * j / n - 1, 0), dvec3(0, 0, 1));
+        for (int j = 0; j <= n; ++j)
+            b.vertex(dvec3(2.0 * i / n - 1, 2.0 * j / n - 1, 0), dvec3(0, 0, 1));
     auto at = [&](int i, int j) { return uint32_t(i * (n + 1) + j); };
     for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {

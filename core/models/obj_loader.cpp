@@ -55,7 +55,8 @@ constexpr size_t kMaxMaterialWarnings = 8;
 // Text for a one-line message: control bytes become '?', long strings are cut.
 std::string printable(std::string_view s, size_t max = 60) {
     std::string out;
-    for (char c : s.substr(0, max)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+    for (char c : s.substr(0, max))
+        out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
     if (s.size() > max) out += "...";
     return out;
 }
@@ -74,7 +75,8 @@ struct Problem {
 };
 
 // Reads a whole regular file; the outcome is the text or a problem (no line).
-std::optional<std::string> read_text(const std::string& path, uintmax_t limit, std::string& problem) {
+std::optional<std::string> read_text(const std::string& path, uintmax_t limit,
+                                     std::string& problem) {
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
     if (ec || !fs::exists(st)) {
@@ -139,7 +141,8 @@ std::optional<Problem> check_bytes(std::string_view text) {
         } else {
             char hex[8];
             std::snprintf(hex, sizeof hex, "0x%02x", c);
-            return Problem{line, std::string("control byte ") + hex + ": binary data, not a text file"};
+            return Problem{line,
+                           std::string("control byte ") + hex + ": binary data, not a text file"};
         }
     }
     return std::nullopt;
@@ -251,7 +254,8 @@ ObjScan scan_obj(const std::string& file, std::string_view text) {
     int32_t usemtl = -1;
 
     auto material_id = [&](std::string_view name, size_t line) {
-        auto [it, fresh] = material_ids.try_emplace(std::string(name), int32_t(s.material_names.size()));
+        auto [it, fresh] =
+            material_ids.try_emplace(std::string(name), int32_t(s.material_names.size()));
         if (fresh) {
             s.material_names.emplace_back(name);
             s.material_first_line.push_back(line);
@@ -272,7 +276,8 @@ ObjScan scan_obj(const std::string& file, std::string_view text) {
                 double d;
                 const NumberResult r = parse_real(tok, d);
                 if (r == NumberResult::NotANumber)
-                    fail(file, line, std::string(what) + ": '" + printable(tok) + "' is not a number");
+                    fail(file, line,
+                         std::string(what) + ": '" + printable(tok) + "' is not a number");
                 if (r == NumberResult::NotFinite)
                     fail(file, line, std::string(what) + " coordinate '" + printable(tok) +
                                          "' is not a finite number");
@@ -316,7 +321,8 @@ ObjScan scan_obj(const std::string& file, std::string_view text) {
                         present[1] = !part[1].empty();
                         part[2] = tok.substr(s2 + 1);
                         present[2] = true;
-                        if (part[2].find('/') != std::string_view::npos) part[2] = {};  // rejected below
+                        if (part[2].find('/') != std::string_view::npos)
+                            part[2] = {}; // rejected below
                     }
                 }
                 for (int k = 0; k < 3; ++k) {
@@ -330,17 +336,18 @@ ObjScan scan_obj(const std::string& file, std::string_view text) {
                                              " index 0 in a face (OBJ indices start at 1)");
                     const long long have = static_cast<long long>(s.counts[k]);
                     if (idx < 0 && -idx > have)
-                        fail(file, line, std::string(kKindName[k]) + " index " + std::to_string(idx) +
-                                             " out of range (" + std::to_string(have) + " " +
-                                             kKindName[k] + (have == 1 ? "" : "s") +
-                                             " defined before this line)");
+                        fail(file, line,
+                             std::string(kKindName[k]) + " index " + std::to_string(idx) +
+                                 " out of range (" + std::to_string(have) + " " + kKindName[k] +
+                                 (have == 1 ? "" : "s") + " defined before this line)");
                     if (idx > have) s.forward_refs.push_back({line, k, idx});
                 }
                 ++corners;  // at most half a line's bytes, far below 2^32
             }
             if (corners < 3)
-                fail(file, line, "face has " + std::to_string(corners) +
-                                     (corners == 1 ? " vertex" : " vertices") + ", needs at least 3");
+                fail(file, line,
+                     "face has " + std::to_string(corners) +
+                         (corners == 1 ? " vertex" : " vertices") + ", needs at least 3");
             s.face_corners.push_back(corners);
             s.corner_total += corners;
             s.face_material.push_back(usemtl);
@@ -367,9 +374,10 @@ ObjScan scan_obj(const std::string& file, std::string_view text) {
     for (const ForwardRef& r : s.forward_refs) {
         const size_t have = s.counts[r.kind];
         if (r.index > static_cast<long long>(have))
-            fail(file, r.line, std::string(kKindName[r.kind]) + " index " + std::to_string(r.index) +
-                                   " out of range (the file has " + std::to_string(have) + " " +
-                                   kKindName[r.kind] + (have == 1 ? "" : "s") + ")");
+            fail(file, r.line,
+                 std::string(kKindName[r.kind]) + " index " + std::to_string(r.index) +
+                     " out of range (the file has " + std::to_string(have) + " " +
+                     kKindName[r.kind] + (have == 1 ? "" : "s") + ")");
     }
     for (size_t f = 0; f < s.face_material.size(); ++f)
         if (s.face_material[f] < 0) s.face_material[f] = group_material[face_group[f]];
@@ -460,6 +468,8 @@ public:
     bool operator()(const std::string& mat_id, std::vector<tinyobj::material_t>* mats,
                     std::map<std::string, int>* mat_map, std::string* warn,
                     std::string* err) override {
+        // An empty name (doubled spaces on the mtllib line) is nothing to load, not a failure.
+        if (Tokens{mat_id}.remainder().empty()) return false;
         const fs::path p = fs::path(mat_id).is_absolute() ? fs::path(mat_id) : dir_ / mat_id;
         const std::string shown = printable(p.string(), 200);
         auto warn_user = [&](size_t line, const std::string& what) {
@@ -485,7 +495,8 @@ public:
             const tinyobj::material_t& tm = (*mats)[first + i];
             // Pair by order with the pre-scan, which trimmed the names the way usemtl is read.
             const bool paired = added == defs.size();
-            const std::string name = paired ? defs[i].first : std::string(Tokens{tm.name}.remainder());
+            const std::string name =
+                paired ? defs[i].first : std::string(Tokens{tm.name}.remainder());
             const unsigned keys = paired ? defs[i].second : (kKa | kKd | kKs | kKe | kNs);
             if (name.empty() || materials_.count(name)) continue;  // first definition wins
             Material m;  // GL's defaults for whatever the MTL leaves out
@@ -522,7 +533,8 @@ struct Collected {
     bool mismatch = false;
 };
 
-void on_vertex(void* user, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z, tinyobj::real_t) {
+void on_vertex(void* user, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z,
+               tinyobj::real_t) {
     auto& c = *static_cast<Collected*>(user);
     c.v.insert(c.v.end(), {x, y, z});
 }
@@ -549,7 +561,8 @@ void on_face(void* user, tinyobj::index_t* idx, int n) {
     const long long nn = static_cast<long long>(c.vn.size() / 3);
     for (uint32_t k = 0; k < expected; ++k) {
         // Raw OBJ indices: positive from 1, negative relative to what is defined so far.
-        const long long vi = idx[k].vertex_index > 0 ? idx[k].vertex_index - 1 : nv + idx[k].vertex_index;
+        const long long vi =
+            idx[k].vertex_index > 0 ? idx[k].vertex_index - 1 : nv + idx[k].vertex_index;
         long long ni = -1;
         if (idx[k].normal_index > 0) ni = idx[k].normal_index - 1;
         if (idx[k].normal_index < 0) ni = nn + idx[k].normal_index;
@@ -582,7 +595,8 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
         for (size_t k = b; k < e; ++k) {
             const glm::dvec3 p = position(c, c.corner_v[k]);
             const glm::dvec3 q = position(c, c.corner_v[k + 1 < e ? k + 1 : b]);
-            n += glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
+            n += glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x),
+                            (p.x - q.x) * (p.y + q.y));
         }
         facet[f] = n;
         for (size_t k = b; k < e; ++k) {
@@ -604,7 +618,8 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
     auto add_vertex = [&](uint32_t p, glm::dvec3 n) {
         const double len = glm::length(n);
         n = len > 0 && std::isfinite(len) ? n / len : glm::dvec3(0, 0, 1);
-        m.positions.insert(m.positions.end(), {c.v[3 * size_t(p)], c.v[3 * size_t(p) + 1], c.v[3 * size_t(p) + 2]});
+        m.positions.insert(m.positions.end(),
+                           {c.v[3 * size_t(p)], c.v[3 * size_t(p) + 1], c.v[3 * size_t(p) + 2]});
         m.normals.insert(m.normals.end(), {float(n.x), float(n.y), float(n.z)});
         return uint32_t(m.normals.size() / 3 - 1);
     };
@@ -636,7 +651,8 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
         std::vector<uint32_t> start(nv + 1, 0);
         for (size_t f = 0; f < nf; ++f)
             if (needs_normals[f])
-                for (size_t k = face_start[f]; k < face_start[f + 1]; ++k) ++start[c.corner_v[k] + 1];
+                for (size_t k = face_start[f]; k < face_start[f + 1]; ++k)
+                    ++start[c.corner_v[k] + 1];
         for (size_t i = 0; i < nv; ++i) start[i + 1] += start[i];
         std::vector<uint32_t> fill(start.begin(), start.end() - 1);
         std::vector<std::pair<uint32_t, uint32_t>> incident(start[nv]);  // (corner, face)
@@ -680,7 +696,8 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
                 // Corners meeting along the edge (p, q): a manifold edge has two.
                 for (size_t x = e + 1; x < e2; ++x) {
                     const uint32_t i = edges[e].second, j = edges[x].second;
-                    const double dot = glm::dot(unit[incident[b + i].second], unit[incident[b + j].second]);
+                    const double dot =
+                        glm::dot(unit[incident[b + i].second], unit[incident[b + j].second]);
                     if (dot > cos_crease) parent[find(i)] = find(j);
                 }
                 e = e2;
@@ -694,7 +711,8 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
                     // Opposite faces can cancel out; this face's own normal is then the answer,
                     // and a degenerate face's corner gets (0, 0, 1) from add_vertex.
                     const glm::dvec3& sum = fan_sum[r];
-                    fan_vertex[r] = add_vertex(p, glm::length(sum) > 0 ? sum : facet[incident[b + i].second]);
+                    fan_vertex[r] =
+                        add_vertex(p, glm::length(sum) > 0 ? sum : facet[incident[b + i].second]);
                 }
                 corner_vertex[incident[b + i].first] = fan_vertex[r];
             }
@@ -719,7 +737,8 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
     std::vector<size_t> order;
     for (size_t key = 0; key <= nmat; ++key)
         if (tri_count[key] > 0) order.push_back(key);
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return first_use[a] < first_use[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return first_use[a] < first_use[b]; });
 
     std::vector<uint32_t> offset(nmat + 1, 0);
     uint32_t total = 0;
@@ -729,7 +748,8 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
         g.index_count = 3 * tri_count[key];
         if (key > 0) {
             g.material_name = scan.material_names[key - 1];
-            if (auto it = materials.find(g.material_name); it != materials.end()) g.material = it->second;
+            if (auto it = materials.find(g.material_name); it != materials.end())
+                g.material = it->second;
         }
         m.groups.push_back(g);
         offset[key] = 3 * total;
@@ -791,9 +811,11 @@ Mesh load_obj_model(const std::string& path) {
     // The pre-scan and tinyobjloader must have seen the same file.
     if (c.mismatch || c.face != scan.face_corners.size() || c.v.size() != 3 * scan.counts[0] ||
         c.vn.size() != 3 * scan.counts[2])
-        fail(file, 0, "could not be read consistently (an OBJ construct this loader does not support)");
+        fail(file, 0,
+             "could not be read consistently (an OBJ construct this loader does not support)");
     for (size_t k = 0; k < c.corner_v.size(); ++k)
-        if (c.corner_v[k] >= scan.counts[0] || (c.corner_n[k] >= 0 && size_t(c.corner_n[k]) >= scan.counts[2]))
+        if (c.corner_v[k] >= scan.counts[0] ||
+            (c.corner_n[k] >= 0 && size_t(c.corner_n[k]) >= scan.counts[2]))
             fail(file, 0, "could not be read consistently (index out of range after parsing)");
 
     Mesh built = build(file, scan, c, materials);
@@ -805,13 +827,15 @@ Mesh load_obj_model(const std::string& path) {
         for (size_t i = 0; i < scan.material_names.size(); ++i) {
             if (materials.count(scan.material_names[i])) continue;
             if (++missing <= kMaxMaterialWarnings)
-                built.warnings.push_back(where(file, scan.material_first_line[i]) + ": warning: material '" +
-                                         printable(scan.material_names[i]) +
-                                         "' is not defined in any MTL file; using the panel's material");
+                built.warnings.push_back(
+                    where(file, scan.material_first_line[i]) + ": warning: material '" +
+                    printable(scan.material_names[i]) +
+                    "' is not defined in any MTL file; using the panel's material");
         }
         if (missing > kMaxMaterialWarnings)
-            built.warnings.push_back(file + ": warning: " + std::to_string(missing - kMaxMaterialWarnings) +
-                                     " more undefined materials");
+            built.warnings.push_back(
+                file + ": warning: " + std::to_string(missing - kMaxMaterialWarnings) +
+                " more undefined materials");
     }
     unitize(built);
     return built;

@@ -57,14 +57,15 @@ Sample evaluate(const std::array<glm::dvec3, 16>& cp, double u, double v) {
     return s;
 }
 
-// The outward normal at (u, v), not normalized; zero only if no nearby sample helps.
-glm::dvec3 outward_normal(const std::array<glm::dvec3, 16>& cp, double u, double v) {
-    auto good = [](const Sample& s, const glm::dvec3& n) {
+// The outward normal at (u, v), where the patch sampled as s; not normalized, and zero only if
+// no nearby sample helps either.
+glm::dvec3 outward_normal(const std::array<glm::dvec3, 16>& cp, const Sample& s, double u,
+                          double v) {
+    auto good = [](const Sample& q, const glm::dvec3& n) {
         // Relative test: a collapsed edge gives a cross product tiny next to its factors.
-        const double scale = glm::dot(s.du, s.du) + glm::dot(s.dv, s.dv);
+        const double scale = glm::dot(q.du, q.du) + glm::dot(q.dv, q.dv);
         return glm::dot(n, n) > 1e-18 * scale * scale && scale > 0;
     };
-    const Sample s = evaluate(cp, u, v);
     glm::dvec3 n = glm::cross(s.dv, s.du);
     if (good(s, n)) return n;
     // Step towards the patch interior: along u, along v, then both, a little further each time.
@@ -98,9 +99,10 @@ Mesh make_teapot(int per_patch) {
         for (int i = 0; i <= n; ++i) {
             for (int j = 0; j <= n; ++j) {
                 const double u = double(i) / n, v = double(j) / n;
-                const glm::dvec3 p = evaluate(cp, u, v).p;
-                glm::dvec3 nrm = outward_normal(cp, u, v);
-                if (glm::dot(nrm, nrm) == 0) nrm = p - glm::dvec3(0, 1.5, 0);  // never for this data
+                const Sample sample = evaluate(cp, u, v);
+                const glm::dvec3 p = sample.p;
+                glm::dvec3 nrm = outward_normal(cp, sample, u, v);
+                if (glm::dot(nrm, nrm) == 0) nrm = p - glm::dvec3(0, 1.5, 0); // never for this data
                 grid[static_cast<size_t>(i * side + j)] = p;
                 b.vertex(p, nrm);
             }

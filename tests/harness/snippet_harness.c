@@ -7,6 +7,10 @@
  * no libGLU). The snippets call draw_model(), which draws the model given for the job.
  *
  * Usage: snippet_harness JOBS
+ *        snippet_harness --matrices CALLS OUT
+ * The second form checks glu_exact.c against gltutor's executor matrix for matrix: CALLS has
+ * lines "lookat EX EY EZ CX CY CZ UX UY UZ" and "perspective FOVY ASPECT NEAR FAR"; OUT gets,
+ * per line, the 16 floats of the matrix each call leaves on an identity stack.
  * JOBS has one job per line: "INDEX WIDTH HEIGHT MESH OUT [VERTEX_SHADER FRAGMENT_SHADER]".
  * MESH is a binary mesh (format below, native byte order); OUT receives WIDTH*HEIGHT*4 bytes
  * of RGBA as glReadPixels returns them (bottom row first). The two shader files, when given,
@@ -19,6 +23,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/glu.h>
 #include <GL/osmesa.h>
 
 #include <stdint.h>
@@ -183,13 +188,52 @@ static void run_job(int index, int width, int height, const char *mesh, const ch
     free(pixels);
 }
 
+static void run_matrices(const char *calls_path, const char *out_path)
+{
+    const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0 };
+    unsigned char buffer[4 * 4 * 4];
+    OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, NULL);
+    FILE *calls = fopen(calls_path, "r"), *out = fopen(out_path, "wb");
+    char line[1024];
+
+    if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 4, 4))
+        fail("cannot create an OSMesa context", NULL);
+    if (!calls || !out)
+        fail("cannot open", calls_path);
+    glMatrixMode(GL_MODELVIEW);
+    while (fgets(line, sizeof line, calls)) {
+        double v[9];
+        GLfloat m[16];
+
+        glLoadIdentity();
+        if (sscanf(line, "lookat %lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3], &v[4],
+                   &v[5], &v[6], &v[7], &v[8]) == 9)
+            gluLookAt(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
+        else if (sscanf(line, "perspective %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3]) == 4)
+            gluPerspective(v[0], v[1], v[2], v[3]);
+        else
+            fail("bad matrix line", line);
+        glGetFloatv(GL_MODELVIEW_MATRIX, m);
+        if (fwrite(m, sizeof m, 1, out) != 1)
+            fail("cannot write", out_path);
+    }
+    fclose(calls);
+    if (fclose(out) != 0)
+        fail("cannot write", out_path);
+    OSMesaDestroyContext(ctx);
+}
+
 int main(int argc, char **argv)
 {
     char line[8192];
     FILE *jobs;
 
+    if (argc == 4 && strcmp(argv[1], "--matrices") == 0) {
+        run_matrices(argv[2], argv[3]);
+        return 0;
+    }
     if (argc != 2)
-        fail("usage: snippet_harness JOBS", NULL);
+        fail("usage: snippet_harness JOBS | --matrices CALLS OUT", NULL);
     jobs = fopen(argv[1], "r");
     if (!jobs)
         fail("cannot open", argv[1]);

@@ -1,0 +1,372 @@
+// test_window.cpp: the real window (GLFW, GLX) under a virtual X server, driven with xdotool
+// as a student drives it: drag a number and the picture and the saved state change; resize
+// and the layout follows; click the other tutor's tab; press s in lightposition and the code's
+// order and the lighting change; an idle window uses no CPU; screenshots at normal and lecture
+// size. Each test starts its own Xvfb (-displayfd picks a free display), the tutor with
+// GLTUTOR_LAYOUT_FILE so it reports where its numbers are, and reads back what it wrote.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "core/image.h"
+#include "test_helpers.h"
+
+using namespace gt;
+using namespace gt::test;
+using nlohmann::json;
+
+namespace {
+
+bool on_path(const char* tool) {
+    return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+bool wait_until(const std::function<bool()>& pred, double seconds = 10) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+        if (pred()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    }
+    return pred();
+}
+
+void pause_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+
+// A virtual X server owned by one test.
+class XServer {
+public:
+    XServer() {
+        int fds[2];
+        if (::pipe(fds) != 0) return;
+        pid_ = ::fork();
+        if (pid_ == 0) {
+            ::close(fds[0]);
+            const std::string fd = std::to_string(fds[1]);
+            ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1080x24",
+                     "-nolisten", "tcp", "-noreset", static_cast<char*>(nullptr));
+            ::_exit(127);
+        }
+        ::close(fds[1]);
+        char buf[32] = {};
+        size_t n = 0;
+        while (n < sizeof buf - 1) {  // Xvfb writes "N\n" when it is ready
+            const ssize_t r = ::read(fds[0], buf + n, sizeof buf - 1 - n);
+            if (r <= 0) break;
+            n += static_cast<size_t>(r);
+            if (std::memchr(buf, '\n', n)) break;
+        }
+        ::close(fds[0]);
+        if (n > 0) display_ = ":" + std::string(buf, std::strcspn(buf, "\n"));
+    }
+    ~XServer() {
+        if (pid_ > 0) {
+            ::kill(pid_, SIGTERM);
+            ::waitpid(pid_, nullptr, 0);
+        }
+    }
+    bool ok() const { return !display_.empty(); }
+    const std::string& display() const { return display_; }
+
+private:
+    pid_t pid_ = -1;
+    std::string display_;
+};
+
+// The tutor running in the virtual server.
+class RunningTutor {
+public:
+    RunningTutor(const XServer& x, const std::string& args, const std::string& name) : x_(x) {
+        dir_ = temp_dir() + "/" + name;
+        std::filesystem::remove_all(dir_);
+        std::filesystem::create_directories(dir_);
+        layout_path_ = dir_ + "/layout.json";
+        state_path_ = dir_ + "/state.json";
+        const std::string cmd = "exec env DISPLAY=" + x.display() + " GLTUTOR_LAYOUT_FILE=" + layout_path_ +
+                                " " + gltutor() + " --save-state-on-exit " + state_path_ + " " + args +
+                                " >" + dir_ + "/out.txt 2>" + dir_ + "/err.txt";
+        pid_ = ::fork();
+        if (pid_ == 0) {
+            ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+            ::_exit(127);
+        }
+    }
+    ~RunningTutor() {
+        if (pid_ > 0 && !exited_) {
+            ::kill(pid_, SIGTERM);
+            ::waitpid(pid_, nullptr, 0);
+        }
+    }
+
+    bool started() {
+        return wait_until([&] { return std::filesystem::exists(layout_path_) && !window().empty(); }, 20);
+    }
+    json layout() {
+        try {
+            return json::parse(slurp(layout_path_));
+        } catch (...) {
+            return json::object();
+        }
+    }
+    bool wait_layout(const std::function<bool(const json&)>& pred, double seconds = 10) {
+        return wait_until([&] {
+            const json j = layout();
+            return !j.empty() && pred(j);
+        }, seconds);
+    }
+    std::string window() {
+        if (window_.empty()) {
+            RunResult r = run("DISPLAY=" + x_.display() + " xdotool search --name '^gltutor$'");
+            if (r.status == 0 && !r.out.empty()) window_ = r.out.substr(0, r.out.find('\n'));
+        }
+        return window_;
+    }
+    void xdo(const std::string& args) {
+        const RunResult r = run("DISPLAY=" + x_.display() + " xdotool " + args);
+        EXPECT_EQ(r.status, 0) << "xdotool " << args << ": " << r.err;
+    }
+    void mouse(float x, float y) { xdo("mousemove --window " + window() + " " + std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(y))); }
+    void key(const std::string& k) { xdo("key " + k); }
+    Image screenshot(const std::string& name) {
+        const std::string path = dir_ + "/" + name + ".png";
+        const RunResult r = run("DISPLAY=" + x_.display() + " import -window " + window() + " png:" + path);
+        EXPECT_EQ(r.status, 0) << r.err;
+        return read_png(path);
+    }
+    // Esc, then the exit status and the saved state.
+    int quit() {
+        key("Escape");
+        int status = -1;
+        wait_until([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; }, 10);
+        exited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    json saved_state() { return json::parse(slurp(state_path_)); }
+    pid_t pid() const { return pid_; }
+    std::string err() { return slurp(dir_ + "/err.txt"); }
+
+private:
+    const XServer& x_;
+    pid_t pid_ = -1;
+    bool exited_ = false;
+    std::string dir_, layout_path_, state_path_, window_;
+};
+
+#define REQUIRE_X()                                                                          \
+    if (!on_path("Xvfb") || !on_path("xdotool") || !on_path("import"))                        \
+        GTEST_SKIP() << "needs Xvfb, xdotool and ImageMagick's import (apt-get install xvfb "   \
+                        "xdotool imagemagick)";                                               \
+    XServer xserver;                                                                          \
+    ASSERT_TRUE(xserver.ok()) << "Xvfb did not start"
+
+json span_of(const json& layout, const std::string& path, int component) {
+    for (const json& s : layout["spans"])
+        if (s["path"] == path && s["component"] == component) return s;
+    return json();
+}
+
+float cx(const json& rect) { return rect[0].get<float>() + rect[2].get<float>() / 2; }
+float cy(const json& rect) { return rect[1].get<float>() + rect[3].get<float>() / 2; }
+
+int changed_in(const Image& a, const Image& b, const json& rect) {
+    int n = 0;
+    const int x0 = rect[0].get<int>(), y0 = rect[1].get<int>();
+    const int x1 = x0 + rect[2].get<int>(), y1 = y0 + rect[3].get<int>();
+    for (int y = y0; y < y1 && y < a.height && y < b.height; ++y)
+        for (int x = x0; x < x1 && x < a.width && x < b.width; ++x) {
+            const uint8_t *p = a.at(x, y), *q = b.at(x, y);
+            n += std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 6;
+        }
+    return n;
+}
+
+}  // namespace
+
+TEST(Window, WithoutADisplayItSaysSoAndPointsToRender) {
+    const RunResult r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + gltutor());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("gltutor render"), std::string::npos) << r.err;
+}
+
+TEST(Window, DraggingANumberChangesThePictureAndTheState) {
+    REQUIRE_X();
+    RunningTutor t(xserver, "", "drag");
+    ASSERT_TRUE(t.started()) << t.err();
+    json l = t.layout();
+    const json kd = span_of(l, "material.front.diffuse", 0);
+    ASSERT_FALSE(kd.empty()) << l.dump();
+    EXPECT_EQ(kd["text"], "0.43");
+    const Image before = t.screenshot("before");
+    const float x = cx(kd["rect"]), y = cy(kd["rect"]);
+    t.mouse(x, y);
+    ASSERT_TRUE(t.wait_layout([](const json& j) {
+        return j["help"].get<std::string>().find("diffuse RGBA reflectance") != std::string::npos;
+    })) << "hovering a number shows its help line";
+    t.xdo("mousedown 1");
+    pause_ms(80);
+    for (int d = 10; d <= 60; d += 10) {
+        t.mouse(x + static_cast<float>(d), y);
+        pause_ms(40);
+    }
+    t.xdo("mouseup 1");
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return span_of(j, "material.front.diffuse", 0)["text"] == "0.73"; }))
+        << t.layout()["code"];
+    pause_ms(150);
+    const Image after = t.screenshot("after");
+    EXPECT_GT(changed_in(before, after, t.layout()["screen"]), 2000) << "the screen view changed";
+    EXPECT_EQ(t.quit(), 0);
+    const json st = t.saved_state();
+    EXPECT_NEAR(st["material"]["front"]["diffuse"][0].get<float>(), 0.427451f + 0.3f, 0.01f) << st.dump();
+    EXPECT_EQ(st["material"]["front"]["diffuse"][1].get<float>(), 0.470588f) << "only the dragged number";
+}
+
+TEST(Window, ResizingRelaysOutTheThreeParts) {
+    REQUIRE_X();
+    RunningTutor t(xserver, "", "resize");
+    ASSERT_TRUE(t.started()) << t.err();
+    const json a = t.layout();
+    EXPECT_EQ(a["window"], json::parse("[1280, 800]"));
+    t.xdo("windowsize " + t.window() + " 1700 1000");
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["window"] == json::parse("[1700, 1000]"); }))
+        << t.layout()["window"];
+    const json b = t.layout();
+    auto area = [](const json& r) { return r[2].get<float>() * r[3].get<float>(); };
+    EXPECT_GT(area(b["screen"]), area(a["screen"]));
+    EXPECT_GT(area(b["world"]), area(a["world"]));
+    EXPECT_EQ(b["menu"][2].get<float>(), 1700);
+    // The parts tile the window below the menu bar.
+    EXPECT_NEAR(area(b["screen"]) + area(b["world"]) + area(b["command"]),
+                1700 * (1000 - b["menu"][3].get<float>()), 1.0);
+    // The numbers moved with the command window and are still where the layout says.
+    const json kd = span_of(b, "material.front.shininess", 0);
+    ASSERT_FALSE(kd.empty());
+    t.mouse(cx(kd["rect"]), cy(kd["rect"]));
+    EXPECT_TRUE(t.wait_layout([](const json& j) {
+        return j["help"].get<std::string>().find("specular exponent") != std::string::npos;
+    }));
+    const Image img = t.screenshot("resized");
+    EXPECT_EQ(img.width, 1700);
+    EXPECT_EQ(img.height, 1000);
+    EXPECT_EQ(t.quit(), 0);
+}
+
+TEST(Window, ClickingTheOtherTutorsTabSwitchesAndEachKeepsItsState) {
+    REQUIRE_X();
+    RunningTutor t(xserver, "", "tabs");
+    ASSERT_TRUE(t.started()) << t.err();
+    json l = t.layout();
+    EXPECT_EQ(l["tutor"], "lightmaterial");
+    const json tab = l["tabs"]["lightposition"];
+    t.mouse(cx(tab), cy(tab));
+    pause_ms(100);
+    t.xdo("click 1");
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["tutor"] == "lightposition"; })) << t.layout().dump();
+    l = t.layout();
+    EXPECT_NE(l["code"].get<std::string>().find("gluLookAt("), std::string::npos);
+    EXPECT_NE(l["code"].get<std::string>().find("1.50 , 1.00 , 1.00 , 0.00"), std::string::npos) << l["code"];
+    // t goes back, to the same state.
+    t.mouse(cx(l["screen"]), cy(l["screen"]));
+    t.key("t");
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["tutor"] == "lightmaterial"; }));
+    EXPECT_NE(t.layout()["code"].get<std::string>().find("-2.00 , 2.00 , 2.00 , 1.00"), std::string::npos);
+    EXPECT_EQ(t.quit(), 0);
+}
+
+TEST(Window, LightPositionSSwapsTheOrderAndTheLighting) {
+    REQUIRE_X();
+    // From the side, so that eye and world coordinates differ visibly.
+    const std::string state = temp_dir() + "/side.json";
+    write_text(state, R"({"tutor": "lightposition", "camera": {"eye": [2, 0, 1]}})");
+    RunningTutor t(xserver, "--state " + state, "swap");
+    ASSERT_TRUE(t.started()) << t.err();
+    const json a = t.layout();
+    const std::string code_a = a["code"];
+    EXPECT_LT(code_a.find("gluLookAt("), code_a.find("glLightfv(GL_LIGHT0, GL_POSITION, light_pos);")) << code_a;
+    const Image before = t.screenshot("before");
+    t.mouse(cx(a["screen"]), cy(a["screen"]));
+    t.key("s");
+    ASSERT_TRUE(t.wait_layout([&](const json& j) { return j["code"] != code_a; }));
+    const std::string code_b = t.layout()["code"];
+    EXPECT_EQ(t.layout()["screen"], a["screen"]) << "the views stay put when the code changes";
+    EXPECT_GT(code_b.find("gluLookAt("), code_b.find("glLightfv(GL_LIGHT0, GL_POSITION, light_pos);")) << code_b;
+    pause_ms(150);
+    const Image after = t.screenshot("after");
+    EXPECT_GT(changed_in(before, after, a["screen"]), 2000) << "the light moved with the eye";
+    // m hides the model in the world view (the screen view stays).
+    t.key("m");
+    pause_ms(300);
+    const Image no_model = t.screenshot("no_model");
+    EXPECT_GT(changed_in(after, no_model, a["world"]), 200);
+    EXPECT_EQ(changed_in(after, no_model, a["screen"]), 0);
+    EXPECT_EQ(t.quit(), 0);
+    EXPECT_EQ(t.saved_state()["light_space"], "eye");
+}
+
+TEST(Window, AnIdleWindowUsesNoCpu) {
+    REQUIRE_X();
+    RunningTutor t(xserver, "", "idle");
+    ASSERT_TRUE(t.started()) << t.err();
+    pause_ms(500);
+    auto cpu_ticks = [&] {
+        std::ifstream in("/proc/" + std::to_string(t.pid()) + "/stat");
+        std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::istringstream ss(s.substr(s.rfind(')') + 2));
+        std::string field;
+        long utime = 0, stime = 0;
+        for (int i = 3; i <= 15 && ss >> field; ++i) {
+            if (i == 14) utime = std::stol(field);
+            if (i == 15) stime = std::stol(field);
+        }
+        return utime + stime;
+    };
+    const long t0 = cpu_ticks();
+    pause_ms(2000);
+    const long used = cpu_ticks() - t0;
+    // The process is `sh -c exec gltutor`, so the pid is the tutor's. A clock tick is 10 ms:
+    // allow 5 ticks in 2 s (2.5 %).
+    EXPECT_LE(used, 5) << "an idle window should sleep in glfwWaitEvents";
+    EXPECT_EQ(t.quit(), 0);
+}
+
+TEST(Window, ScreenshotsAtNormalAndLectureSize) {
+    REQUIRE_X();
+    for (const bool lecture : {false, true}) {
+        const std::string name = lecture ? "lecture" : "normal";
+        const std::string png = temp_dir() + "/window-" + name + ".png";
+        const std::string layout = temp_dir() + "/window-" + name + ".json";
+        std::filesystem::remove(png);
+        const RunResult r = run("env DISPLAY=" + xserver.display() + " GLTUTOR_LAYOUT_FILE=" + layout +
+                                " " + gltutor() + (lecture ? " --lecture --window-size 1920x1080" : "") +
+                                " --screenshot " + png + " --frames 3");
+        ASSERT_EQ(r.status, 0) << r.err;
+        const Image img = read_png(png);
+        EXPECT_EQ(img.width, lecture ? 1920 : 1280);
+        EXPECT_EQ(img.height, lecture ? 1080 : 800);
+        const json l = json::parse(slurp(layout));
+        EXPECT_EQ(l["lecture"], lecture);
+        if (lecture) {
+            EXPECT_GE(l["code_font_px"].get<float>(), 32) << "code at least 32 px at 1920x1080";
+        }
+        // The command window has text in it (not one flat colour), and the screen view a model.
+        for (const char* part : {"command", "screen"}) {
+            const json rect = l[part];
+            const uint8_t* c0 = img.at(rect[0].get<int>() + 2, rect[1].get<int>() + rect[3].get<int>() - 3);
+            int differ = 0;
+            for (int y = rect[1].get<int>(); y < rect[1].get<int>() + rect[3].get<int>(); y += 3)
+                for (int x = rect[0].get<int>(); x < rect[0].get<int>() + rect[2].get<int>(); x += 3)
+                    differ += std::abs(img.at(x, y)[0] - c0[0]) > 30;
+            EXPECT_GT(differ, 500) << name << " " << part;
+        }
+    }
+}
