@@ -9,6 +9,8 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -181,4 +183,88 @@ TEST(ModelsRender, TeapotLidTopIsLitSmoothly) {
         EXPECT_LE(hi - lo, 3.0f);           // smooth
         EXPECT_GE(lo, 0.97f * brightest);    // and facing the light, as the top of the lid does
     }
+}
+
+namespace {
+
+std::vector<std::string> shared_models() {
+    std::vector<std::string> out;
+    for (const char* obj : {"soccerball.obj", "al.obj"}) {
+        const std::string p = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/" + obj;
+        if (std::filesystem::exists(p)) out.push_back(p);
+    }
+    return out;
+}
+
+// Pixels that are not the tutor's grey background.
+int model_pixel_count(const Image& img, const Scene& s) {
+    const auto bg = [&](int c) { return static_cast<int>(std::lround(s.clear_color[c] * 255)); };
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const uint8_t* p = img.at(x, y);
+            if (std::abs(p[0] - bg(0)) > 1 || std::abs(p[1] - bg(1)) > 1 || std::abs(p[2] - bg(2)) > 1) ++n;
+        }
+    return n;
+}
+
+}  // namespace
+
+// Every built-in and both shared OBJ models, in each tutor's own default scene.
+TEST(ModelsRender, EveryModelRendersInBothTutors) {
+    std::vector<std::string> models = builtin_model_names();
+    const std::vector<std::string> shared = shared_models();
+    if (shared.size() < 2)
+        std::printf("[ skipped ] the shared OBJ models are absent (%s); built-ins only\n",
+                    GLTUTOR_SHARED_MODELS_DIR);
+    models.insert(models.end(), shared.begin(), shared.end());
+    for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition})
+        for (const std::string& m : models) {
+            Scene s = default_scene(t);
+            s.model.name = m;
+            const Image img = render(s);
+            SCOPED_TRACE(std::string(tutor_name(t)) + " " + m);
+            // Unitized: every model covers a fair part of the view; from lightmaterial's eye at
+            // distance 3 none overflows it (lightposition's eye at 2 is close enough for a
+            // cube's front face to fill the view).
+            const int n = model_pixel_count(img, s);
+            EXPECT_GT(n, kW * kH / 30);
+            if (t == Tutor::LightMaterial) {
+                EXPECT_LT(n, kW * kH * 9 / 10);
+            }
+        }
+}
+
+// lightposition draws an OBJ model in its MTL materials (the soccer ball's white and black
+// patches); lightmaterial draws it all in the panel's material.
+TEST(ModelsRender, ObjMaterialsInLightpositionPanelMaterialInLightmaterial) {
+    const std::string ball = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/soccerball.obj";
+    if (!std::filesystem::exists(ball)) GTEST_SKIP() << ball << " is absent";
+    auto dark_and_bright = [](const Image& img, const Scene& s) {
+        int dark = 0, bright = 0;
+        const int bg = static_cast<int>(std::lround(s.clear_color[0] * 255));
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                const uint8_t* p = img.at(x, y);
+                if (std::abs(p[0] - bg) <= 1 && std::abs(p[1] - bg) <= 1 && std::abs(p[2] - bg) <= 1) continue;
+                const float l = luminance(p);
+                if (l < 40) ++dark;
+                if (l > 150 && std::abs(p[0] - p[2]) < 12) ++bright;  // white, not Pewter's blue
+            }
+        return std::pair{dark, bright};
+    };
+    Scene pos = default_scene(Tutor::LightPosition);
+    pos.model.name = ball;
+    const auto [pos_dark, pos_white] = dark_and_bright(render(pos), pos);
+    EXPECT_GT(pos_dark, 500) << "black patches";
+    EXPECT_GT(pos_white, 500) << "white patches";
+
+    Scene mat = default_scene(Tutor::LightMaterial);
+    mat.model.name = ball;
+    mat.front.diffuse = {0.2f, 0.4f, 1, 1};  // a blue panel material: nothing comes out white
+    mat.front.specular = {0, 0, 0, 1};
+    const auto [mat_dark, mat_white] = dark_and_bright(render(mat), mat);
+    EXPECT_EQ(mat_white, 0);
+    std::printf("[ info ] soccer ball: lightposition %d dark, %d white pixels; lightmaterial %d white\n",
+                pos_dark, pos_white, mat_white);
 }
