@@ -34,6 +34,11 @@ if(GLTUTOR_FUZZ)
 endif()
 if(GLTUTOR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC's flow analysis sees through the sanitizers' checks poorly and reports
+  # maybe-uninitialized inside libstdc++ (<regex>, <optional>); the normal build keeps it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
