@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -35,8 +36,24 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     WindowState& ws = state_of(w);
     if (!ws.app || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
     if (mods & GLFW_MOD_CONTROL) {
+        // TutorApp ignores these while ImGui has a text field (a path being typed): there
+        // Ctrl+C copies the field's text, through ImGui, which also gets the key.
         if (key == GLFW_KEY_Z) ws.app->key((mods & GLFW_MOD_SHIFT) ? ui::Key::Redo : ui::Key::Undo);
         if (key == GLFW_KEY_Y) ws.app->key(ui::Key::Redo);
+        if (action == GLFW_PRESS) {
+            if (key == GLFW_KEY_S) ws.app->key(ui::Key::SaveSession);
+            if (key == GLFW_KEY_O) ws.app->key(ui::Key::OpenFile);
+            if (key == GLFW_KEY_C) ws.app->key(ui::Key::CopyCode);
+            if (key == GLFW_KEY_E) ws.app->key(ui::Key::ExportCode);
+        }
+        return;
+    }
+    if (key == GLFW_KEY_F12 && action == GLFW_PRESS) {
+        ws.app->key((mods & GLFW_MOD_SHIFT) ? ui::Key::SaveWindowPng : ui::Key::SaveScreenPng);
+        return;
+    }
+    if (key == GLFW_KEY_R && (mods & GLFW_MOD_SHIFT) && action == GLFW_PRESS) {
+        ws.app->key(ui::Key::ResetAll);
         return;
     }
     if (action == GLFW_REPEAT || (mods & (GLFW_MOD_ALT | GLFW_MOD_SUPER))) return;
@@ -46,10 +63,24 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_S: ws.app->key(ui::Key::S); break;
     case GLFW_KEY_R: ws.app->key(ui::Key::R); break;
     case GLFW_KEY_T: ws.app->key(ui::Key::T); break;
+    case GLFW_KEY_C: ws.app->key(ui::Key::C); break;
     case GLFW_KEY_ESCAPE: ws.app->key(ui::Key::Escape); break;
     case GLFW_KEY_F5: ws.app->key(ui::Key::Lecture); break;
     case GLFW_KEY_F11: ws.app->key(ui::Key::Fullscreen); break;
-    default: break;
+    // The lecture's keys (ui/lecture_panel.h, ui/inspector_panel.h).
+    case GLFW_KEY_F: ws.app->key(ui::Key::Flat); break;
+    case GLFW_KEY_W: ws.app->key(ui::Key::Wireframe); break;
+    case GLFW_KEY_P: ws.app->key(ui::Key::Shading); break;
+    case GLFW_KEY_A: ws.app->key(ui::Key::Animate); break;
+    case GLFW_KEY_I: ws.app->key(ui::Key::Inspector); break;
+    case GLFW_KEY_G: ws.app->key(ui::Key::Shader); break;
+    case GLFW_KEY_F6: ws.app->key(ui::Key::LecturePanel); break;
+    default:
+        if (key >= GLFW_KEY_0 && key <= GLFW_KEY_7)
+            ws.app->key(static_cast<ui::Key>(static_cast<int>(ui::Key::Light0) + key - GLFW_KEY_0));
+        else if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_7)
+            ws.app->key(static_cast<ui::Key>(static_cast<int>(ui::Key::Light0) + key - GLFW_KEY_KP_0));
+        break;
     }
 }
 
@@ -88,6 +119,21 @@ int run_window(const WindowOptions& opt) {
     ui::AppOptions ao;
     ao.tutor = opt.tutor;
     if (opt.state_path) ao.state = load_scene_file(*opt.state_path, opt.tutor);
+    // The last session comes back unless the command line says what to start with.
+    const std::string session_path = default_session_path();
+    if (!opt.fresh && !opt.state_path && !opt.model && !session_path.empty() &&
+        std::filesystem::exists(session_path)) {
+        try {
+            ao.session = load_session_file(session_path);
+        } catch (const std::exception& e) {
+            // Keep the unreadable file for the student to look at; quitting writes a new one.
+            const std::string kept = session_path + ".broken";
+            std::error_code ec;
+            std::filesystem::rename(session_path, kept, ec);
+            ao.startup_note = std::string("The last session was not restored: ") + e.what() +
+                              (ec ? "" : " (kept as " + kept + ")");
+        }
+    }
     ao.model = opt.model;
     ao.lecture = opt.lecture;
 
@@ -165,6 +211,15 @@ int run_window(const WindowOptions& opt) {
             }
             if (opt.save_state_on_exit)
                 write_file_atomic(*opt.save_state_on_exit, scene_to_json(app.active().scene()));
+            // Closed by the student (Esc, the window's close button): keep the session for next
+            // time. A --screenshot run is a picture, not a session.
+            if (!opt.screenshot && !session_path.empty()) {
+                try {
+                    save_session_file(session_path, app.session());
+                } catch (const std::exception& e) {
+                    std::cerr << "gltutor: error: the session was not saved: " << e.what() << "\n";
+                }
+            }
         } catch (const std::exception& e) {
             std::cerr << "gltutor: error: " << e.what() << "\n";
             status = kExitBadInput;

@@ -53,6 +53,13 @@ glm::mat4 model_matrix(const Scene& s) {
            glm::scale(glm::mat4(1.0f), glm::vec3(s.model_scale[0], s.model_scale[1], s.model_scale[2]));
 }
 
+glm::vec3 light_marker_colour(const Light& l) {
+    const glm::vec3 d(l.diffuse[0], l.diffuse[1], l.diffuse[2]);
+    const float m = std::max({d.r, d.g, d.b});
+    if (m <= 0.001f) return glm::vec3(0.6f);
+    return d * (std::max(m, 0.7f) / m);
+}
+
 glm::mat4 projection_matrix(const Camera& c, float aspect) {
     return glm::mat4(glu_perspective(c.fovy, aspect, c.znear, c.zfar));
 }
@@ -259,7 +266,8 @@ void draw_lights(const Scene& s) {
             p = r * p;
             dir = glm::mat3(r) * dir;
         }
-        glColor3f(1.0f, 1.0f, 0.4f);
+        const glm::vec3 colour = light_marker_colour(l);
+        glColor3fv(glm::value_ptr(colour));
         if (p.w == 0) {
             // A directional light: a line from far away toward the origin.
             const glm::vec3 d = glm::length(glm::vec3(p)) > 0 ? glm::normalize(glm::vec3(p))
@@ -280,7 +288,15 @@ void draw_lights(const Scene& s) {
         glColor3f(0.6f, 0.6f, 0.3f);
         line(pos, glm::vec3(pos.x, 0, pos.z));
         glEnd();
-        glColor3f(1.0f, 1.0f, 0.4f);
+        // A dark rim under the marker so a pale light reads on the pale model.
+        glColor3f(0.05f, 0.05f, 0.05f);
+        glPointSize(13);
+        glDepthMask(GL_FALSE);  // the marker itself, at the same depth, must still pass
+        glBegin(GL_POINTS);
+        glVertex3fv(glm::value_ptr(pos));
+        glEnd();
+        glDepthMask(GL_TRUE);
+        glColor3fv(glm::value_ptr(colour));
         glPointSize(10);
         glBegin(GL_POINTS);
         glVertex3fv(glm::value_ptr(pos));

@@ -77,5 +77,8 @@ glm::mat4 projection_matrix(const Camera& c, float aspect);
 // The model's rotation (glRotatef x, y, z), and with its glScalef: what the Model section does.
 glm::mat4 model_rotation_matrix(const Scene& s);
 glm::mat4 model_matrix(const Scene& s);
+// A light's marker colour in the world view (and in the UI's light buttons): its diffuse hue,
+// lifted so that a dim light still shows; grey for a black one (GL's default for lights 1..7).
+glm::vec3 light_marker_colour(const Light& l);
 
 }  // namespace gt

@@ -100,6 +100,9 @@ bool apply_scene_preset(Scene& s, const std::string& name) {
         s.front.emission = {0, 0, 0, 1};
         s.front.shininess = 100;
         s.model = ModelChoice{"teapot", 10};
+        // Material ambient 1 under the global 0.2 is exactly the default grey clear colour:
+        // on black the teapot stands out.
+        s.clear_color = {0, 0, 0, 1};
         return true;
     }
     if (name == "light-with-camera") {

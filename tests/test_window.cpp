@@ -18,7 +18,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "core/export.h"
 #include "core/image.h"
+#include "core/params.h"
+#include "core/state_json.h"
 #include "test_helpers.h"
 
 using namespace gt;
@@ -26,6 +29,13 @@ using namespace gt::test;
 using nlohmann::json;
 
 namespace {
+
+// Every tutor these tests start restores and saves its session under XDG_CONFIG_HOME: point it
+// at this test's own directory, never at the real ~/.config.
+const bool kConfigIsolated = [] {
+    ::setenv("XDG_CONFIG_HOME", (temp_dir() + "/xdg-config").c_str(), 1);
+    return true;
+}();
 
 bool on_path(const char* tool) {
     return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
@@ -369,4 +379,170 @@ TEST(Window, ScreenshotsAtNormalAndLectureSize) {
             EXPECT_GT(differ, 500) << name << " " << part;
         }
     }
+}
+
+// Ctrl+S asks where the first time, then the file is there; Ctrl+C puts the exact snippet on the
+// X clipboard (through GLFW); in a text field Ctrl+C copies the field's text instead; quitting
+// saves the session under XDG_CONFIG_HOME.
+TEST(Window, CtrlSSavesTheSessionAndCtrlCCopiesTheCode) {
+    REQUIRE_X();
+    ASSERT_TRUE(kConfigIsolated);
+    const std::string config = std::getenv("XDG_CONFIG_HOME");
+    std::filesystem::remove_all(config);
+    RunningTutor t(xserver, "", "keys");
+    ASSERT_TRUE(t.started()) << t.err();
+    const std::string path = temp_dir() + "/keys/lesson.json";
+    // The first key can arrive before the new window has the focus; pressing again is harmless
+    // (Ctrl+S with the dialog open does nothing).
+    t.mouse(100, 100);
+    bool asked = false;
+    for (int i = 0; i < 5 && !asked; ++i) {
+        t.key("ctrl+s");
+        asked = t.wait_layout([](const json& j) { return j["dialog"] == "Save session"; }, 2);
+    }
+    ASSERT_TRUE(asked) << t.layout().dump();
+    pause_ms(100);
+    t.xdo("type --delay 5 '" + path + "'");
+    t.xdo("keydown Return");  // held over a frame, as for ImGui's Ctrl+C below
+    pause_ms(120);
+    t.xdo("keyup Return");
+    ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(path); })) << t.layout()["status"];
+    const Session saved = load_session_file(path);
+    EXPECT_TRUE(saved.scenes[0] == default_scene(Tutor::LightMaterial));
+    ASSERT_TRUE(t.wait_layout([&](const json& j) { return j["session_path"] == path && j["dialog"] == ""; }));
+
+    t.key("ctrl+c");
+    ASSERT_TRUE(t.wait_layout([](const json& j) {
+        return j["status"].get<std::string>().find("lines to the clipboard") != std::string::npos;
+    })) << t.layout()["status"];
+    if (!on_path("xclip")) {
+        std::cout << "[ SKIPPED  ] the clipboard's contents: xclip is not installed (apt-get install xclip)\n";
+    } else {
+        const json l = t.layout();
+        ExportOptions eo;
+        eo.width = static_cast<int>(std::lround(l["screen"][2].get<float>()));
+        eo.height = static_cast<int>(std::lround(l["screen"][3].get<float>()));
+        const std::string clip_cmd = "DISPLAY=" + xserver.display() + " timeout 5 xclip -o -selection clipboard";
+        RunResult clip = run(clip_cmd);
+        EXPECT_EQ(clip.status, 0) << clip.err;
+        EXPECT_EQ(clip.out, export_snippet(default_scene(Tutor::LightMaterial), eo));
+        // In a text field, Ctrl+C is the field's: the path, not the code.
+        t.key("ctrl+o");
+        ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dialog"] == "Open session or state"; }));
+        pause_ms(150);
+        // Held for a few frames: ImGui 1.86 reads key state per frame, and xdotool's press and
+        // release would otherwise land in the same one.
+        for (const char* k : {"ctrl+a", "ctrl+c"}) {
+            t.xdo(std::string("keydown ") + k);
+            pause_ms(120);
+            t.xdo(std::string("keyup ") + k);
+            pause_ms(60);
+        }
+        ASSERT_TRUE(wait_until([&] { return run(clip_cmd).out == path; }, 5)) << run(clip_cmd).out;
+        t.xdo("keydown Escape");
+        pause_ms(120);
+        t.xdo("keyup Escape");
+        ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dialog"] == ""; }));
+    }
+    // A second Ctrl+S writes the same file without asking.
+    std::filesystem::remove(path);
+    t.key("ctrl+s");
+    EXPECT_TRUE(wait_until([&] { return std::filesystem::exists(path); })) << t.layout()["status"];
+    EXPECT_EQ(t.layout()["dialog"], "");
+    EXPECT_EQ(t.quit(), 0);
+    // Quitting kept the session for next time.
+    const std::string last = config + "/gltutor/session.json";
+    ASSERT_TRUE(std::filesystem::exists(last));
+    EXPECT_TRUE(load_session_file(last) == saved);
+}
+
+// At start the window restores the last session (from XDG_CONFIG_HOME), unless --fresh.
+TEST(Window, RestoresTheLastSessionUnlessFresh) {
+    REQUIRE_X();
+    const std::string dir = temp_dir() + "/restore";
+    std::filesystem::remove_all(dir);
+    Session ses;
+    ses.active = Tutor::LightPosition;
+    ses.pages = {"light_model", "all_code"};
+    ses.scenes[0].front = *find_preset("Obsidian");
+    ses.scenes[1].camera.eye = {2.5f, 1.25f, 3};
+    ses.scenes[1].light_space = LightSpace::Eye;
+    save_session_file(dir + "/config/gltutor/session.json", ses);
+    for (const bool fresh : {false, true}) {
+        const std::string st = dir + (fresh ? "/fresh.json" : "/restored.json");
+        const std::string lay = dir + (fresh ? "/fresh-layout.json" : "/restored-layout.json");
+        const RunResult r = run("env DISPLAY=" + xserver.display() + " XDG_CONFIG_HOME=" + dir + "/config" +
+                                " GLTUTOR_LAYOUT_FILE=" + lay + " " + gltutor() + (fresh ? " --fresh" : "") +
+                                " --screenshot " + dir + "/shot.png --save-state-on-exit " + st);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const Scene got = load_scene_file(st, Tutor::LightMaterial);
+        const json l = json::parse(slurp(lay));
+        if (fresh) {
+            EXPECT_TRUE(got == default_scene(Tutor::LightMaterial)) << slurp(st);
+            EXPECT_EQ(l["page"], "Material");
+        } else {
+            EXPECT_TRUE(got == ses.scenes[1]) << slurp(st);
+            EXPECT_EQ(l["tutor"], "lightposition");
+            EXPECT_EQ(l["page"], "All code");
+        }
+    }
+    // A --screenshot run is a picture, not a session: the file is as it was.
+    EXPECT_TRUE(load_session_file(dir + "/config/gltutor/session.json") == ses);
+    // A broken session file is kept aside and the window says so.
+    write_text(dir + "/config/gltutor/session.json", "{\"gltutor_session\": 1,\n  \"active\": 7}\n");
+    const RunResult r = run("env DISPLAY=" + xserver.display() + " XDG_CONFIG_HOME=" + dir + "/config" +
+                            " GLTUTOR_LAYOUT_FILE=" + dir + "/broken-layout.json " + gltutor() +
+                            " --screenshot " + dir + "/shot.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string status = json::parse(slurp(dir + "/broken-layout.json"))["status"];
+    EXPECT_NE(status.find("not restored"), std::string::npos) << status;
+    EXPECT_NE(status.find("session.json:2:"), std::string::npos) << status;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/config/gltutor/session.json.broken"));
+}
+
+// The lecture's keys in the real window: f, w, 3 and a reach the tutor through GLFW, the echo
+// shows their code, the orbit redraws by itself until a stops it, and a click on the model
+// opens the inspector (ui/lecture_panel.h, ui/inspector_panel.h).
+TEST(Window, LectureKeysAndTheInspectorClick) {
+    REQUIRE_X();
+    RunningTutor t(xserver, "", "lecture_keys");
+    ASSERT_TRUE(t.started()) << t.err();
+    const json a = t.layout();
+    t.mouse(cx(a["screen"]), cy(a["screen"]) - 40);
+    t.key("f");
+    ASSERT_TRUE(t.wait_layout([](const json& j) {
+        return j["code"].get<std::string>().find("glShadeModel(GL_FLAT);") != std::string::npos;
+    })) << t.layout()["code"];
+    t.key("w");
+    ASSERT_TRUE(t.wait_layout([](const json& j) {
+        return j["code"].get<std::string>().find("glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);") != std::string::npos;
+    }));
+    t.key("w");
+    t.key("w");  // back to fill
+    t.key("3");
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["light"] == 3; }));
+    t.key("0");
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["light"] == 0; }));
+    // The orbit: frames keep coming (the layout's frame count rises) with no input at all.
+    const std::string still = t.layout()["code"];
+    t.key("a");
+    ASSERT_TRUE(t.wait_layout([&](const json& j) { return j["code"] != still; })) << "the light moves";
+    const int f0 = t.layout()["frame"];
+    pause_ms(600);
+    const int f1 = t.layout()["frame"];
+    EXPECT_GT(f1 - f0, 10) << "the orbit redraws by itself";
+    t.key("a");
+    pause_ms(1500);  // the changed numbers' highlight fades
+    const int f2 = t.layout()["frame"];
+    pause_ms(600);
+    EXPECT_LE(t.layout()["frame"].get<int>() - f2, 2) << "stopped: idle again";
+    // A click (no drag) on the model inspects it.
+    t.mouse(cx(a["screen"]) + a["screen"][2].get<float>() * 0.1f, cy(a["screen"]));
+    pause_ms(150);
+    t.xdo("mousedown 1");
+    pause_ms(120);  // a hand's click
+    t.xdo("mouseup 1");
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["inspector"][2].get<float>() > 100; }))
+        << t.layout().dump();
+    EXPECT_EQ(t.quit(), 0);
 }

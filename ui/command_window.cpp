@@ -80,7 +80,51 @@ void CommandWindow::cancel(Editor& ed) {
     }
 }
 
-void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st) {
+// A line counts as changed when its text was not on the previous frame: a drag rewrites the
+// declaration it edits, and a line that appears (glEnable of a light) is new. Lines that only
+// moved (s swapping the order) keep their age. Matching by text rather than by index keeps an
+// inserted line from marking every line below it.
+void CommandWindow::track_changed_lines(const std::string& text, const std::string& context, double now) {
+    constexpr double kNever = -1e30;
+    std::vector<std::string> lines;
+    for (const Line& l : split_lines(text)) lines.push_back(text.substr(l.begin, l.end - l.begin));
+    std::vector<double> changed(lines.size(), kNever);
+    if (context == prev_context_ && !prev_lines_.empty()) {
+        std::vector<bool> used(prev_lines_.size(), false);
+        for (size_t i = 0; i < lines.size(); ++i) {
+            size_t j = 0;
+            // Prefer the same index (the common case), else the first unused line equal to it.
+            if (i < prev_lines_.size() && !used[i] && prev_lines_[i] == lines[i])
+                j = i;
+            else
+                for (j = 0; j < prev_lines_.size(); ++j)
+                    if (!used[j] && prev_lines_[j] == lines[i]) break;
+            if (j < prev_lines_.size()) {
+                used[j] = true;
+                changed[i] = changed_at_[j];
+            } else if (lines[i].find_first_not_of(' ') != std::string::npos) {
+                changed[i] = now;
+            }
+        }
+    }
+    prev_lines_ = std::move(lines);
+    changed_at_ = std::move(changed);
+    prev_context_ = context;
+    now_ = now;
+}
+
+std::vector<float> CommandWindow::line_highlights() const {
+    std::vector<float> out;
+    for (double t : changed_at_) out.push_back(static_cast<float>(std::clamp(1 - (now_ - t) / kHighlightSeconds, 0.0, 1.0)));
+    return out;
+}
+
+bool CommandWindow::highlighting() const {
+    return std::any_of(changed_at_.begin(), changed_at_.end(),
+                       [&](double t) { return now_ - t < kHighlightSeconds; });
+}
+
+void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, const std::string& context) {
     ImGuiIO& io = ImGui::GetIO();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -247,6 +291,17 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st) 
         ImGui::PopID();
     }
 
+    // Changed lines first, under the number highlights: a band across the code that fades.
+    track_changed_lines(code.text, context, ImGui::GetTime());
+    const std::vector<float> fresh = line_highlights();
+    const float band_w = measure_code(code.text, st).width;
+    for (size_t l = 0; l < fresh.size(); ++l) {
+        if (fresh[l] <= 0) continue;
+        const float y = origin.y + static_cast<float>(l) * st.line_height;
+        const ImU32 band = st.lecture ? IM_COL32(255, 214, 60, 0) : IM_COL32(214, 168, 40, 0);
+        dl->AddRectFilled(ImVec2(origin.x - pad, y), ImVec2(origin.x + band_w, y + st.line_height),
+                          with_alpha(band, fresh[l] * (st.lecture ? 0.75f : 0.45f)), st.lecture ? 4.0f : 2.0f);
+    }
     // Backgrounds, then the text in segments: plain text, numbers, GL words.
     for (const Deco& d : backgrounds) dl->AddRectFilled(d.a, d.b, d.col, st.lecture ? 4.0f : 2.0f);
     size_t si = 0;

@@ -47,7 +47,9 @@ class CommandWindow {
 public:
     // Draws `code` at the current ImGui cursor (inside a window or child) and handles the
     // mouse. Call once per frame; `ed` is the tutor's editor.
-    void draw(const CodeText& code, Editor& ed, const CodeStyle& st);
+    // `context` names what is shown (tutor and page): lines are compared with the previous
+    // frame's only while it stays the same, so switching pages highlights nothing.
+    void draw(const CodeText& code, Editor& ed, const CodeStyle& st, const std::string& context = "");
 
     // The help line for what is under the mouse (or being dragged), empty if nothing.
     const std::string& help() const { return help_; }
@@ -60,9 +62,22 @@ public:
     // Ends any drag, typing or picker (tutor switch, reset).
     void cancel(Editor& ed);
 
+    // Lines whose text changed recently fade from highlighted to plain over this long.
+    static constexpr double kHighlightSeconds = 1.0;
+    // The highlight strength of each line drawn last frame, 0 (none) to 1 (just changed).
+    std::vector<float> line_highlights() const;
+    // True while a highlight is fading: the platform must keep drawing frames until it is gone.
+    bool highlighting() const;
+
 private:
     void draw_colour_picker(Editor& ed);
+    void track_changed_lines(const std::string& text, const std::string& context, double now);
     std::vector<SpanHit> hits_;
+    // The last frame's lines and when each last changed (ImGui time; -inf: not recently).
+    std::vector<std::string> prev_lines_;
+    std::vector<double> changed_at_;
+    std::string prev_context_;
+    double now_ = 0;
     std::string help_, error_;
     // The drag in progress: which value, and where it is in "drag space" (see drag_start).
     std::string drag_path_;

@@ -13,13 +13,34 @@ const char* page_title(Page p) {
     case Page::LightModel: return "Light model";
     case Page::Spotlight: return "Spotlight and attenuation";
     case Page::Position: return "Light position";
+    case Page::AllCode: return "All code";
     }
     return "";
 }
 
+const char* page_key(Page p) {
+    switch (p) {
+    case Page::Material: return "material";
+    case Page::LightModel: return "light_model";
+    case Page::Spotlight: return "spotlight";
+    case Page::Position: return "position";
+    case Page::AllCode: return "all_code";
+    }
+    return "";
+}
+
+bool parse_page_key(const std::string& key, Page& out) {
+    for (Page p : {Page::Material, Page::LightModel, Page::Spotlight, Page::Position, Page::AllCode})
+        if (key == page_key(p)) {
+            out = p;
+            return true;
+        }
+    return false;
+}
+
 std::vector<Page> tutor_pages(Tutor t) {
-    if (t == Tutor::LightMaterial) return {Page::Material, Page::LightModel, Page::Spotlight};
-    return {Page::Position};
+    if (t == Tutor::LightMaterial) return {Page::Material, Page::LightModel, Page::Spotlight, Page::AllCode};
+    return {Page::Position, Page::AllCode};
 }
 
 void append_code(CodeText& dst, const CodeText& src, const char* separator) {
@@ -40,19 +61,20 @@ void append_code(CodeText& dst, const CodeText& src, const char* separator) {
 
 namespace {
 
-bool is_light0(const GlCall& c, GLenum pname) {
-    return (c.fn == GlFn::Lightfv || c.fn == GlFn::Lightf) && c.target == GL_LIGHT0 &&
-           c.pname == pname;
+bool is_light(const GlCall& c, int light, GLenum pname) {
+    return (c.fn == GlFn::Lightfv || c.fn == GlFn::Lightf) &&
+           c.target == static_cast<uint32_t>(GL_LIGHT0 + light) && c.pname == pname;
 }
 
 // The calls of `all` matching each pname in turn, in that order, all put in one section so that
 // the printer declares them as one block (the position runs after gluLookAt, the colours before
 // it; a lightmaterial page shows neither gluLookAt nor the order, only the values).
-std::vector<GlCall> light0_calls(const std::vector<GlCall>& all, std::initializer_list<GLenum> pnames) {
+std::vector<GlCall> light_calls(const std::vector<GlCall>& all, int light,
+                                std::initializer_list<GLenum> pnames) {
     std::vector<GlCall> out;
     for (GLenum pn : pnames)
         for (const GlCall& c : all)
-            if (is_light0(c, pn)) {
+            if (is_light(c, light, pn)) {
                 out.push_back(c);
                 out.back().section = GlSection::Lighting;
             }
@@ -72,17 +94,86 @@ PrintOptions page_print_options() {
     return po;
 }
 
+bool is_light_switch(const GlCall& c, int light) {
+    return (c.fn == GlFn::Enable || c.fn == GlFn::Disable) &&
+           c.target == static_cast<uint32_t>(GL_LIGHT0 + light);
+}
+
+// The lecture's lines, verbatim lines of the same list: the selected light's glEnable or
+// glDisable, the shade model, GL_NORMALIZE, and the state the model is drawn with when the
+// lecture changes it (glScalef, the polygon offset and glPolygonMode, glUseProgram). The whole
+// program, scissors and overlay included, is the All code page; where the light's position is
+// given is lightposition's lesson and page.
+CodeText lecture_code(const std::vector<GlCall>& all, int light) {
+    PrintOptions po = page_print_options();
+    po.show_disabled_lights = true;  // only the selected light's switch is picked below
+    std::vector<GlCall> state, model;
+    bool mode_shown = false, program_shown = false;
+    for (const GlCall& c : all) {
+        if (is_light_switch(c, light) || c.fn == GlFn::ShadeModel || (c.fn == GlFn::Enable && c.target == GL_NORMALIZE))
+            state.push_back(c);
+        if (c.section != GlSection::Model) continue;
+        const bool first_mode = c.fn == GlFn::PolygonMode && c.target == GL_LINE && !mode_shown;
+        const bool first_program = c.fn == GlFn::UseProgram && c.v[0] != 0 && !program_shown;
+        if (c.fn == GlFn::Scalef || c.fn == GlFn::PolygonOffset || first_mode || first_program ||
+            (c.fn == GlFn::Enable && c.target == GL_POLYGON_OFFSET_FILL))
+            model.push_back(c);
+        mode_shown |= first_mode;
+        program_shown |= first_program;
+    }
+    CodeText code = print_code(state, po);
+    append_code(code, print_code(model, po), "");  // the same section: no blank line between
+    return code;
+}
+
 }  // namespace
 
-CodeText page_code(const Scene& s, Page page, const Viewport& screen_view) {
+bool uses_lecture_features(const Scene& s) {
+    const Scene d = default_scene(s.tutor);
+    for (int i = 0; i < kMaxLights; ++i)
+        if (s.lights[i].enabled != d.lights[i].enabled) return true;
+    return s.shade_model != d.shade_model || s.polygon_mode != d.polygon_mode ||
+           s.shading != d.shading || s.terms != d.terms || s.normalize != d.normalize ||
+           s.model_scale != d.model_scale;
+}
+
+std::vector<Scene> layout_variants(const Scene& s, bool lecture_lines) {
+    std::vector<Scene> out{s, s};
+    out[1].light_space = s.light_space == LightSpace::World ? LightSpace::Eye : LightSpace::World;
+    if (!lecture_lines) return out;
+    for (LightSpace sp : {LightSpace::World, LightSpace::Eye, LightSpace::Object}) {
+        Scene v = s;
+        v.light_space = sp;
+        v.shade_model = ShadeModel::Flat;
+        v.polygon_mode = PolygonMode::FillAndLine;
+        v.shading = Shading::Split;
+        v.normalize = true;
+        v.model_scale = {0.55f, 0.55f, 0.55f};
+        for (float& r : v.rotation)
+            if (r == 0) r = -100.5f;  // a glRotatef line each, as wide as they come
+        out.push_back(v);
+    }
+    return out;
+}
+
+namespace {
+
+}  // namespace
+
+CodeText page_code(const Scene& s, Page page, const Viewport& screen_view, const PageOptions& opt) {
     const std::vector<GlCall> all = Renderer::screen_calls(s, screen_view);
+    // Everything the screen view runs, in the order it runs, as export_snippet prints it but
+    // with two decimals.
+    if (page == Page::AllCode) return print_code(all);
     const PrintOptions po = page_print_options();
     if (page == Page::Position) {
         // The viewing transform and the light position, in the order they execute: the lesson
         // of lightposition is that this order decides where the light is.
-        return print_code(matching(all, [](const GlCall& c) { return c.section == GlSection::View; }), po);
+        CodeText code = print_code(matching(all, [](const GlCall& c) { return c.section == GlSection::View; }), po);
+        if (opt.lecture_lines) append_code(code, lecture_code(all, opt.light));
+        return code;
     }
-    CodeText code = print_code(light0_calls(all, {GL_POSITION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR}), po);
+    CodeText code = print_code(light_calls(all, opt.light, {GL_POSITION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR}), po);
     std::vector<GlCall> own;
     switch (page) {
     case Page::Material:
@@ -96,13 +187,15 @@ CodeText page_code(const Scene& s, Page page, const Viewport& screen_view) {
         });
         break;
     case Page::Spotlight:
-        own = light0_calls(all, {GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_SPOT_CUTOFF,
-                                 GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
-                                 GL_QUADRATIC_ATTENUATION});
+        own = light_calls(all, opt.light,
+                          {GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION,
+                           GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION});
         break;
-    case Page::Position: break;
+    case Page::Position:
+    case Page::AllCode: break;
     }
     append_code(code, print_code(own, po));
+    if (opt.lecture_lines) append_code(code, lecture_code(all, opt.light));
     return code;
 }
 

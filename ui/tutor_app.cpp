@@ -38,14 +38,30 @@ TutorApp::TutorApp(const AppOptions& opt)
     ImGui_ImplOpenGL2_Init();
 
     active_ = opt.state ? opt.state->tutor : opt.tutor;
+    if (opt.session) {
+        active_ = opt.session->active;
+        lecture_ = lecture_ || opt.session->lecture;
+    }
     for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
         Scene s = opt.state && opt.state->tutor == t ? *opt.state : default_scene(t);
+        if (opt.session) s = opt.session->scenes[static_cast<size_t>(t)];
         if (opt.model && t == active_) s.model.name = *opt.model;
         auto ts = std::make_unique<TutorState>(s);
         ts->page = tutor_pages(t).front();
+        if (opt.session) {
+            // A restored session is where the student left off, not a starting point: r and
+            // Shift+R still go back to the defaults.
+            ts->initial = default_scene(t);
+            Page p;
+            const auto pages = tutor_pages(t);
+            if (parse_page_key(opt.session->pages[static_cast<size_t>(t)], p) &&
+                std::find(pages.begin(), pages.end(), p) != pages.end())
+                ts->page = p;
+        }
         ts->last_good_model = default_scene(t).model.name;
         tutors_[static_cast<int>(t)] = std::move(ts);
     }
+    if (!opt.startup_note.empty()) set_status(opt.startup_note);
 }
 
 TutorApp::~TutorApp() {
@@ -70,6 +86,7 @@ void TutorApp::set_tutor(Tutor t) {
     if (t == active_) return;
     // A drag in progress ends here: it belongs to the tutor being left.
     command_.cancel(active().editor);
+    lecture_panel_.stop_orbit(active());
     active().editor.end();
     active_ = t;
     extra_frames_ = 2;
@@ -95,6 +112,10 @@ void TutorApp::apply_fonts_if_needed() {
 void TutorApp::key(Key k) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput || command_.typing()) return;  // the key is text for a field
+    // While a dialog asks for something, only Esc (which closes it) is not for the dialog.
+    if (dialog_kind_ != FileDialog::None || dialog_request_ != FileDialog::None || open_dialog_) {
+        if (k != Key::Escape) return;
+    }
     TutorState& ts = active();
     const bool lm = active_ == Tutor::LightMaterial;
     extra_frames_ = 2;
@@ -120,12 +141,13 @@ void TutorApp::key(Key k) {
             ts.editor.set(p, 0, static_cast<float>(next));
         }
         break;
-    case Key::R: reset(); break;
+    case Key::R: reset_page(); break;
     case Key::T:
         set_tutor(lm ? Tutor::LightPosition : Tutor::LightMaterial);
         break;
     case Key::Escape:
-        if (command_.picking_colour() || open_dialog_ || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+        if (command_.picking_colour() || open_dialog_ || dialog_kind_ != FileDialog::None ||
+            dialog_request_ != FileDialog::None || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
             break;  // Esc closes the popup (ImGui sees the key too), it does not quit
         requests_.quit = true;
         break;
@@ -133,12 +155,38 @@ void TutorApp::key(Key k) {
     case Key::Fullscreen: requests_.toggle_fullscreen = true; break;
     case Key::Undo: undo(false); break;
     case Key::Redo: undo(true); break;
+    case Key::C:
+        if (ts.page == Page::AllCode) {
+            set_page(ts.page_before_all_code);
+        } else {
+            ts.page_before_all_code = ts.page;
+            set_page(Page::AllCode);
+        }
+        break;
+    case Key::ResetAll: reset(); break;
+    case Key::SaveSession:
+        if (session_path_.empty())
+            open_dialog(FileDialog::SaveSession);  // the first save asks where
+        else
+            save_session(session_path_);
+        break;
+    case Key::OpenFile: open_dialog(FileDialog::OpenFile); break;
+    case Key::CopyCode: copy_code(); break;
+    case Key::ExportCode: open_dialog(FileDialog::Export); break;
+    case Key::SaveScreenPng: open_dialog(FileDialog::ScreenPng); break;
+    case Key::SaveWindowPng: open_dialog(FileDialog::WindowPng); break;
+    default: {
+        PanelContext pc = panel_context();  // the lecture's keys (ui/lecture_panel.h)
+        if (!lecture_panel_.key(k, pc)) inspector_.key(k);
+        break;
+    }
     }
 }
 
 void TutorApp::set_page(Page p) {
     TutorState& ts = active();
     if (ts.page == p) return;
+    if (p == Page::AllCode) ts.page_before_all_code = ts.page;
     command_.cancel(ts.editor);  // the number being dragged is not on the new page
     ts.page = p;
 }
@@ -146,6 +194,7 @@ void TutorApp::set_page(Page p) {
 void TutorApp::undo(bool redo) {
     TutorState& ts = active();
     command_.cancel(ts.editor);
+    lecture_panel_.stop_orbit(ts);  // Ctrl+Z takes back the whole orbit
     if (redo)
         ts.editor.redo();
     else
@@ -159,6 +208,7 @@ void TutorApp::drop_file(const std::string& path) {
 
 void TutorApp::set_status(std::string s) {
     status_ = std::move(s);
+    status_error_ = true;
     status_scene_ = active().scene();
 }
 
@@ -262,7 +312,13 @@ void TutorApp::frame(int fb_width, int fb_height) {
     clear_rect(layout_.menu, style.Colors[ImGuiCol_MenuBarBg], fb_width, fb_height);
     clear_rect(layout_.command, style.Colors[ImGuiCol_WindowBg], fb_width, fb_height);
     draw_views_only(fb_width, fb_height);
+    {
+        PanelContext pc = panel_context();
+        inspector_.after_draw(pc, screen_viewport_);  // the pixel read back before ImGui draws over it
+    }
+    capture_png_if_pending(false);  // the screen view, before ImGui draws its label over it
     ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    capture_png_if_pending(true);
     ++frame_count_;
     if (extra_frames_ > 0) --extra_frames_;
 }
@@ -292,6 +348,10 @@ void TutorApp::build_ui() {
     TutorState& ts = active();
     const ImGuiIO& io = ImGui::GetIO();
     const ImGuiStyle& style = ImGui::GetStyle();
+    {
+        PanelContext pc = panel_context();
+        lecture_panel_.update(pc, io.DeltaTime);  // the orbit's step, before the code is printed
+    }
 
     // Measure the command window from the code of every page of this tutor, so switching
     // pages does not move the views.
@@ -302,11 +362,10 @@ void TutorApp::build_ui() {
         ts.code_extent = {0, 0};
         ts.code_extent_font_px = unit.font_px;
     }
-    Scene swapped = ts.scene();
-    swapped.light_space = swapped.light_space == LightSpace::World ? LightSpace::Eye : LightSpace::World;
-    for (const Scene* variant : {&ts.scene(), static_cast<const Scene*>(&swapped)})
+    for (const Scene& variant : layout_variants(ts.scene(), ts.lecture_lines))
         for (Page p : tutor_pages(active_)) {
-            const CodeSize s = measure_code(page_code(*variant, p, Viewport{}).text, unit);
+            if (p == Page::AllCode) continue;  // it scales to fit instead (see command_panel)
+            const CodeSize s = measure_code(page_code(variant, p, Viewport{}, {ts.light, ts.lecture_lines}).text, unit);
             ts.code_extent.width = std::max(ts.code_extent.width, s.width);
             ts.code_extent.height = std::max(ts.code_extent.height, s.height);
         }
@@ -324,6 +383,14 @@ void TutorApp::build_ui() {
     li.chrome_width = 2 * style.WindowPadding.x + style.ScrollbarSize;
     li.chrome_height = chrome_h;
     layout_ = compute_layout(li);
+    if (ts.page == Page::AllCode && layout_.command_below) {
+        // The whole program is several times taller than a page: below the views it would be a
+        // strip of tiny text, so this page lays the window out for its own code (beside them).
+        const CodeSize all = measure_code(page_code(ts.scene(), Page::AllCode, Viewport{}).text, unit);
+        li.code_width = std::max(li.code_width, all.width);
+        li.code_height = std::max(li.code_height, all.height);
+        layout_ = compute_layout(li);
+    }
     screen_viewport_ = to_gl(layout_.screen, fb_width_, fb_height_);
 
     menu_bar();
@@ -336,7 +403,14 @@ void TutorApp::build_ui() {
     command_panel();
     view_panel("##screen_view", layout_.screen, true);
     view_panel("##world_view", layout_.world, false);
+    {
+        PanelContext pc = panel_context();
+        lecture_panel_.draw(pc);
+        inspector_.draw(pc);
+        if (const std::string n = lecture_panel_.fallback_note(pc); !n.empty() && status_.empty()) set_status(n);
+    }
     open_model_dialog();
+    file_dialog();
 }
 
 void TutorApp::menu_bar() {
@@ -356,8 +430,17 @@ void TutorApp::menu_bar() {
     }
     ImGui::TextDisabled("|");
     if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("Open session or state...", "Ctrl+O")) open_dialog(FileDialog::OpenFile);
+        if (ImGui::MenuItem("Save session", "Ctrl+S")) key(Key::SaveSession);
+        if (ImGui::MenuItem("Save session as...")) open_dialog(FileDialog::SaveSession);
+        ImGui::Separator();
         if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
-        if (ImGui::MenuItem("Reset", "r")) reset();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Save screen view as PNG...", "F12")) open_dialog(FileDialog::ScreenPng);
+        if (ImGui::MenuItem("Save window as PNG...", "Shift+F12")) open_dialog(FileDialog::WindowPng);
+        ImGui::Separator();
+        if (ImGui::MenuItem("Reset this page", "r")) reset_page();
+        if (ImGui::MenuItem("Reset everything", "Shift+R")) reset();
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Esc")) requests_.quit = true;
         ImGui::EndMenu();
@@ -368,11 +451,17 @@ void TutorApp::menu_bar() {
         if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, ts.editor.can_redo())) undo(true);
         ImGui::EndMenu();
     }
-    if (active_ == Tutor::LightMaterial && ImGui::BeginMenu("Page")) {
-        const char* keys[] = {"m", "l", "s"};
-        int i = 0;
-        for (Page p : tutor_pages(active_))
-            if (ImGui::MenuItem(page_title(p), keys[i++], ts.page == p)) set_page(p);
+    if (ImGui::BeginMenu("Export")) {
+        if (ImGui::MenuItem("Copy code", "Ctrl+C")) copy_code();
+        if (ImGui::MenuItem("Export C file...", "Ctrl+E")) open_dialog(FileDialog::Export);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Page")) {
+        for (Page p : tutor_pages(active_)) {
+            const char* shortcut = p == Page::Material ? "m" : p == Page::LightModel ? "l"
+                                 : p == Page::Spotlight ? "s" : p == Page::AllCode ? "c" : nullptr;
+            if (ImGui::MenuItem(page_title(p), shortcut, ts.page == p)) set_page(p);
+        }
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Material")) {
@@ -389,6 +478,10 @@ void TutorApp::menu_bar() {
         if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
         ImGui::EndMenu();
     }
+    {
+        PanelContext pc = panel_context();
+        lecture_panel_.menus(pc);  // Lights, Lecture
+    }
     if (ImGui::BeginMenu("View")) {
         if (ImGui::MenuItem("Lecture mode", "F5", lecture_)) set_lecture(!lecture_);
         if (ImGui::MenuItem("Fullscreen", "F11")) requests_.toggle_fullscreen = true;
@@ -396,6 +489,10 @@ void TutorApp::menu_bar() {
                         &ts.show_model_in_world);
         if (ImGui::MenuItem("Reset world view")) ts.world_camera = WorldCamera{};
         ImGui::EndMenu();
+    }
+    {
+        PanelContext pc = panel_context();
+        lecture_panel_.light_strip(pc);  // Light 0 1 ... 7 at the right end
     }
     ImGui::EndMainMenuBar();
 }
@@ -411,15 +508,18 @@ void TutorApp::command_panel() {
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::Begin("##command", nullptr, fixed);
     // Page tabs (lightmaterial) or what the page teaches (lightposition).
-    if (active_ == Tutor::LightMaterial) {
+    auto page_tab = [&](Page p, const char* key) {
+        const std::string label = std::string(page_title(p)) + key;
+        if (ImGui::Selectable(label.c_str(), ts.page == p, 0, ImVec2(ImGui::CalcTextSize(label.c_str()).x, 0)))
+            set_page(p);
+    };
+    if (active_ == Tutor::LightMaterial || ts.page == Page::AllCode) {
         const char* keys[] = {" (m)", " (l)", " (s)"};
         int i = 0;
         for (Page p : tutor_pages(active_)) {
             if (i) ImGui::SameLine();
-            const std::string label = std::string(page_title(p)) + keys[i++];
-            if (ImGui::Selectable(label.c_str(), ts.page == p, 0,
-                                  ImVec2(ImGui::CalcTextSize(label.c_str()).x, 0)))
-                set_page(p);
+            page_tab(p, p == Page::AllCode ? " (c)" : active_ == Tutor::LightMaterial ? keys[i] : "");
+            ++i;
         }
     } else {
         const char* what = "";
@@ -429,11 +529,27 @@ void TutorApp::command_panel() {
         case LightSpace::Object: what = "The light is given with the model's rotation: it turns with the model. (s: swap)"; break;
         }
         ImGui::TextUnformatted(what);
+        ImGui::SameLine();
+        ImGui::TextDisabled("|");
+        ImGui::SameLine();
+        page_tab(Page::AllCode, " (c)");
     }
     const float help_h = 2 * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
     ImGui::BeginChild("##code", ImVec2(0, -help_h), false, ImGuiWindowFlags_HorizontalScrollbar);
-    shown_code_ = page_code(ts.scene(), ts.page, screen_viewport_);
-    command_.draw(shown_code_, ts.editor, code_style(layout_.code_scale));
+    shown_code_ = page_code(ts.scene(), ts.page, screen_viewport_, {ts.light, ts.lecture_lines});
+    float scale = layout_.code_scale;
+    if (ts.page == Page::AllCode) {
+        // The whole program is taller than any page the layout was measured for: shrink it to
+        // fit, but not below a readable size (then the child scrolls).
+        const CodeSize full = measure_code(shown_code_.text, code_style(1.0f));
+        const ImVec2 avail = ImGui::GetContentRegionAvail();
+        const float fit = std::min(avail.x / std::max(full.width, 1.0f), avail.y / std::max(full.height, 1.0f));
+        const float smallest = (lecture_ ? 20.0f : 11.0f) * content_scale_ / code_style(1.0f).font_px;
+        scale = std::clamp(fit, std::min(smallest, layout_.code_scale), layout_.code_scale);
+    }
+    command_.draw(shown_code_, ts.editor, code_style(scale),
+                  std::string(tutor_name(active_)) + "/" + page_key(ts.page) + "/light" +
+                      std::to_string(ts.light) + (ts.lecture_lines ? "/lecture" : ""));
     ImGui::EndChild();
     ImGui::Separator();
     ImGui::PushTextWrapPos(0);
@@ -443,7 +559,7 @@ void TutorApp::command_panel() {
         ImGui::TextUnformatted(command_.error().c_str());
         ImGui::PopStyleColor();
     } else if (!status_.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, pal.error);
+        ImGui::PushStyleColor(ImGuiCol_Text, status_error_ ? pal.error : pal.help);
         ImGui::TextUnformatted(status_.c_str());
         ImGui::PopStyleColor();
     } else if (!command_.help().empty()) {
@@ -453,12 +569,10 @@ void TutorApp::command_panel() {
     } else {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[lecture_ ? ImGuiCol_Text : ImGuiCol_TextDisabled]);
         ImGui::TextUnformatted(active_ == Tutor::LightMaterial
-                                   ? "Drag a number (Shift: fine). Double-click or Ctrl-click: type it. "
-                                     "Right-click a colour: picker. m l s: pages, r: reset, t: lightposition, "
-                                     "F5: lecture, Ctrl+Z: undo."
-                                   : "Drag a number (Shift: fine). Double-click or Ctrl-click: type it. "
-                                     "s: swap the order, m: model in the world view, r: reset, "
-                                     "t: lightmaterial, F5: lecture, Ctrl+Z: undo.");
+                                   ? "Drag a number (Shift: fine), double-click: type it, right-click a colour: "
+                                     "picker. m l s c: pages, r: reset page (Shift+R: all), Ctrl+Z: undo."
+                                   : "Drag a number (Shift: fine), double-click: type it. s: swap the order, "
+                                     "m: model in world view, c: all code, r: reset page (Shift+R: all).");
         ImGui::PopStyleColor();
     }
     ImGui::PopTextWrapPos();
@@ -481,8 +595,12 @@ void TutorApp::view_panel(const char* id, const Rect& r, bool screen) {
     ImGui::InvisibleButton("##area", ImVec2(std::max(r.w, 1.0f), std::max(r.h, 1.0f)));
     const bool active = ImGui::IsItemActive();
     const ImVec2 d = io.MouseDelta;
-    if (screen) {
-        // Dragging the picture turns the model (glRotatef), one edit step per drag.
+    PanelContext pc = panel_context();
+    if (screen && inspector_.screen_view_input(pc)) {
+        // Inspector mode (i): the press picks pixels instead of turning the model.
+    } else if (screen) {
+        // Dragging the picture turns the model (glRotatef), one edit step per drag; a click
+        // without a drag inspects the pixel (ui/inspector_panel.h).
         if (ImGui::IsItemActivated()) ts.editor.begin("rotate model");
         if (active && (d.x != 0 || d.y != 0)) {
             const ParamDesc& rot = param("rotation");
@@ -504,8 +622,9 @@ void TutorApp::view_panel(const char* id, const Rect& r, bool screen) {
     if (ImGui::IsItemHovered() || active)
         ImGui::SetMouseCursor(active ? ImGuiMouseCursor_ResizeAll : ImGuiMouseCursor_Hand);
     // The view's name in its corner, with a shadow so it reads on any clear colour.
-    const char* label = screen ? "Screen-space view (drag: rotate the model)"
-                               : "World-space view (drag: orbit, wheel: zoom)";
+    const char* label = !screen            ? "World-space view (drag: orbit, wheel: zoom)"
+                        : inspector_.mode ? "Screen-space view (inspector: click or drag to read a pixel; i: off)"
+                                          : "Screen-space view (drag: rotate the model, click: inspect)";
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 at(r.x + 8, r.y + 6);
     dl->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), label);
@@ -572,6 +691,15 @@ std::string TutorApp::layout_json() const {
     j["code"] = shown_code_.text;
     j["help"] = command_.help();
     j["undo_depth"] = ts.editor.undo_depth();
+    j["light"] = ts.light;
+    j["lecture_panel"] = rect_json(lecture_panel_.panel_rect());
+    j["shader_window"] = rect_json(lecture_panel_.shader_rect());
+    j["inspector"] = rect_json(inspector_.panel_rect());
+    j["dialog"] = dialog_name();
+    j["status"] = status_;
+    j["status_is_error"] = status_error_;
+    j["session_path"] = session_path_;
+    j["line_highlights"] = command_.line_highlights();
     return j.dump();
 }
 

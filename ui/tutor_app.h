@@ -16,10 +16,14 @@
 
 #include "core/render.h"
 #include "core/scene.h"
+#include "core/state_json.h"
 #include "ui/command_window.h"
 #include "core/editor.h"
+#include "core/export.h"
 #include "ui/edit.h"
+#include "ui/inspector_panel.h"
 #include "ui/layout.h"
+#include "ui/lecture_panel.h"
 #include "ui/pages.h"
 #include "ui/theme.h"
 
@@ -28,7 +32,29 @@ struct ImVec4;
 namespace gt::ui {
 
 // Shortcut keys, as the platform reports them (it maps its own key codes to these).
-enum class Key { M, L, S, R, T, Escape, Lecture /* F5 */, Fullscreen /* F11 */, Undo, Redo };
+enum class Key {
+    M, L, S, R, T, Escape, Lecture /* F5 */, Fullscreen /* F11 */, Undo, Redo,
+    C,              // the "All code" page, and back
+    ResetAll,       // Shift+R: the whole tutor, not just the page
+    SaveSession,    // Ctrl+S
+    OpenFile,       // Ctrl+O: a session, or one tutor's state file
+    CopyCode,       // Ctrl+C: the snippet to the clipboard
+    ExportCode,     // Ctrl+E: a .c file
+    SaveScreenPng,  // F12: the screen-space view
+    SaveWindowPng,  // Shift+F12: the whole window
+    // The lecture's controls (ui/lecture_panel.h, ui/inspector_panel.h).
+    Flat,           // f: GL_FLAT / GL_SMOOTH
+    Wireframe,      // w: fill, wireframe, fill + wireframe
+    Shading,        // p: fixed function, per-pixel Phong, split
+    Animate,        // a: orbit the selected light
+    Inspector,      // i: clicks and drags in the screen view inspect
+    Shader,         // g: the GLSL source window
+    LecturePanel,   // F6: the lecture controls as a panel
+    Light0, Light1, Light2, Light3, Light4, Light5, Light6, Light7,  // 0..7: select a light
+};
+
+// The in-window dialogs that ask for a path (ui/tutor_app_files.cpp).
+enum class FileDialog { None, SaveSession, OpenFile, Export, ScreenPng, WindowPng };
 
 struct AppOptions {
     Tutor tutor = Tutor::LightMaterial;
@@ -37,6 +63,8 @@ struct AppOptions {
     bool lecture = false;
     float content_scale = 1;            // the monitor's (HiDPI)
     std::string font_path = GLTUTOR_FONT;
+    std::optional<Session> session;     // the last session, restored at start
+    std::string startup_note;           // shown in the status line (a session not restored)
 };
 
 // What the UI asks of the platform after a frame.
@@ -52,8 +80,11 @@ struct TutorState {
     Scene initial;  // what r resets to: the defaults, or the state file it started from
     Editor editor;  // owns the scene: the only way it changes, with undo
     Page page = Page::Material;
+    Page page_before_all_code = Page::Material;  // where c goes back to
     WorldCamera world_camera{};
     bool show_model_in_world = true;
+    int light = 0;                // the light the pages show and edit (GL_LIGHT0 + light)
+    bool lecture_lines = false;   // the pages print the lecture's lines too (once used, kept)
     std::string last_good_model;  // the model to fall back to when a new one fails to load
     CodeSize code_extent{};        // the largest code of its pages so far, at code scale 1
     float code_extent_font_px = 0; //   measured in this font size
@@ -79,7 +110,10 @@ public:
     void set_content_scale(float s);       // rebuilds the fonts before the next frame
     Requests take_requests();
     // True while something needs frames without input (a drag's hover, a popup opening).
-    bool wants_more_frames() const { return extra_frames_ > 0; }
+    // And while a changed line's highlight fades or a light orbits.
+    bool wants_more_frames() const {
+        return extra_frames_ > 0 || command_.highlighting() || lecture_panel_.animating();
+    }
 
     Tutor tutor() const { return active_; }
     void set_tutor(Tutor t);
@@ -89,7 +123,27 @@ public:
     TutorState& active() { return state(active_); }
     const Layout& layout() const { return layout_; }
     const CommandWindow& command_window() const { return command_; }
+    LecturePanel& lecture_panel() { return lecture_panel_; }
+    InspectorPanel& inspector() { return inspector_; }
+    // The active tutor, renderer and views, as the panels (and tests of them) act on them.
+    PanelContext panel_context();
     const std::string& status() const { return status_; }
+    bool status_is_error() const { return status_error_; }
+
+    // Files, as the menus and keys use them (tests call them directly). Each returns whether
+    // it worked; on failure the state is untouched and status() says why, naming the file.
+    Session session() const;                      // both tutors, their pages, lecture
+    bool save_session(const std::string& path);   // atomic; remembered for the next Ctrl+S
+    bool open_file(const std::string& path);      // a session, or a state for its tutor
+    const std::string& session_path() const { return session_path_; }
+    std::string copy_code();                      // the snippet, also put on the clipboard
+    bool export_file(const std::string& path, ExportFormat format, int width, int height);
+    // PNGs are read back from the next frame drawn (without the dialog), then written.
+    void save_png(const std::string& path, bool whole_window);
+    void reset_page();                            // r: the values the page shows, one step
+    void reset_all();                             // Shift+R: the whole tutor, one step
+    // The open file dialog's name ("" when none), for tests and layout_json.
+    std::string dialog_name() const;
     // One of the 19 classic materials (Ka, Kd, Ks, Se), as one undoable step.
     void apply_preset(const std::string& name);
 
@@ -106,6 +160,12 @@ private:
     void check_model(TutorState& ts);
     void open_model(const std::string& path);
     void reset();
+    void file_dialog();
+    void open_dialog(FileDialog kind);
+    void capture_png_if_pending(bool after_ui);
+    std::string next_png_name(bool whole_window) const;
+    void apply_session(const Session& ses, const std::string& label);
+    void set_note(std::string s);  // a success message for the status line
     void set_page(Page p);
     void undo(bool redo);
     void apply_fonts_if_needed();
@@ -122,15 +182,30 @@ private:
     Fonts fonts_;
     Renderer renderer_;
     CommandWindow command_;
+    LecturePanel lecture_panel_;
+    InspectorPanel inspector_;
     Layout layout_;
     Requests requests_;
     int extra_frames_ = 2;
     void set_status(std::string s);
     std::string status_;            // an error to show (bad OBJ file), until the next edit
+    bool status_error_ = true;      // false: a note ("Saved ..."), shown in the help colour
     Scene status_scene_;            // the scene when it was set
     std::optional<std::string> pending_model_;
     bool open_dialog_ = false;
     char path_buf_[1024] = {};
+    // The file dialog (sessions, export, PNG): which one, its fields and its last error.
+    FileDialog dialog_kind_ = FileDialog::None, dialog_request_ = FileDialog::None;
+    char dialog_path_[1024] = {};
+    std::string dialog_error_, dialog_default_;
+    int export_format_ = 0, export_size_[2] = {512, 512};
+    std::string session_path_;      // the file Ctrl+S writes (opened from or last saved to)
+    struct PendingPng {
+        std::string path;
+        bool whole_window = false;
+        int requested_frame = 0;  // read back from a later frame, without the dialog
+    };
+    std::optional<PendingPng> pending_png_;
     // For layout_json: what the last frame drew where.
     CodeText shown_code_;
     int fb_width_ = 1, fb_height_ = 1;
