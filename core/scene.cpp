@@ -82,8 +82,11 @@ const std::vector<std::string>& scene_preset_names() {
 bool apply_scene_preset(Scene& s, const std::string& name) {
     if (name == "two-lights-teapot") {
         // The lecture's demo: an orange and a blue highlight, one of them jerky at coarse
-        // tessellation even with smooth shading.
+        // tessellation even with smooth shading. The positions are the lecture's eye
+        // coordinates (given before the viewing transform): lamps just right of and below the
+        // eye. Given after gluLookAt they would sit inside the unit-sized teapot.
         for (auto& l : s.lights) l = Light{};
+        s.light_space = LightSpace::Eye;
         Light& l0 = s.lights[0];
         l0.enabled = true;
         l0.position = {0.5f, 0, 0, 1};

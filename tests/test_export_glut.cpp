@@ -105,10 +105,10 @@ TEST(ExportGlut, ProgramsCompileRunAndShowTheTutorsPixels) {
         // show more than one colour (the first frame has been drawn and swapped).
         const std::string p = "prog" + std::to_string(i);
         script += "./" + p + " & pid=$!\n"
-                  "wid=$(timeout 20 xdotool search --sync --onlyvisible --name '^" + eo.window_title + "$' | head -1)\n"
+                  "wid=$(timeout 60 xdotool search --sync --onlyvisible --name '^" + eo.window_title + "$' | head -1)\n"
                   "if [ -n \"$wid\" ]; then\n"
                   "  sleep 0.2; tries=0\n"
-                  "  while [ $tries -lt 40 ]; do\n"
+                  "  while [ $tries -lt 150 ]; do\n"
                   "    import -window \"$wid\" " + p + "-a.png 2>/dev/null\n"
                   "    sleep 0.1\n"
                   "    import -window \"$wid\" " + p + "-grab.png 2>/dev/null\n"

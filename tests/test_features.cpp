@@ -348,6 +348,19 @@ TEST(Features, TwoLightsTeapotPresetHasTheLecturesValues) {
     EXPECT_NE(code.find("glEnable(GL_LIGHT1);"), std::string::npos);
     EXPECT_NE(code.find("GLfloat light1_pos[] = { 0.00 , -0.50 , 0.00 , 1.00 };"), std::string::npos) << code;
     EXPECT_FALSE(apply_scene_preset(s, "no-such-preset"));
+    // Both highlights show on the teapot: an orange one (red well above blue) and a blue one.
+    EXPECT_EQ(s.light_space, LightSpace::Eye);
+    const Frame f = render(s);
+    int orange = 0, blue = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const uint8_t* p = f.img.at(x, y);
+            if (p[0] > 200 && p[0] > p[2] + 40) ++orange;
+            if (p[2] > 200 && p[2] > p[0] + 40) ++blue;
+        }
+    EXPECT_GT(orange, 3);
+    EXPECT_GT(blue, 3);
+    std::printf("[preset] two-lights-teapot: %d orange and %d blue highlight pixels\n", orange, blue);
 }
 
 TEST(Features, EveryFeatureIsReachableThroughTheStateFile) {
