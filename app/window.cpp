@@ -75,6 +75,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_I: ws.app->key(ui::Key::Inspector); break;
     case GLFW_KEY_G: ws.app->key(ui::Key::Shader); break;
     case GLFW_KEY_F6: ws.app->key(ui::Key::LecturePanel); break;
+    case GLFW_KEY_F1: ws.app->key(ui::Key::Help); break;
     default:
         if (key >= GLFW_KEY_0 && key <= GLFW_KEY_7)
             ws.app->key(static_cast<ui::Key>(static_cast<int>(ui::Key::Light0) + key - GLFW_KEY_0));

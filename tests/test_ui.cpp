@@ -360,3 +360,21 @@ TEST(UiApp, HiDpiContentScaleScalesTheText) {
     const auto j = nlohmann::json::parse(ui.app().layout_json());
     EXPECT_GE(j["code_font_px"].get<float>(), 2 * ui::kCodeFontPx * 0.8f);
 }
+
+// F1 lists every shortcut over the window; Esc closes the list and does not quit.
+TEST(UiApp, F1ShowsTheShortcutsAndEscClosesThemWithoutQuitting) {
+    test::UiHarness h(1280, 800);
+    h.frames(2);
+    const Image before = h.pixels();
+    h.app().key(ui::Key::Help);
+    h.frames(3);
+    const Image shown = h.pixels();
+    const ui::Rect all{0, 0, 1280, 800};
+    EXPECT_GT(test::pixels_changed(before, shown, all), 50000);
+    h.app().key(ui::Key::Escape);
+    h.frames(3);
+    EXPECT_FALSE(h.app().take_requests().quit);
+    EXPECT_EQ(test::pixels_changed(before, h.pixels(), all), 0);
+    h.app().key(ui::Key::Escape);
+    EXPECT_TRUE(h.app().take_requests().quit);
+}

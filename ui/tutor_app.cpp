@@ -146,6 +146,10 @@ void TutorApp::key(Key k) {
         set_tutor(lm ? Tutor::LightPosition : Tutor::LightMaterial);
         break;
     case Key::Escape:
+        if (show_shortcuts_) {  // Esc closes the shortcuts first
+            show_shortcuts_ = false;
+            break;
+        }
         if (command_.picking_colour() || open_dialog_ || dialog_kind_ != FileDialog::None ||
             dialog_request_ != FileDialog::None || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
             break;  // Esc closes the popup (ImGui sees the key too), it does not quit
@@ -164,6 +168,7 @@ void TutorApp::key(Key k) {
         }
         break;
     case Key::ResetAll: reset(); break;
+    case Key::Help: show_shortcuts_ = !show_shortcuts_; break;
     case Key::SaveSession:
         if (session_path_.empty())
             open_dialog(FileDialog::SaveSession);  // the first save asks where
@@ -410,6 +415,7 @@ void TutorApp::build_ui() {
         if (const std::string n = lecture_panel_.fallback_note(pc); !n.empty() && status_.empty()) set_status(n);
     }
     open_model_dialog();
+    shortcuts_window();
     file_dialog();
 }
 
@@ -488,6 +494,10 @@ void TutorApp::menu_bar() {
         ImGui::MenuItem("Model in world view", active_ == Tutor::LightPosition ? "m" : nullptr,
                         &ts.show_model_in_world);
         if (ImGui::MenuItem("Reset world view")) ts.world_camera = WorldCamera{};
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+        if (ImGui::MenuItem("Keyboard shortcuts", "F1", show_shortcuts_)) show_shortcuts_ = !show_shortcuts_;
         ImGui::EndMenu();
     }
     {
@@ -570,9 +580,9 @@ void TutorApp::command_panel() {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[lecture_ ? ImGuiCol_Text : ImGuiCol_TextDisabled]);
         ImGui::TextUnformatted(active_ == Tutor::LightMaterial
                                    ? "Drag a number (Shift: fine), double-click: type it, right-click a colour: "
-                                     "picker. m l s c: pages, r: reset page (Shift+R: all), Ctrl+Z: undo."
+                                     "picker. m l s c: pages, r: reset page, Ctrl+Z: undo, F1: all keys."
                                    : "Drag a number (Shift: fine), double-click: type it. s: swap the order, "
-                                     "m: model in world view, c: all code, r: reset page (Shift+R: all).");
+                                     "m: model in world view, c: all code, r: reset page, F1: all keys.");
         ImGui::PopStyleColor();
     }
     ImGui::PopTextWrapPos();
@@ -701,6 +711,54 @@ std::string TutorApp::layout_json() const {
     j["session_path"] = session_path_;
     j["line_highlights"] = command_.line_highlights();
     return j.dump();
+}
+
+}  // namespace gt::ui
+
+namespace gt::ui {
+
+// Every shortcut in one table, over the middle of the window: the help line has room for a few.
+void TutorApp::shortcuts_window() {
+    if (!show_shortcuts_) return;
+    static constexpr const char* kShortcuts[][2] = {
+        {"drag a number", "change it (Shift: fine steps)"},
+        {"double-click / Ctrl-click", "type a value (Enter: set, Esc: cancel)"},
+        {"right-click a colour", "colour picker"},
+        {"drag in the screen view", "rotate the model; a click inspects the pixel"},
+        {"drag / wheel in the world view", "orbit / zoom"},
+        {"m  l  s  c", "lightmaterial pages: material, light model, spotlight, all code"},
+        {"s  (lightposition)", "swap gluLookAt and glLightfv: the light moves with the eye"},
+        {"m  (lightposition)", "the model in the world view on or off"},
+        {"t", "the other tutor"},
+        {"r  /  Shift+R", "reset the page / the whole tutor"},
+        {"Ctrl+Z  /  Ctrl+Shift+Z, Ctrl+Y", "undo / redo"},
+        {"Ctrl+C  /  Ctrl+E", "copy the code / export a .c file"},
+        {"Ctrl+S  /  Ctrl+O", "save the session / open a session or state file"},
+        {"F12  /  Shift+F12", "save the screen view / the window as PNG"},
+        {"0 .. 7", "select a light"},
+        {"f  w  p", "flat or smooth, wireframe, Gouraud / Phong / split"},
+        {"a  i  g  F6", "orbit the light, inspector mode, shader source, lecture panel"},
+        {"F5  /  F11", "lecture mode / fullscreen"},
+        {"F1  /  Esc", "this list / close it (Esc otherwise quits)"},
+    };
+    // Centred on the window: the command window alone is too narrow for the table.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x / 2, display.y / 2), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(display.x - 16, display.y - 16));
+    if (ImGui::Begin("Keyboard shortcuts", &show_shortcuts_,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
+        if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+            for (const auto& row : kShortcuts) {
+                ImGui::TableNextRow();
+                ImGui::TableSetColumnIndex(0);
+                ImGui::TextUnformatted(row[0]);
+                ImGui::TableSetColumnIndex(1);
+                ImGui::TextUnformatted(row[1]);
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
 }
 
 }  // namespace gt::ui

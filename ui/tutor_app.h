@@ -51,6 +51,7 @@ enum class Key {
     Shader,         // g: the GLSL source window
     LecturePanel,   // F6: the lecture controls as a panel
     Light0, Light1, Light2, Light3, Light4, Light5, Light6, Light7,  // 0..7: select a light
+    Help,           // F1: the keyboard shortcuts
 };
 
 // The in-window dialogs that ask for a path (ui/tutor_app_files.cpp).
@@ -157,6 +158,7 @@ private:
     void command_panel();
     void view_panel(const char* id, const Rect& r, bool screen);
     void open_model_dialog();
+    void shortcuts_window();
     void check_model(TutorState& ts);
     void open_model(const std::string& path);
     void reset();
@@ -193,6 +195,7 @@ private:
     Scene status_scene_;            // the scene when it was set
     std::optional<std::string> pending_model_;
     bool open_dialog_ = false;
+    bool show_shortcuts_ = false;
     char path_buf_[1024] = {};
     // The file dialog (sessions, export, PNG): which one, its fields and its last error.
     FileDialog dialog_kind_ = FileDialog::None, dialog_request_ = FileDialog::None;
