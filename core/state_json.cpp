@@ -413,9 +413,11 @@ std::string session_to_json(const Session& ses) {
     root["gltutor_session"] = 1;
     root["active"] = tutor_name(ses.active);
     root["lecture"] = ses.lecture;
+    root["lecture_panel"] = ses.lecture_panel;
     for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
         json part = json::object();
         part["page"] = ses.pages[static_cast<size_t>(t)];
+        part["light"] = ses.selected_lights[static_cast<size_t>(t)];
         part["state"] = json::parse(scene_to_json(ses.scenes[static_cast<size_t>(t)]));
         root[tutor_name(t)] = std::move(part);
     }
@@ -443,6 +445,9 @@ Session session_from_json(const std::string& text, const std::string& source) {
         } else if (k == "lecture") {
             if (!it->is_boolean()) top.fail(k, "expected true or false, got " + describe(*it));
             ses.lecture = it->get<bool>();
+        } else if (k == "lecture_panel") {
+            if (!it->is_boolean()) top.fail(k, "expected true or false, got " + describe(*it));
+            ses.lecture_panel = it->get<bool>();
         } else if (Tutor t; parse_tutor(k, t)) {
             const json& part = *it;
             if (!part.is_object()) top.fail(k, "expected an object with \"page\" and \"state\"");
@@ -450,6 +455,10 @@ Session session_from_json(const std::string& text, const std::string& source) {
                 if (p.key() == "page") {
                     if (!p->is_string()) top.fail(k + ".page", "expected a page name, got " + describe(*p));
                     ses.pages[static_cast<size_t>(t)] = p->get<std::string>();
+                } else if (p.key() == "light") {
+                    if (!p->is_number_integer() || p->get<int64_t>() < 0 || p->get<int64_t>() >= kMaxLights)
+                        top.fail(k + ".light", describe(*p) + " is not a light; legal: 0.." + std::to_string(kMaxLights - 1));
+                    ses.selected_lights[static_cast<size_t>(t)] = static_cast<int>(p->get<int64_t>());
                 } else if (p.key() == "state") {
                     Located loc{text, source, where, k + ".state."};
                     Scene sc = scene_from_node(*p, loc, t);

@@ -28,6 +28,8 @@ struct Session {
     bool lecture = false;
     std::array<Scene, 2> scenes{default_scene(Tutor::LightMaterial), default_scene(Tutor::LightPosition)};
     std::array<std::string, 2> pages{"material", "position"};
+    std::array<int, 2> selected_lights{0, 0};  // the light each tutor's pages show, 0..7
+    bool lecture_panel = false;                // the lecture controls panel (F6) open
     bool operator==(const Session&) const = default;
 };
 std::string session_to_json(const Session& s);

@@ -27,8 +27,25 @@ TEST(Session, RoundTripsBothTutorsPagesAndLecture) {
     s.pages = {"spotlight", "position"};
     s.scenes[0].front = *find_preset("Jade");
     s.scenes[1].light_space = LightSpace::Eye;
+    s.selected_lights = {3, 7};
+    s.lecture_panel = true;
     const Session back = session_from_json(session_to_json(s), "s.json");
     EXPECT_TRUE(back == s);
+    EXPECT_EQ(back.selected_lights[0], 3);
+}
+
+TEST(Session, SelectedLightMustBeALight) {
+    std::string text = session_to_json(Session{});
+    const auto at = text.find("\"light\": 0");
+    ASSERT_NE(at, std::string::npos) << text;
+    text.replace(at, 10, "\"light\": 8");
+    try {
+        session_from_json(text, "ses.json");
+        FAIL() << "accepted light 8";
+    } catch (const StateError& e) {
+        EXPECT_NE(std::string(e.what()).find("lightmaterial.light: 8 is not a light; legal: 0..7"), std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(Session, ErrorsNameTheNestedField) {

@@ -321,9 +321,13 @@ TEST(UiSession, SaveChangeOpenRestoresEverythingExactly) {
     ui.frames(2);
     ui.drag(UiHarness::centre(ui.span("camera.eye", 0).rect), 51, 0);
     ui.app().key(ui::Key::S); // the light before gluLookAt
+    ui.app().key(ui::Key::Light2);
+    ui.app().key(ui::Key::LecturePanel);
     ui.app().set_lecture(true);
     ui.frames(3);
     const Session saved = ui.app().session();
+    EXPECT_EQ(saved.selected_lights[1], 2);
+    EXPECT_TRUE(saved.lecture_panel);
     EXPECT_EQ(saved.pages[0], "spotlight");
     EXPECT_EQ(saved.scenes[1].light_space, LightSpace::Eye);
 
@@ -339,6 +343,8 @@ TEST(UiSession, SaveChangeOpenRestoresEverythingExactly) {
     // Change both tutors, the pages and lecture mode.
     ui.app().set_lecture(false);
     ui.app().key(ui::Key::ResetAll);
+    ui.app().key(ui::Key::Light0);
+    ui.app().key(ui::Key::LecturePanel);
     ui.app().set_tutor(Tutor::LightMaterial);
     ui.app().key(ui::Key::M);
     ui.app().apply_preset("Brass");
@@ -355,6 +361,8 @@ TEST(UiSession, SaveChangeOpenRestoresEverythingExactly) {
     EXPECT_EQ(ui.app().tutor(), Tutor::LightPosition);
     EXPECT_TRUE(ui.app().lecture());
     EXPECT_EQ(ui.app().state(Tutor::LightMaterial).page, ui::Page::Spotlight);
+    EXPECT_EQ(ui.app().state(Tutor::LightPosition).light, 2);
+    EXPECT_TRUE(ui.app().lecture_panel().panel_open);
 
     // Opening is one undo step per tutor.
     ui.app().set_tutor(Tutor::LightMaterial);

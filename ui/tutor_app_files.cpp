@@ -77,7 +77,9 @@ Session TutorApp::session() const {
         const TutorState& ts = *tutors_[static_cast<int>(t)];
         ses.scenes[static_cast<size_t>(t)] = ts.scene();
         ses.pages[static_cast<size_t>(t)] = page_key(ts.page);
+        ses.selected_lights[static_cast<size_t>(t)] = ts.light;
     }
+    ses.lecture_panel = lecture_panel_.panel_open;
     return ses;
 }
 
@@ -105,8 +107,10 @@ void TutorApp::apply_session(const Session& ses, const std::string& label) {
         ts.editor.replace(ses.scenes[static_cast<size_t>(t)], label); // one undo step per tutor
         Page p = ts.page;
         if (parse_page_key(ses.pages[static_cast<size_t>(t)], p)) ts.page = p;
+        ts.light = ses.selected_lights[static_cast<size_t>(t)];
         ts.last_good_model = ts.scene().model.name;
     }
+    lecture_panel_.panel_open = ses.lecture_panel;
     set_lecture(ses.lecture);
     set_tutor(ses.active);
     extra_frames_ = 2;
