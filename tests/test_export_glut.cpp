@@ -104,8 +104,14 @@ TEST(ExportGlut, ProgramsCompileRunAndShowTheTutorsPixels) {
         // Run it, wait for its window, and grab the window once two grabs in a row agree and
         // show more than one colour (the first frame has been drawn and swapped).
         const std::string p = "prog" + std::to_string(i);
-        script += "./" + p + " & pid=$!\n"
-                  "wid=$(timeout 60 xdotool search --sync --onlyvisible --name '^" + eo.window_title + "$' | head -1)\n"
+        // A program that could not connect (the server busy under load) is started again.
+        script += "wid=''; attempt=0\n"
+                  "while [ -z \"$wid\" ] && [ $attempt -lt 3 ]; do\n"
+                  "  attempt=$((attempt + 1))\n"
+                  "  ./" + p + " & pid=$!\n"
+                  "  wid=$(timeout 30 xdotool search --sync --onlyvisible --name '^" + eo.window_title + "$' | head -1)\n"
+                  "  if [ -z \"$wid\" ]; then kill $pid 2>/dev/null; wait $pid 2>/dev/null; sleep 1; fi\n"
+                  "done\n"
                   "if [ -n \"$wid\" ]; then\n"
                   "  sleep 0.2; tries=0\n"
                   "  while [ $tries -lt 150 ]; do\n"
@@ -127,7 +133,7 @@ TEST(ExportGlut, ProgramsCompileRunAndShowTheTutorsPixels) {
     write_text(dir + "/run.sh", script);
 
     const auto t_x = clock::now();
-    const RunResult x = run("xvfb-run -a -s '-screen 0 1280x1024x24' sh " + dir + "/run.sh");
+    const RunResult x = run("xvfb-run -a -s '-noreset -screen 0 1280x1024x24' sh " + dir + "/run.sh");
     EXPECT_EQ(x.status, 0) << x.err;
     const auto t_cmp = clock::now();
 

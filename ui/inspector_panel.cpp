@@ -166,7 +166,7 @@ void InspectorPanel::draw(PanelContext& c) {
                             replace ? ImGuiCond_Always : ImGuiCond_Appearing);
     ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, std::max(w.h - label_h - 4, em * 6)));
     placed_for_ = w;
-    ImGui::SetNextWindowBgAlpha(0.94f);
+    ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the code behind must not show through
     bool keep = true;
     if (ImGui::Begin("Inspector (i)", &keep,
                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |

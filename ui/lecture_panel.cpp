@@ -655,7 +655,7 @@ void LecturePanel::draw(PanelContext& c) {
         ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0),
                                             ImVec2(width, std::max(w.h - label_h - 4, em * 6)));
         placed_for_ = w;
-        ImGui::SetNextWindowBgAlpha(0.92f);
+        ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: legible on a projector
         if (ImGui::Begin("Lecture (F6)", &panel_open,
                          ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                              ImGuiWindowFlags_AlwaysAutoResize))
@@ -689,7 +689,7 @@ void LecturePanel::shader_window(PanelContext& c) {
     ImGui::SetNextWindowSize(ImVec2(std::max(r.w - 8, 200.0f), std::max(r.h - 8, 120.0f)),
                              replace ? ImGuiCond_Always : ImGuiCond_Appearing);
     shader_placed_for_ = cw;
-    ImGui::SetNextWindowBgAlpha(0.94f);
+    ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the code behind must not show through
     if (ImGui::Begin("Shader: GLSL 1.20 (g)", &shader_open,
                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing)) {
         Renderer& r = c.renderer;
