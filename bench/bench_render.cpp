@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -81,7 +82,7 @@ void BM_Baseline(benchmark::State& st) {
 
 void sizes(benchmark::internal::Benchmark* b) {
     b->Args({268, 256})->Args({1280, 720})->Args({1920, 1080});
-    b->Repetitions(7)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+    b->Repetitions(15)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 }
 
 BENCHMARK(BM_Baseline)->Apply(sizes);
@@ -101,7 +102,15 @@ public:
 };
 
 int main(int argc, char** argv) {
-    benchmark::Initialize(&argc, argv);
+    // Core and baseline interleaved run by run, so that a noisy machine (software GL shares the
+    // CPUs with everything else) slows both alike rather than one of them.
+    std::vector<char*> args(argv, argv + argc);
+    std::string interleave = "--benchmark_enable_random_interleaving=true";
+    bool given = false;
+    for (int i = 1; i < argc; ++i) given |= std::string(argv[i]).starts_with("--benchmark_enable_random_interleaving");
+    if (!given) args.insert(args.begin() + 1, interleave.data());
+    int n = static_cast<int>(args.size());
+    benchmark::Initialize(&n, args.data());
     RatioReporter rep;
     benchmark::RunSpecifiedBenchmarks(&rep);
     for (const char* size : {"268/256", "1280/720", "1920/1080"}) {
