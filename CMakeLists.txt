@@ -74,6 +74,7 @@ add_library(gltutor_core STATIC
   core/text.cpp
   core/reference_lighting.cpp
   core/image.cpp
+  core/gl_readback.cpp
   core/offscreen.cpp
   core/models/builtin.cpp
   core/models/teapot.cpp

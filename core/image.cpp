@@ -1,7 +1,7 @@
-// image.cpp: reading the framebuffer and PNG files, written atomically.
+// image.cpp: PNG files and other files, written atomically. No GL here (gl_readback.cpp has
+// it), so that what only saves files, such as the state loader's fuzzer, links without a GL.
 #include "image.h"
 
-#include <GL/gl.h>
 #include <fcntl.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -13,20 +13,6 @@
 #include <stdexcept>
 
 namespace gt {
-
-Image read_gl_pixels(int width, int height) {
-    Image img;
-    img.width = width;
-    img.height = height;
-    std::vector<uint8_t> bottom_up(static_cast<size_t>(width) * height * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-    img.rgba.resize(bottom_up.size());
-    const size_t row = static_cast<size_t>(width) * 4;
-    for (int y = 0; y < height; ++y)
-        std::memcpy(&img.rgba[y * row], &bottom_up[(height - 1 - y) * row], row);
-    return img;
-}
 
 void write_file_atomic(const std::string& path, const std::string& data) {
     const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
