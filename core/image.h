@@ -17,6 +17,8 @@ struct Image {
 
 // Reads the current GL framebuffer (GL_RGBA, bottom row first) into a top-first Image.
 Image read_gl_pixels(int width, int height);
+// The same for a rectangle whose bottom-left corner is (x, y) in GL window coordinates.
+Image read_gl_pixels(int x, int y, int width, int height);
 
 // Writes atomically: a temporary file beside `path`, then rename, so a failed write never
 // leaves a partial PNG. Throws std::runtime_error with a one-line message naming the path.

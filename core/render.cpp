@@ -34,6 +34,10 @@ glm::mat4 WorldCamera::view() const {
     return glm::lookAt(eye, glm::vec3(0), glm::vec3(0, 1, 0));
 }
 
+glm::mat4 WorldCamera::projection(float aspect) const {
+    return glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f);
+}
+
 glm::mat4 view_matrix(const Camera& c) {
     return glm::mat4(glu_look_at(c.eye[0], c.eye[1], c.eye[2], c.center[0], c.center[1],
                                  c.center[2], c.up[0], c.up[1], c.up[2]));
@@ -336,7 +340,7 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     glMatrixMode(GL_PROJECTION);
-    glLoadMatrixf(glm::value_ptr(glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f)));
+    glLoadMatrixf(glm::value_ptr(cam.projection(aspect)));
     // The scene's own lighting code, run under the world camera. The split view is a screen
     // view matter; the world view shows the fixed-function half.
     Scene ws = s;

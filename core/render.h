@@ -22,6 +22,7 @@ struct WorldCamera {
     float pitch = 25;   // degrees above the xz plane
     float distance = 14;
     glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;  // what draw_world_view loads
 };
 
 struct Viewport {

@@ -537,7 +537,7 @@ TEST(LecturePanel, WorldViewMarksEachLightInItsColour) {
     r.draw_world_view(s, {0, 0, 320, 240}, cam);
     const Image img = ctx.read_pixels();
     r.clear_cache();
-    const glm::mat4 pv = glm::perspective(glm::radians(45.0f), 320.0f / 240, 0.1f, 100.0f) * cam.view();
+    const glm::mat4 pv = cam.projection(320.0f / 240) * cam.view();
     const glm::vec4 p = pv * glm::vec4(2, 1, -1, 1);
     const int x = static_cast<int>((p.x / p.w * 0.5f + 0.5f) * 320),
               y = static_cast<int>((0.5f - p.y / p.w * 0.5f) * 240);

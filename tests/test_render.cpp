@@ -121,7 +121,7 @@ TEST(WorldView, ShowsTheEyeAndTheLight) {
     const Image img = ctx.read_pixels();
     r.clear_cache();
     // Project the light (-2,2,2) and the eye (0,0,3) with the world camera: the markers are there.
-    const glm::mat4 pv = glm::perspective(glm::radians(45.0f), 320.0f / 240, 0.1f, 100.0f) * cam.view();
+    const glm::mat4 pv = cam.projection(320.0f / 240) * cam.view();
     for (glm::vec3 p : {glm::vec3(-2, 2, 2), glm::vec3(0, 0, 3)}) {
         const glm::vec4 c = pv * glm::vec4(p, 1);
         const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 320);

@@ -590,8 +590,7 @@ void LecturePanel::world_labels(PanelContext& c) {
     const Scene& s = c.ts.scene();
     const Rect& w = c.world;
     if (w.w < 1 || w.h < 1) return;
-    const glm::mat4 pv =
-        glm::perspective(glm::radians(45.0f), w.w / w.h, 0.1f, 100.0f) * c.ts.world_camera.view();
+    const glm::mat4 pv = c.ts.world_camera.projection(w.w / w.h) * c.ts.world_camera.view();
     const glm::mat4 eye_to_world = glm::inverse(view_matrix(s.camera));
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     dl->PushClipRect(ImVec2(w.x, w.y), ImVec2(w.x + w.w, w.y + w.h), true);

@@ -359,7 +359,6 @@ void TutorApp::build_ui() {
     }
 
     // Measure the command window from the code of every page of this tutor, so switching
-    // pages does not move the views.
     // pages does not move the views; and with the light given before and after gluLookAt, so
     // s does not either. The extent only grows (a number gaining a digit) until the font changes.
     const CodeStyle unit = code_style(1.0f);

@@ -44,17 +44,7 @@ std::string file_name(const std::string& path) {
 // Reads a rectangle of the current framebuffer (GL origin bottom left) as a top-first image.
 // Alpha is forced opaque: a window's framebuffer alpha means nothing in a PNG for a slide.
 Image read_rect(const Viewport& vp) {
-    Image img;
-    img.width = vp.width;
-    img.height = vp.height;
-    std::vector<uint8_t> rows(static_cast<size_t>(vp.width) * static_cast<size_t>(vp.height) * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(vp.x, vp.y, vp.width, vp.height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-    img.rgba.resize(rows.size());
-    const size_t row = static_cast<size_t>(vp.width) * 4;
-    for (int y = 0; y < vp.height; ++y)
-        std::copy_n(&rows[static_cast<size_t>(vp.height - 1 - y) * row], row,
-                    &img.rgba[static_cast<size_t>(y) * row]);
+    Image img = read_gl_pixels(vp.x, vp.y, vp.width, vp.height);
     for (size_t i = 3; i < img.rgba.size(); i += 4)
         img.rgba[i] = 255;
     return img;
