@@ -52,6 +52,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(PNG REQUIRED)
 
 # Where the program looks for the DejaVu Sans Mono font (fonts-dejavu-core).
 set(GLTUTOR_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf" CACHE FILEPATH "Monospaced font")
@@ -87,7 +88,7 @@ set_source_files_properties(core/export.cpp PROPERTIES COMPILE_DEFINITIONS GLTUT
 # core calls gl* and OSMesa* but links no GL: each executable picks its GL.
 target_include_directories(gltutor_core PUBLIC ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(gltutor_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB
-                      tinyobjloader::tinyobjloader)
+                      PNG::PNG tinyobjloader::tinyobjloader)
 
 # ---- ui: Dear ImGui panels over core ---------------------------------------------------------
 file(GLOB GLTUTOR_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)

@@ -65,6 +65,18 @@ Scene initial_scene(const std::string& tutor, const std::string& state_path, con
 }
 
 #ifndef GLTUTOR_HEADLESS
+// Software GL renders into freshly allocated framebuffers (colour, depth, the readback, the
+// PNG): at 1920x1080 that is tens of MB touched once, and the 4 KiB page faults cost more than
+// the rendering. glibc's tunable asks for transparent huge pages on those allocations
+// (madvise), which halves a one-shot render's run time. Kept if the user already set it.
+void prefer_huge_pages() {
+    const char* old = std::getenv("GLIBC_TUNABLES");
+    std::string t = old ? old : "";
+    if (t.find("glibc.malloc.hugetlb") != std::string::npos) return;
+    t += (t.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
+    ::setenv("GLIBC_TUNABLES", t.c_str(), 1);
+}
+
 // `render` and `sweep` need OSMesa; run the headless twin that sits beside this executable.
 [[noreturn]] void exec_headless(int argc, char** argv) {
     std::error_code ec;
@@ -73,6 +85,7 @@ Scene initial_scene(const std::string& tutor, const std::string& state_path, con
     std::vector<char*> args(argv, argv + argc);
     args[0] = const_cast<char*>("gltutor");
     args.push_back(nullptr);
+    prefer_huge_pages();
     ::execv(twin.c_str(), args.data());
     std::cerr << "gltutor: error: cannot run " << twin.string()
               << " (the headless renderer that is built beside gltutor): " << std::strerror(errno)

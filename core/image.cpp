@@ -3,8 +3,8 @@
 #include "image.h"
 
 #include <fcntl.h>
+#include <png.h>
 #include <stb_image.h>
-#include <stb_image_write.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -43,15 +43,45 @@ void write_file_atomic(const std::string& path, const std::string& data) {
     }
 }
 
+std::string encode_png(const Image& img) {
+    // libpng at zlib's fastest level with the Up filter: a rendered view (large flat
+    // background, smooth shading) compresses almost as well as at the default level, in a
+    // fraction of the time (see the render benchmark).
+    std::string bytes;
+    bytes.reserve(static_cast<size_t>(img.width) * img.height);  // rarely exceeded: one allocation
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    if (!png) throw std::runtime_error("cannot encode PNG: out of memory");
+    png_infop info = png_create_info_struct(png);
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, info ? &info : nullptr);
+        throw std::runtime_error("cannot encode PNG");
+    }
+    png_set_write_fn(
+        png, &bytes,
+        [](png_structp p, png_bytep data, png_size_t size) {
+            static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<const char*>(data), size);
+        },
+        nullptr);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height), 8,
+                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_write_info(png, info);
+    const size_t row = static_cast<size_t>(img.width) * 4;
+    for (int y = 0; y < img.height; ++y)
+        png_write_row(png, const_cast<png_bytep>(img.rgba.data() + static_cast<size_t>(y) * row));
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return bytes;
+}
+
 void write_png(const std::string& path, const Image& img) {
     std::string bytes;
-    auto sink = [](void* ctx, void* data, int size) {
-        static_cast<std::string*>(ctx)->append(static_cast<const char*>(data),
-                                               static_cast<size_t>(size));
-    };
-    if (!stbi_write_png_to_func(sink, &bytes, img.width, img.height, 4, img.rgba.data(),
-                                img.width * 4))
-        throw std::runtime_error(path + ": cannot encode PNG");
+    try {
+        bytes = encode_png(img);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(path + ": " + e.what());
+    }
     write_file_atomic(path, bytes);
 }
 

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libglfw3-dev libimgui-dev libglm-dev libosmesa6-dev
   libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libstb-dev
-  libgtest-dev libbenchmark-dev fonts-dejavu-core
+  libpng-dev libgtest-dev libbenchmark-dev fonts-dejavu-core
   freeglut3-dev libglu1-mesa-dev xvfb xauth xdotool xclip x11-utils imagemagick
   clang libclang-rt-14-dev
 )
