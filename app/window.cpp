@@ -2,9 +2,15 @@
 //
 // Demonstrates the platform half of an ImGui program, kept apart from the UI as Dear ImGui's
 // own examples keep their backends apart: GLFW opens an OpenGL compatibility window, the GLFW
-// platform backend feeds ImGui the input, and TutorApp (ui/) draws everything. The loop sleeps
-// in glfwWaitEvents, so an idle tutor costs no CPU; it draws a couple of extra frames after
-// each event so ImGui's hover and popups settle.
+// platform backend feeds ImGui the input, and TutorApp (ui/) draws everything.
+//
+// Frames: the loop sleeps in glfwWaitEvents, so an idle tutor costs no CPU. After input it takes
+// every pending event, then builds frames until the UI has settled (TutorApp::settling, and two
+// builds in a row that drew nothing); a build that would draw what is already on screen draws
+// and swaps nothing. Builds are paced to the display's refresh (60 Hz when it is unknown) by
+// waiting with a timeout, never by spinning: without vsync (Xvfb, VMs, software GL) a drag or
+// an orbiting light would otherwise draw as fast as the CPU allows. Input that arrives after a
+// pause is drawn at once.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -95,6 +101,21 @@ void on_content_scale(GLFWwindow* w, float xscale, float) {
     if (ws.app) ws.app->set_content_scale(xscale);
 }
 
+// The window's pixels were lost (exposed after being covered): the next frame draws them.
+void on_refresh(GLFWwindow* w) {
+    WindowState& ws = state_of(w);
+    if (ws.app) ws.app->invalidate();
+}
+
+// Seconds between frames: the monitor's refresh, 60 Hz when it does not say.
+double refresh_interval(GLFWwindow* w) {
+    GLFWmonitor* mon = glfwGetWindowMonitor(w);
+    if (!mon) mon = glfwGetPrimaryMonitor();
+    const GLFWvidmode* mode = mon ? glfwGetVideoMode(mon) : nullptr;
+    const int hz = mode && mode->refreshRate >= 24 && mode->refreshRate <= 500 ? mode->refreshRate : 60;
+    return 1.0 / hz;
+}
+
 void toggle_fullscreen(GLFWwindow* w, WindowState& ws) {
     if (glfwGetWindowMonitor(w)) {
         glfwSetWindowMonitor(w, nullptr, ws.windowed_x, ws.windowed_y, ws.windowed_w, ws.windowed_h, 0);
@@ -165,6 +186,8 @@ int run_window(const WindowOptions& opt) {
     ImGui_ImplGlfw_InitForOpenGL(win, true);
     glfwSetDropCallback(win, on_drop);
     glfwSetWindowContentScaleCallback(win, on_content_scale);
+    glfwSetWindowRefreshCallback(win, on_refresh);
+    ao.skip_unchanged_frames = true;
 
     int status = 0;
     {
@@ -173,26 +196,40 @@ int run_window(const WindowOptions& opt) {
         // Tests drive the window with xdotool and need to know where things are.
         const char* layout_file = std::getenv("GLTUTOR_LAYOUT_FILE");
         std::string last_layout;
-        int frames = 0, settle = 2;
+        int frames = 0;  // frames drawn
+        int quiet = 0;   // builds in a row that drew nothing
+        double last_build = -1e9;
         try {
             while (!glfwWindowShouldClose(win)) {
-                if (opt.screenshot || settle > 0 || app.wants_more_frames()) {
-                    glfwPollEvents();
-                } else {
-                    glfwWaitEvents();
-                    settle = 2;
+                const bool busy = opt.screenshot || quiet < 2 || app.settling() || app.animating();
+                if (!busy) {
+                    glfwWaitEvents();  // idle: sleep until input
+                    quiet = 0;
+                    if (glfwWindowShouldClose(win)) break;
                 }
+                // Paced to the display: no build sooner than one refresh after the last. Input
+                // meanwhile is taken at once (ImGui sees its latest state); nothing spins.
+                if (!opt.screenshot) {
+                    const double interval = refresh_interval(win);
+                    for (double wait; (wait = last_build + interval - glfwGetTime()) > 0;) {
+                        glfwWaitEventsTimeout(wait);
+                        if (glfwWindowShouldClose(win)) break;
+                    }
+                }
+                glfwPollEvents();  // everything pending, before the frame
                 if (glfwWindowShouldClose(win)) break;
-                ImGui_ImplGlfw_NewFrame();
                 int fb_w = 1, fb_h = 1;
                 glfwGetFramebufferSize(win, &fb_w, &fb_h);
-                if (fb_w <= 0 || fb_h <= 0) {  // minimised
-                    settle = 0;
+                if (fb_w <= 0 || fb_h <= 0) {  // minimised: nothing to draw until it comes back
+                    quiet = 2;
                     continue;
                 }
-                app.frame(fb_w, fb_h);
-                ++frames;
-                if (settle > 0) --settle;
+                ImGui_ImplGlfw_NewFrame();
+                last_build = glfwGetTime();
+                if (opt.screenshot) app.invalidate();  // a picture of N frames draws all N
+                const bool drew = app.frame(fb_w, fb_h);
+                quiet = drew ? 0 : quiet + 1;
+                if (drew) ++frames;
                 if (layout_file) {
                     std::string j = app.layout_json();
                     if (j != last_layout) {
@@ -208,7 +245,7 @@ int run_window(const WindowOptions& opt) {
                 const ui::Requests rq = app.take_requests();
                 if (rq.quit) glfwSetWindowShouldClose(win, GLFW_TRUE);
                 if (rq.toggle_fullscreen) toggle_fullscreen(win, ws);
-                glfwSwapBuffers(win);
+                if (drew) glfwSwapBuffers(win);
             }
             if (opt.save_state_on_exit)
                 write_file_atomic(*opt.save_state_on_exit, scene_to_json(app.active().scene()));

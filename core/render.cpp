@@ -77,6 +77,7 @@ void Renderer::clear_cache() {
         if (e->list_with_materials) glDeleteLists(e->list_with_materials, 1);
     }
     cache_.clear();
+    ++generation_;
     if (phong_program_) glDeleteProgram(phong_program_);
     phong_program_ = 0;
     phong_tried_ = false;
@@ -98,6 +99,7 @@ void Renderer::set_phong_sources(std::string vertex, std::string fragment) {
     phong_tried_ = false;
     phong_vs_ = std::move(vertex);
     phong_fs_ = std::move(fragment);
+    ++generation_;
 }
 
 std::vector<GlCall> Renderer::screen_calls(const Scene& s, const Viewport& vp) {

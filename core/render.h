@@ -21,12 +21,14 @@ struct WorldCamera {
     float yaw = 35;     // degrees about +y
     float pitch = 25;   // degrees above the xz plane
     float distance = 14;
+    bool operator==(const WorldCamera&) const = default;
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;  // what draw_world_view loads
 };
 
 struct Viewport {
     int x = 0, y = 0, width = 1, height = 1;  // GL window coordinates (origin bottom left)
+    bool operator==(const Viewport&) const = default;
 };
 
 // Builds and caches GPU-side geometry (display lists) per model; one per GL context.
@@ -49,6 +51,9 @@ public:
 
     // Drops cached geometry and programs (call with the owning context current).
     void clear_cache();
+    // Changes whenever the programs or cached geometry change (new shader sources, a cleared
+    // cache): pictures drawn under another generation may differ.
+    unsigned generation() const { return generation_; }
 
     // The per-pixel Phong program, built on first use. 0 when it failed to compile or link:
     // Phong calls then fall back to fixed function and phong_log() says why.
@@ -64,6 +69,7 @@ public:
 
 private:
     unsigned phong_program_ = 0;
+    unsigned generation_ = 0;
     bool phong_tried_ = false;
     std::string phong_log_;
     std::string phong_vs_, phong_fs_;

@@ -235,7 +235,9 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
                     error_.clear();
                 }
             }
-            if (active && drag_path_ == key) {
+            // Only motion after the press counts: on the press's own frame the delta is the
+            // pointer's jump to the number (a tap on a touch screen, a pen, xdotool).
+            if (active && drag_path_ == key && !ImGui::IsItemActivated()) {
                 const float d = io.MouseDelta.x - io.MouseDelta.y;  // right or up: more
                 if (d != 0) {
                     const float fine = io.KeyShift ? 0.1f : 1.0f;

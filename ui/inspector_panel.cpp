@@ -68,6 +68,7 @@ void InspectorPanel::inspect_at(PanelContext& c, float x, float y) {
     const Rect& r = c.screen;
     if (r.w <= 0 || r.h <= 0 || !r.contains(x, y)) return;
     point_ = std::array<float, 2>{(x - r.x) / r.w, (y - r.y) / r.h};
+    readback_due_ = true;
 }
 
 bool InspectorPanel::screen_view_input(PanelContext& c) {
@@ -90,6 +91,7 @@ bool InspectorPanel::screen_view_input(PanelContext& c) {
 }
 
 void InspectorPanel::after_draw(PanelContext& c, const Viewport& vp) {
+    readback_due_ = false;
     if (!point_) return;
     Reading rd;
     rd.pixel_x = std::clamp(static_cast<int>((*point_)[0] * static_cast<float>(vp.width)), 0, vp.width - 1);

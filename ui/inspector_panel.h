@@ -53,7 +53,10 @@ public:
     void close() {
         point_.reset();
         reading_.reset();
+        readback_due_ = false;
     }
+    // A pixel was picked and not read back yet: the next frame must draw (after_draw reads it).
+    bool readback_due() const { return readback_due_; }
     const std::optional<Reading>& reading() const { return reading_; }
     Rect panel_rect() const { return open() ? panel_rect_ : Rect{}; }
     // The marked point, window coordinates (for tests and layout_json).
@@ -64,6 +67,7 @@ private:
     std::optional<Reading> reading_;
     float press_x_ = 0, press_y_ = 0;
     bool moved_ = false;
+    bool readback_due_ = false;
     Rect panel_rect_{}, placed_for_{};
     Scene last_scene_;  // what reading_'s equation was evaluated for
     int last_width_ = 0, last_height_ = 0;

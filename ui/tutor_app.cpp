@@ -3,11 +3,14 @@
 
 #include <GL/gl.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <backends/imgui_impl_opengl2.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "core/mesh.h"
 #include "core/params.h"
@@ -31,10 +34,12 @@ float wrap_degrees(float a) { return std::fmod(a, 360.0f); }
 
 TutorApp::TutorApp(const AppOptions& opt)
     : lecture_(opt.lecture), content_scale_(opt.content_scale > 0 ? opt.content_scale : 1),
-      font_path_(opt.font_path) {
+      font_path_(opt.font_path), skip_unchanged_(opt.skip_unchanged_frames) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is computed, not remembered
     io.LogFilename = nullptr;
+    // A steady text cursor: a blinking one would need frames forever while a field is open.
+    io.ConfigInputTextCursorBlink = false;
     ImGui_ImplOpenGL2_Init();
 
     active_ = opt.state ? opt.state->tutor : opt.tutor;
@@ -65,6 +70,7 @@ TutorApp::TutorApp(const AppOptions& opt)
 }
 
 TutorApp::~TutorApp() {
+    for (ViewCache& c : view_cache_) c.release();
     renderer_.clear_cache();
     ImGui_ImplOpenGL2_Shutdown();
 }
@@ -295,7 +301,7 @@ Viewport TutorApp::to_gl(const Rect& r, int fb_w, int fb_h) const {
     return vp;
 }
 
-void TutorApp::frame(int fb_width, int fb_height) {
+bool TutorApp::frame(int fb_width, int fb_height) {
     fb_width_ = fb_width;
     fb_height_ = fb_height;
     apply_fonts_if_needed();
@@ -309,6 +315,19 @@ void TutorApp::frame(int fb_width, int fb_height) {
     if (!status_.empty() && active().scene() != status_scene_) status_.clear();  // until the next edit
     build_ui();
     ImGui::Render();
+    ++build_count_;
+    if (extra_frames_ > 0) --extra_frames_;
+
+    // Nothing to draw when the frame would be the one on screen: the same draw data over the
+    // same views, and nothing to read back from the framebuffer.
+    const size_t ui = ui_signature(fb_width, fb_height);
+    const bool views_held = view_cache_[0].holds(view_key(false, fb_width, fb_height)) &&
+                            view_cache_[1].holds(view_key(true, fb_width, fb_height));
+    if (skip_unchanged_ && !force_draw_ && views_held && ui == last_ui_signature_ && !pending_png_ &&
+        !inspector_.readback_due())
+        return false;
+    force_draw_ = false;
+    last_ui_signature_ = ui;
 
     // The menu bar's and the command window's backgrounds are cleared rather than drawn by
     // ImGui: on software GL a blended, textured quad over a third of the window costs more
@@ -316,7 +335,7 @@ void TutorApp::frame(int fb_width, int fb_height) {
     const ImGuiStyle& style = ImGui::GetStyle();
     clear_rect(layout_.menu, style.Colors[ImGuiCol_MenuBarBg], fb_width, fb_height);
     clear_rect(layout_.command, style.Colors[ImGuiCol_WindowBg], fb_width, fb_height);
-    draw_views_only(fb_width, fb_height);
+    draw_views_cached(fb_width, fb_height);
     {
         PanelContext pc = panel_context();
         inspector_.after_draw(pc, screen_viewport_);  // the pixel read back before ImGui draws over it
@@ -325,7 +344,90 @@ void TutorApp::frame(int fb_width, int fb_height) {
     ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
     capture_png_if_pending(true);
     ++frame_count_;
-    if (extra_frames_ > 0) --extra_frames_;
+    return true;
+}
+
+bool TutorApp::settling() const {
+    if (extra_frames_ > 0 || pending_model_ || pending_png_ || inspector_.readback_due()) return true;
+    // A window that appears is measured unseen for a frame or two (auto-resize, popups).
+    if (const ImGuiContext* g = ImGui::GetCurrentContext())
+        for (const ImGuiWindow* w : g->Windows)
+            if (w->Active && (w->HiddenFramesCanSkipItems > 0 || w->HiddenFramesCannotSkipItems > 0 ||
+                              w->HiddenFramesForRenderOnly > 0))
+                return true;
+    return false;
+}
+
+// Everything the frame's pixels depend on besides the views: ImGui's draw data (every
+// vertex, index, clip rectangle and texture), the cleared backgrounds and the framebuffer.
+size_t TutorApp::ui_signature(int fb_w, int fb_h) const {
+    size_t h = 0;
+    auto mix = [&h](const void* data, size_t size) {
+        const size_t v = std::hash<std::string_view>{}(std::string_view(static_cast<const char*>(data), size));
+        h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    };
+    const int fb[2] = {fb_w, fb_h};
+    mix(fb, sizeof fb);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    mix(&style.Colors[ImGuiCol_MenuBarBg], sizeof(ImVec4));
+    mix(&style.Colors[ImGuiCol_WindowBg], sizeof(ImVec4));
+    for (const Rect* r : {&layout_.menu, &layout_.command}) mix(r, sizeof *r);
+    const ImDrawData* dd = ImGui::GetDrawData();
+    if (!dd) return h;
+    mix(&dd->DisplayPos, sizeof dd->DisplayPos);
+    mix(&dd->DisplaySize, sizeof dd->DisplaySize);
+    mix(&dd->FramebufferScale, sizeof dd->FramebufferScale);
+    for (int i = 0; i < dd->CmdListsCount; ++i) {
+        const ImDrawList* dl = dd->CmdLists[i];
+        mix(dl->VtxBuffer.Data, static_cast<size_t>(dl->VtxBuffer.Size) * sizeof(ImDrawVert));
+        mix(dl->IdxBuffer.Data, static_cast<size_t>(dl->IdxBuffer.Size) * sizeof(ImDrawIdx));
+        for (const ImDrawCmd& cmd : dl->CmdBuffer) {
+            mix(&cmd.ClipRect, sizeof cmd.ClipRect);
+            mix(&cmd.TextureId, sizeof cmd.TextureId);
+            const unsigned counts[3] = {cmd.VtxOffset, cmd.IdxOffset, cmd.ElemCount};
+            mix(counts, sizeof counts);
+        }
+    }
+    return h;
+}
+
+ViewKey TutorApp::view_key(bool world, int fb_w, int fb_h) {
+    TutorState& ts = active();
+    ViewKey k;
+    k.world = world;
+    k.scene = ts.scene();
+    k.viewport = to_gl(world ? layout_.world : layout_.screen, fb_w, fb_h);
+    k.line_width = lecture_ ? 2.5f * content_scale_ : content_scale_;
+    k.renderer_generation = renderer_.generation();
+    if (world) {
+        const Viewport screen = to_gl(layout_.screen, fb_w, fb_h);
+        k.camera = ts.world_camera;
+        k.screen_aspect = static_cast<float>(screen.width) / static_cast<float>(screen.height);
+        k.show_model = ts.show_model_in_world;
+    }
+    return k;
+}
+
+// The views as frame() draws them: each from its cached picture when that is still what it
+// shows, else rendered and kept.
+void TutorApp::draw_views_cached(int fb_width, int fb_height) {
+    for (bool world : {false, true}) {
+        ViewCache& cache = view_cache_[world ? 1 : 0];
+        const ViewKey key = view_key(world, fb_width, fb_height);
+        if (cache.holds(key)) {
+            cache.draw();
+            continue;
+        }
+        glLineWidth(key.line_width);
+        if (world)
+            renderer_.draw_world_view(key.scene, key.viewport, key.camera, key.screen_aspect, key.show_model);
+        else
+            renderer_.draw_screen_view(key.scene, key.viewport);
+        // The render may have built a program or geometry: key it by what it was drawn with.
+        ViewKey drawn = key;
+        drawn.renderer_generation = renderer_.generation();
+        cache.store(drawn);
+    }
 }
 
 void TutorApp::clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const {
@@ -603,7 +705,9 @@ void TutorApp::view_panel(const char* id, const Rect& r, bool screen) {
                      ImGuiWindowFlags_NoFocusOnAppearing);
     ImGui::InvisibleButton("##area", ImVec2(std::max(r.w, 1.0f), std::max(r.h, 1.0f)));
     const bool active = ImGui::IsItemActive();
-    const ImVec2 d = io.MouseDelta;
+    // Only motion after the press turns anything: on the press's own frame the delta is the
+    // pointer's jump to the view (a tap on a touch screen, a pen, a presenter's remote).
+    const ImVec2 d = ImGui::IsItemActivated() ? ImVec2(0, 0) : io.MouseDelta;
     PanelContext pc = panel_context();
     if (screen && inspector_.screen_view_input(pc)) {
         // Inspector mode (i): the press picks pixels instead of turning the model.

@@ -26,6 +26,7 @@
 #include "ui/lecture_panel.h"
 #include "ui/pages.h"
 #include "ui/theme.h"
+#include "ui/view_cache.h"
 
 struct ImVec4;
 
@@ -66,6 +67,10 @@ struct AppOptions {
     std::string font_path = GLTUTOR_FONT;
     std::optional<Session> session;     // the last session, restored at start
     std::string startup_note;           // shown in the status line (a session not restored)
+    // A window sets this: a frame that would draw exactly what is on screen draws nothing
+    // (frame() returns false and the platform does not swap). Offscreen users (tests, the
+    // benchmark) draw every frame unless they ask.
+    bool skip_unchanged_frames = false;
 };
 
 // What the UI asks of the platform after a frame.
@@ -101,8 +106,11 @@ public:
 
     // One frame: ImGui::NewFrame (the platform has set io.DisplaySize and the input), the menu
     // bar, the command window and the two views, drawn into the current GL framebuffer of
-    // fb_width x fb_height pixels. Does not swap.
-    void frame(int fb_width, int fb_height);
+    // fb_width x fb_height pixels. Does not swap. Each view is re-rendered only when what it
+    // shows changed (ui/view_cache.h), else composited from its last picture. Returns whether
+    // it drew: with skip_unchanged_frames, a frame identical to the last one drawn (the same
+    // ImGui draw data, the same views) draws nothing.
+    bool frame(int fb_width, int fb_height);
     // The two views alone, as frame() draws them (the benchmark's baseline).
     void draw_views_only(int fb_width, int fb_height);
 
@@ -110,11 +118,23 @@ public:
     void drop_file(const std::string& path);  // a file dropped on the window: open it as a model
     void set_content_scale(float s);       // rebuilds the fonts before the next frame
     Requests take_requests();
-    // True while something needs frames without input (a drag's hover, a popup opening).
-    // And while a changed line's highlight fades or a light orbits.
-    bool wants_more_frames() const {
-        return extra_frames_ > 0 || command_.highlighting() || lecture_panel_.animating();
+    // Timed animation (a changed line's highlight fading, an orbiting light): the platform
+    // draws frames paced to the display's refresh while this is true.
+    bool animating() const { return command_.highlighting() || lecture_panel_.animating(); }
+    // The UI has not settled yet without further input: a window is still appearing (ImGui
+    // measures it unseen first), a pixel is to be read back for the inspector, a file is to be
+    // loaded or a PNG written. The platform builds another frame.
+    bool settling() const;
+    bool wants_more_frames() const { return settling() || animating(); }
+    // The window's contents were lost (exposed, resized): the next frame draws.
+    void invalidate() { force_draw_ = true; }
+    // Forget the views' pictures: the next frame renders them afresh (tests compare the two).
+    void invalidate_view_cache() {
+        for (ViewCache& c : view_cache_) c.invalidate();
     }
+    const ViewCache& view_cache(bool world) const { return view_cache_[world ? 1 : 0]; }
+    int frames_drawn() const { return frame_count_; }
+    int frames_built() const { return build_count_; }
 
     Tutor tutor() const { return active_; }
     void set_tutor(Tutor t);
@@ -172,6 +192,9 @@ private:
     void undo(bool redo);
     void apply_fonts_if_needed();
     Viewport to_gl(const Rect& r, int fb_w, int fb_h) const;
+    ViewKey view_key(bool world, int fb_w, int fb_h);
+    void draw_views_cached(int fb_width, int fb_height);
+    size_t ui_signature(int fb_w, int fb_h) const;
     void clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const;
     CodeStyle code_style(float scale) const;
 
@@ -214,7 +237,12 @@ private:
     int fb_width_ = 1, fb_height_ = 1;
     Viewport screen_viewport_{};  // the screen view this frame, GL pixels
     std::array<Rect, 2> tutor_tab_rects_{};
-    int frame_count_ = 0;
+    int frame_count_ = 0;  // frames drawn
+    int build_count_ = 0;  // frames built (drawn or found unchanged)
+    bool skip_unchanged_ = false;
+    bool force_draw_ = true;
+    size_t last_ui_signature_ = 0;
+    std::array<ViewCache, 2> view_cache_;  // screen, world
 };
 
 }  // namespace gt::ui

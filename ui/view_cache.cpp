@@ -1,0 +1,81 @@
+// view_cache.cpp: see view_cache.h.
+#include "view_cache.h"
+
+#include <GL/gl.h>
+
+namespace gt::ui {
+
+void ViewCache::store(const ViewKey& key) {
+    const Viewport& vp = key.viewport;
+    glPushAttrib(GL_TEXTURE_BIT);
+    if (!texture_) glGenTextures(1, &texture_);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    if (tex_width_ != vp.width || tex_height_ != vp.height) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, vp.width, vp.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        tex_width_ = vp.width;
+        tex_height_ = vp.height;
+    }
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, vp.x, vp.y, vp.width, vp.height);
+    glPopAttrib();
+    key_ = key;
+    valid_ = true;
+    ++renders;
+}
+
+void ViewCache::draw() {
+    const Viewport& vp = key_.viewport;
+    ++reuses;
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    // Nothing between the texel and the pixel: no lighting, blending, depth, fog or dithering,
+    // a quad covering the viewport exactly so that each pixel centre samples its own texel.
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_FOG);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_COLOR_LOGIC_OP);
+    glDisable(GL_DITHER);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
+        glMatrixMode(m);
+        glPushMatrix();
+        glLoadIdentity();
+    }
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0);
+    glVertex2f(-1, -1);
+    glTexCoord2f(1, 0);
+    glVertex2f(1, -1);
+    glTexCoord2f(1, 1);
+    glVertex2f(1, 1);
+    glTexCoord2f(0, 1);
+    glVertex2f(-1, 1);
+    glEnd();
+    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
+        glMatrixMode(m);
+        glPopMatrix();
+    }
+    glPopAttrib();
+}
+
+void ViewCache::release() {
+    if (texture_) glDeleteTextures(1, &texture_);
+    texture_ = 0;
+    tex_width_ = tex_height_ = 0;
+    valid_ = false;
+}
+
+}  // namespace gt::ui

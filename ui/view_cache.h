@@ -1,0 +1,57 @@
+// view_cache.h: each 3D view's last picture, kept in a texture.
+//
+// Demonstrates drawing only what changed: a frame in which only the UI changed (a hover, a
+// menu, the fading highlight of a changed line) composites the views from their textures
+// instead of re-rendering them. A view is re-rendered only when what it shows changed: the
+// scene (and so the lowered command list), its camera, its viewport, the line width, the
+// renderer's programs. The texture is a copy of the rendered pixels and is drawn back
+// texel for pixel, so a cached view is exactly what a fresh render gives (tests compare them
+// bit for bit).
+#pragma once
+
+#include "core/render.h"
+#include "core/scene.h"
+
+namespace gt::ui {
+
+// Everything a view's pixels depend on. Two equal keys render the same pixels.
+struct ViewKey {
+    bool world = false;
+    Scene scene;
+    Viewport viewport;
+    float line_width = 1;
+    unsigned renderer_generation = 0;  // Renderer::generation(): its programs and geometry
+    // The world view only.
+    WorldCamera camera{};
+    float screen_aspect = 1;
+    bool show_model = true;
+    bool operator==(const ViewKey&) const = default;
+};
+
+class ViewCache {
+public:
+    ViewCache() = default;
+    ViewCache(const ViewCache&) = delete;
+    ViewCache& operator=(const ViewCache&) = delete;
+
+    // True when the texture holds the picture for `key`.
+    bool holds(const ViewKey& key) const { return valid_ && key == key_; }
+    // Copies key.viewport of the current read buffer (the view just rendered there).
+    void store(const ViewKey& key);
+    // Draws the held picture into its viewport, texel for pixel.
+    void draw();
+    void invalidate() { valid_ = false; }
+    // Deletes the texture (call with the owning GL context current).
+    void release();
+
+    int renders = 0;  // times a view was rendered and stored
+    int reuses = 0;   // times the held picture was drawn instead
+
+private:
+    unsigned texture_ = 0;
+    int tex_width_ = 0, tex_height_ = 0;
+    bool valid_ = false;
+    ViewKey key_{};
+};
+
+}  // namespace gt::ui
