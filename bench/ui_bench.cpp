@@ -1,8 +1,12 @@
 // ui_bench.cpp: the cost of the whole window, drawn offscreen (OSMesa) with no platform
 // backend: 300 full frames of the UI (menu bar, command window, both views) at 1280x800 and
 // 1920x1080, each with a drag in progress so every frame re-lowers, re-prints and re-renders,
-// beside 300 frames of the two views alone. Prints the median and 95th percentile frame time
-// and the ratio of the medians. Goal: p95 <= 8 ms at 1920x1080 on software GL.
+// beside 300 frames of the two views alone, and 300 frames in which only the UI changes (the
+// mouse hovers from one number to another: the help line and the hover highlight change, the
+// views are composited from their cached pictures). Prints the median and 95th percentile
+// frame time, the ratio of the full UI to the views alone, and of a UI-only frame to a frame
+// that re-renders the views. Goals: p95 <= 8 ms at 1920x1080 on software GL; a UI-only frame
+// <= 0.3 of a re-rendering one.
 //
 //   build/bench/gltutor_ui_bench [--frames N] [--lecture]
 #include <GL/gl.h>
@@ -39,14 +43,19 @@ double now_ms() {
     return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
 }
 
-// One size: returns {full UI, views only}.
-std::pair<Stats, Stats> run(int w, int h, int frames, bool lecture) {
+struct Result {
+    Stats full, views, ui_only;
+    int view_renders = 0;  // views re-rendered during the UI-only frames (0: all cached)
+};
+
+Result run(int w, int h, int frames, bool lecture) {
     OffscreenContext ctx(w, h);
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
     io.DeltaTime = 1.0f / 60;
-    std::vector<double> full, views;
+    std::vector<double> full, views, ui_only;
+    int view_renders = 0;
     {
         ui::AppOptions ao;
         ao.lecture = lecture;
@@ -76,11 +85,26 @@ std::pair<Stats, Stats> run(int w, int h, int frames, bool lecture) {
             glFinish();
             views.push_back(now_ms() - t0);
         }
+        // Hover between two numbers, no button: only the UI changes.
+        ImVec2 hover[2] = {at, at};
+        for (const auto& hit : app.command_window().hits())
+            if (hit.param_path == "lights[0].position" && hit.component == 2)
+                hover[1] = ImVec2(hit.rect.x + hit.rect.w / 2, hit.rect.y + hit.rect.h / 2);
+        for (int i = 0; i < 60; ++i) app.frame(w, h);  // the drag's highlight fades
+        const int renders0 = app.view_cache(false).renders + app.view_cache(true).renders;
+        for (int i = 0; i < frames; ++i) {
+            io.MousePos = hover[i % 2];
+            const double t0 = now_ms();
+            app.frame(w, h);
+            glFinish();
+            ui_only.push_back(now_ms() - t0);
+        }
+        view_renders = app.view_cache(false).renders + app.view_cache(true).renders - renders0;
         if (moved.find("lights[0].position") == std::string::npos)
             std::fprintf(stderr, "ui-bench: warning: the drag target was not found\n");
     }
     ImGui::DestroyContext();
-    return {stats(full), stats(views)};
+    return {stats(full), stats(views), stats(ui_only), view_renders};
 }
 
 }  // namespace
@@ -98,11 +122,15 @@ int main(int argc, char** argv) {
     }
     const int sizes[][2] = {{1280, 800}, {1920, 1080}};
     for (const auto& sz : sizes) {
-        const auto [full, views] = run(sz[0], sz[1], frames, lecture);
+        const Result r = run(sz[0], sz[1], frames, lecture);
         std::printf("ui-bench %dx%d%s: full UI median %.2f ms, p95 %.2f ms; views only median "
                     "%.2f ms, p95 %.2f ms; ratio %.2f (%d frames)\n",
-                    sz[0], sz[1], lecture ? " lecture" : "", full.median, full.p95, views.median,
-                    views.p95, full.median / views.median, frames);
+                    sz[0], sz[1], lecture ? " lecture" : "", r.full.median, r.full.p95, r.views.median,
+                    r.views.p95, r.full.median / r.views.median, frames);
+        std::printf("ui-bench %dx%d%s: UI-only frame (hover, views cached) median %.2f ms, p95 %.2f ms; "
+                    "ratio to a re-rendering frame %.2f; views re-rendered meanwhile: %d\n",
+                    sz[0], sz[1], lecture ? " lecture" : "", r.ui_only.median, r.ui_only.p95,
+                    r.ui_only.median / r.full.median, r.view_renders);
     }
     return 0;
 }

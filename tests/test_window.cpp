@@ -546,3 +546,70 @@ TEST(Window, LectureKeysAndTheInspectorClick) {
         << t.layout().dump();
     EXPECT_EQ(t.quit(), 0);
 }
+
+// A click on the model, then no input at all: the inspector appears on screen by itself (the
+// loop builds frames until the UI has settled, not a fixed count).
+TEST(Window, AClickOnTheModelShowsTheInspectorWithoutFurtherInput) {
+    REQUIRE_X();
+    RunningTutor t(xserver, "--fresh", "click_inspector");
+    ASSERT_TRUE(t.started()) << t.err();
+    const json a = t.layout();
+    t.mouse(cx(a["screen"]) + a["screen"][2].get<float>() * 0.1f, cy(a["screen"]));
+    pause_ms(300);
+    const Image before = t.screenshot("before");
+    t.xdo("mousedown 1");
+    pause_ms(100);
+    t.xdo("mouseup 1");
+    // Outside the screen view (the panel sits over the world view or the command window).
+    const json outside = a["command"];
+    const json world = a["world"];
+    Image now;
+    const bool shown = wait_until([&] {
+        now = t.screenshot("after");
+        return changed_in(before, now, outside) + changed_in(before, now, world) > 2000;
+    }, 30);
+    EXPECT_TRUE(shown) << "the inspector is drawn without the mouse moving again; layout: "
+                       << t.layout()["inspector"];
+    EXPECT_GT(t.layout()["inspector"][2].get<float>(), 100);
+    EXPECT_EQ(t.quit(), 0);
+}
+
+// A tap: the pointer jumps to the screen view and presses in one go (a touch screen, a pen,
+// a presenter's remote). The model does not turn; a real drag still turns it.
+TEST(Window, ATapLeavesTheRotationAtZeroADragTurnsTheModel) {
+    REQUIRE_X();
+    {
+        RunningTutor t(xserver, "--fresh", "tap");
+        ASSERT_TRUE(t.started()) << t.err();
+        const json a = t.layout();
+        t.mouse(cx(a["command"]), cy(a["command"]));
+        pause_ms(200);
+        t.xdo("mousemove --window " + t.window() + " " + std::to_string(static_cast<int>(cx(a["screen"]))) + " " +
+              std::to_string(static_cast<int>(cy(a["screen"]))) + " click 1");
+        // The click opens the inspector: by then the press has been handled.
+        ASSERT_TRUE(t.wait_layout([](const json& j) { return j["inspector"][2].get<float>() > 0; }, 30))
+            << t.layout().dump();
+        EXPECT_EQ(t.quit(), 0);
+        const json st = t.saved_state();
+        EXPECT_EQ(st["rotation"], json::parse("[0.0, 0.0, 0.0]")) << st["rotation"];
+    }
+    {
+        RunningTutor t(xserver, "--fresh", "drag_rotates");
+        ASSERT_TRUE(t.started()) << t.err();
+        const json a = t.layout();
+        const float x = cx(a["screen"]), y = cy(a["screen"]);
+        t.mouse(x, y);
+        pause_ms(150);
+        t.xdo("mousedown 1");
+        pause_ms(80);
+        for (int d = 10; d <= 60; d += 10) {
+            t.mouse(x + static_cast<float>(d), y);
+            pause_ms(40);
+        }
+        t.xdo("mouseup 1");
+        pause_ms(300);
+        EXPECT_EQ(t.quit(), 0);
+        const json st = t.saved_state();
+        EXPECT_GT(std::abs(st["rotation"][1].get<float>()), 5) << st["rotation"];
+    }
+}

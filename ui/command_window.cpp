@@ -115,7 +115,12 @@ void CommandWindow::track_changed_lines(const std::string& text, const std::stri
 
 std::vector<float> CommandWindow::line_highlights() const {
     std::vector<float> out;
-    for (double t : changed_at_) out.push_back(static_cast<float>(std::clamp(1 - (now_ - t) / kHighlightSeconds, 0.0, 1.0)));
+    // In steps, not continuously: frames between two steps draw the same pixels, so the window
+    // skips them (a fade costs kHighlightSteps frames, not one per refresh).
+    for (double t : changed_at_) {
+        const double left = std::clamp(1 - (now_ - t) / kHighlightSeconds, 0.0, 1.0);
+        out.push_back(static_cast<float>(std::ceil(left * kHighlightSteps) / kHighlightSteps));
+    }
     return out;
 }
 

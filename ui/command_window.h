@@ -64,6 +64,7 @@ public:
 
     // Lines whose text changed recently fade from highlighted to plain over this long.
     static constexpr double kHighlightSeconds = 1.0;
+    static constexpr double kHighlightSteps = 16;
     // The highlight strength of each line drawn last frame, 0 (none) to 1 (just changed).
     std::vector<float> line_highlights() const;
     // True while a highlight is fading: the platform must keep drawing frames until it is gone.

@@ -409,10 +409,13 @@ ViewKey TutorApp::view_key(bool world, int fb_w, int fb_h) {
 }
 
 // The views as frame() draws them: each from its cached picture when that is still what it
-// shows, else rendered and kept.
+// shows, else rendered. A picture is kept once the view renders the same twice running: while
+// a drag or an orbit changes it every frame, a copy would only cost (on software GL a copy of
+// the pixels costs about half a render).
 void TutorApp::draw_views_cached(int fb_width, int fb_height) {
     for (bool world : {false, true}) {
-        ViewCache& cache = view_cache_[world ? 1 : 0];
+        const int v = world ? 1 : 0;
+        ViewCache& cache = view_cache_[v];
         const ViewKey key = view_key(world, fb_width, fb_height);
         if (cache.holds(key)) {
             cache.draw();
@@ -426,7 +429,12 @@ void TutorApp::draw_views_cached(int fb_width, int fb_height) {
         // The render may have built a program or geometry: key it by what it was drawn with.
         ViewKey drawn = key;
         drawn.renderer_generation = renderer_.generation();
-        cache.store(drawn);
+        if (last_rendered_[v] && *last_rendered_[v] == drawn) {
+            cache.store(drawn);
+            last_rendered_[v].reset();
+        } else {
+            last_rendered_[v] = drawn;
+        }
     }
 }
 

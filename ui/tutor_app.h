@@ -131,6 +131,7 @@ public:
     // Forget the views' pictures: the next frame renders them afresh (tests compare the two).
     void invalidate_view_cache() {
         for (ViewCache& c : view_cache_) c.invalidate();
+        for (auto& k : last_rendered_) k.reset();
     }
     const ViewCache& view_cache(bool world) const { return view_cache_[world ? 1 : 0]; }
     int frames_drawn() const { return frame_count_; }
@@ -243,6 +244,7 @@ private:
     bool force_draw_ = true;
     size_t last_ui_signature_ = 0;
     std::array<ViewCache, 2> view_cache_;  // screen, world
+    std::array<std::optional<ViewKey>, 2> last_rendered_;  // rendered, not yet kept
 };
 
 }  // namespace gt::ui

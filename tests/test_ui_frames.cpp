@@ -1,0 +1,164 @@
+// test_ui_frames.cpp: the window draws only what changed (ui/view_cache.h, TutorApp::frame).
+// A cached view is bit for bit what a fresh render gives, after many random edits; a frame
+// that would draw what is already there draws nothing; a frame where only the UI changed does
+// not re-render the views; a window that appears is waited for (settling); and a press never
+// turns the model, the world view or a number by the pointer's jump to it.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "core/params.h"
+#include "ui_harness.h"
+
+using namespace gt;
+using namespace gt::test;
+
+namespace {
+
+// Pixels of a layout rectangle that differ in any channel, alpha included.
+int differing(const Image& a, const Image& b, const ui::Rect& r) {
+    int n = 0;
+    for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.h) && y < a.height; ++y)
+        for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.w) && x < a.width; ++x)
+            n += std::memcmp(a.at(x, y), b.at(x, y), 4) != 0;
+    return n;
+}
+
+// An edit a student could make: a number, a switch or a choice of the table, anywhere in range.
+void random_edit(Editor& ed, std::mt19937& rng) {
+    static const std::vector<const ParamDesc*> editable = [] {
+        std::vector<const ParamDesc*> v;
+        for (const ParamDesc& p : param_table()) {
+            // Not the tutor (it swaps defaults) nor the model (a reload is not an edit of the view).
+            if (p.kind == ParamKind::String || p.kind == ParamKind::Int || p.path == "tutor") continue;
+            v.push_back(&p);
+        }
+        return v;
+    }();
+    const ParamDesc& p = *editable[std::uniform_int_distribution<size_t>(0, editable.size() - 1)(rng)];
+    const int component = std::uniform_int_distribution<int>(0, std::max(p.count, 1) - 1)(rng);
+    float value;
+    if (p.kind == ParamKind::Bool) {
+        value = static_cast<float>(rng() % 2);
+    } else if (p.kind == ParamKind::Choice) {
+        value = static_cast<float>(rng() % p.choices.size());
+    } else {
+        // Finite, within a sensible part of unbounded ranges (attenuation >= 0).
+        const float hi = std::min(p.max, p.min + 8.0f);
+        value = std::uniform_real_distribution<float>(p.min, hi)(rng);
+    }
+    ed.set(p, component, value);
+}
+
+}  // namespace
+
+TEST(UiFrames, ACachedViewIsExactlyAFreshRenderAfterRandomEdits) {
+    UiHarness ui(1024, 700);
+    std::mt19937 rng(20261216);
+    int compared = 0, reused_frames = 0;
+    for (int edit = 0; edit < 50; ++edit) {
+        random_edit(ui.app().active().editor, rng);
+        if (edit % 10 == 9) ui.app().active().world_camera.yaw += 17;  // an orbit of the world view
+        if (edit % 10 == 4) ui.app().set_tutor(edit % 20 == 4 ? Tutor::LightPosition : Tutor::LightMaterial);
+        ui.frames(2);  // rendered, then rendered again and kept
+        const ui::ViewCache& sc = ui.app().view_cache(false);
+        const ui::ViewCache& wc = ui.app().view_cache(true);
+        const int reuses0 = sc.reuses + wc.reuses, renders0 = sc.renders + wc.renders;
+        ui.frames(1);
+        const Image cached = ui.pixels();
+        ASSERT_EQ(sc.reuses + wc.reuses, reuses0 + 2) << "edit " << edit << ": both views from the cache";
+        ASSERT_EQ(sc.renders + wc.renders, renders0) << "edit " << edit << ": nothing re-rendered";
+        ++reused_frames;
+        ui.app().invalidate_view_cache();
+        ui.frames(1);
+        ASSERT_EQ(sc.reuses + wc.reuses, reuses0 + 2) << "edit " << edit << ": a fresh render";
+        const Image fresh = ui.pixels();
+        for (const ui::Rect& r : {ui.app().layout().screen, ui.app().layout().world}) {
+            EXPECT_EQ(differing(cached, fresh, r), 0)
+                << "edit " << edit << ": the cached view differs from a fresh render in " << r.w << "x" << r.h;
+            ++compared;
+        }
+    }
+    EXPECT_EQ(compared, 100);
+    EXPECT_EQ(reused_frames, 50);
+}
+
+TEST(UiFrames, AFrameThatChangesNothingDrawsNothing) {
+    ui::AppOptions opt;
+    opt.skip_unchanged_frames = true;
+    UiHarness ui(1280, 800, opt);
+    ui.frames(70);  // settled: the start-up frames and any highlight are over
+    ImGuiIO& io = ImGui::GetIO();
+    io.DeltaTime = 1.0f / 60;
+    EXPECT_FALSE(ui.app().settling());
+    EXPECT_FALSE(ui.app().animating());
+    EXPECT_FALSE(ui.app().frame(1280, 800)) << "nothing changed: nothing drawn";
+    const int drawn = ui.app().frames_drawn();
+
+    // A hover over a number: only the UI changes (its help line, the hover box).
+    const ui::SpanHit& kd = ui.span("material.front.diffuse", 0);
+    io.MousePos = UiHarness::centre(kd.rect);
+    const ui::ViewCache& sc = ui.app().view_cache(false);
+    const ui::ViewCache& wc = ui.app().view_cache(true);
+    const int renders = sc.renders + wc.renders;
+    const int reuses = sc.reuses + wc.reuses;
+    EXPECT_TRUE(ui.app().frame(1280, 800)) << "the hover is drawn";
+    EXPECT_EQ(ui.app().frames_drawn(), drawn + 1);
+    EXPECT_NE(ui.app().command_window().help().find("diffuse"), std::string::npos);
+    EXPECT_EQ(sc.renders + wc.renders, renders) << "a hover does not re-render the views";
+    EXPECT_EQ(sc.reuses + wc.reuses, reuses + 2) << "it composites them";
+    EXPECT_FALSE(ui.app().frame(1280, 800)) << "and then nothing more";
+
+    // A window that appears takes frames ImGui measures unseen: settling asks for them.
+    ui.app().key(ui::Key::Help);
+    int builds = 0;
+    while (ui.app().settling() && builds < 20) {
+        ui.app().frame(1280, 800);
+        ++builds;
+    }
+    EXPECT_LT(builds, 20);
+    const Image with_help = ui.pixels();
+    ui.app().key(ui::Key::Help);
+    for (int i = 0; i < 5; ++i) ui.app().frame(1280, 800);
+    const Image without = ui.pixels();
+    const ui::Rect middle{440, 300, 400, 200};
+    EXPECT_GT(pixels_changed(with_help, without, middle), 1000) << "the shortcuts window was on screen";
+
+    // An edit re-renders the views and lights its line; the fade then needs frames.
+    ui.app().active().editor.set(*find_param("material.front.shininess"), 0, 90);
+    EXPECT_TRUE(ui.app().frame(1280, 800));
+    EXPECT_TRUE(ui.app().animating()) << "the changed line fades";
+}
+
+// The pointer jumps to the screen view and presses at once (a tap, a pen, a presenter's
+// remote): the model does not turn. A real drag still turns it.
+TEST(UiPointer, ATapNeverTurnsTheModelOrbitsOrDragsANumber) {
+    UiHarness ui(1280, 800);
+    ImGuiIO& io = ImGui::GetIO();
+    const ui::Layout lay = ui.app().layout();
+    auto tap = [&](ImVec2 from, ImVec2 at) {
+        ui.move(from);
+        ui.frames(20);  // not a double-click
+        io.MousePos = at;
+        io.MouseDown[0] = true;  // the jump and the press in one frame
+        ui.frames();
+        ui.button(false);
+        ui.frames(2);
+    };
+    const ImVec2 screen = UiHarness::centre(lay.screen), world = UiHarness::centre(lay.world);
+    tap(world, screen);
+    EXPECT_EQ(ui.scene().rotation[0], 0);
+    EXPECT_EQ(ui.scene().rotation[1], 0);
+    const WorldCamera cam = ui.app().active().world_camera;
+    tap(screen, world);
+    EXPECT_TRUE(ui.app().active().world_camera == cam) << "the world view did not orbit";
+    const float kd = ui.scene().front.diffuse[0];
+    tap(world, UiHarness::centre(ui.span("material.front.diffuse", 0).rect));
+    EXPECT_EQ(ui.scene().front.diffuse[0], kd) << "the number did not move";
+
+    ui.drag(UiHarness::centre(lay.screen), 40, 0);
+    EXPECT_NE(ui.scene().rotation[1], 0) << "a drag turns the model";
+    ui.drag(UiHarness::centre(lay.world), 40, 0);
+    EXPECT_FALSE(ui.app().active().world_camera == cam) << "a drag orbits";
+}
