@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "core/params.h"
@@ -161,4 +162,60 @@ TEST(UiPointer, ATapNeverTurnsTheModelOrbitsOrDragsANumber) {
     EXPECT_NE(ui.scene().rotation[1], 0) << "a drag turns the model";
     ui.drag(UiHarness::centre(lay.world), 40, 0);
     EXPECT_FALSE(ui.app().active().world_camera == cam) << "a drag orbits";
+}
+
+// Every menu stays reachable however small the window: what does not fit folds into "More".
+TEST(UiMenus, EveryMenuIsReachableInASmallWindow) {
+    const std::vector<std::string> all = {"File", "Edit",   "Export", "Page", "Material",
+                                          "Model", "Lights", "Lecture", "View", "Help"};
+    struct Case {
+        int w, h;
+        bool lecture;
+    };
+    for (const Case c : {Case{587, 587, false}, Case{880, 587, false}, Case{587, 587, true}, Case{1280, 800, true}}) {
+        ui::AppOptions opt;
+        opt.lecture = c.lecture;
+        UiHarness ui(c.w, c.h, opt);
+        ui.frames(2);
+        auto menus = [&] { return nlohmann::json::parse(ui.app().layout_json())["menus"]; };
+        auto find = [&](const nlohmann::json& ms, const std::string& label) {
+            for (const auto& m : ms)
+                if (m["label"] == label) return m;
+            return nlohmann::json();
+        };
+        const std::string where = std::to_string(c.w) + "x" + std::to_string(c.h) + (c.lecture ? " lecture" : "");
+        nlohmann::json ms = menus();
+        bool folded_any = false;
+        for (const std::string& label : all) {
+            const nlohmann::json m = find(ms, label);
+            ASSERT_FALSE(m.is_null()) << where << ": " << label << " missing";
+            if (m["folded"]) {
+                folded_any = true;
+                continue;
+            }
+            const auto r = m["rect"];
+            EXPECT_GE(r[0].get<float>(), 0) << where << " " << label;
+            EXPECT_LE(r[0].get<float>() + r[2].get<float>(), static_cast<float>(c.w)) << where << " " << label;
+        }
+        const nlohmann::json more = find(ms, "More");
+        EXPECT_EQ(folded_any, !more.is_null()) << where;
+        if (!folded_any) continue;
+        EXPECT_LE(more["rect"][0].get<float>() + more["rect"][2].get<float>(), static_cast<float>(c.w)) << where;
+        // Open "More", then each folded menu opens from it.
+        ui.click(ImVec2(more["rect"][0].get<float>() + 5, more["rect"][1].get<float>() + 5));
+        ui.frames(2);
+        ms = menus();
+        ASSERT_TRUE(find(ms, "More")["open"].get<bool>()) << where << ms.dump();
+        for (const std::string& label : all) {
+            nlohmann::json m = find(ms, label);
+            if (!m["folded"]) continue;
+            const auto r = m["rect"];
+            ASSERT_GT(r[2].get<float>(), 0) << where << " " << label << " listed in More";
+            EXPECT_LE(r[0].get<float>() + r[2].get<float>(), static_cast<float>(c.w)) << where << " " << label;
+            EXPECT_LE(r[1].get<float>() + r[3].get<float>(), static_cast<float>(c.h)) << where << " " << label;
+            ui.move(ImVec2(r[0].get<float>() + 8, r[1].get<float>() + r[3].get<float>() / 2));
+            ui.frames(3);
+            EXPECT_TRUE(find(menus(), label)["open"].get<bool>()) << where << ": hovering " << label << " opens it";
+        }
+    }
 }

@@ -318,11 +318,26 @@ void LecturePanel::light_strip(PanelContext& c) {
 // ---- menus ----------------------------------------------------------------------------------
 
 void LecturePanel::menus(PanelContext& c) {
-    TutorState& ts = c.ts;
-    const Scene& s = ts.scene();
     const bool lights_open = ImGui::BeginMenu("Lights");
     note_item("menu Lights");
     if (lights_open) {
+        lights_menu_items(c);
+        ImGui::EndMenu();
+    }
+    const bool lecture_open = ImGui::BeginMenu("Lecture");
+    note_item("menu Lecture");
+    if (lecture_open) {
+        lecture_menu_items(c);
+        ImGui::EndMenu();
+    }
+}
+
+void LecturePanel::note_menu(const char* name) { note_item(std::string("menu ") + name); }
+
+void LecturePanel::lights_menu_items(PanelContext& c) {
+    TutorState& ts = c.ts;
+    const Scene& s = ts.scene();
+    {
         for (int i = 0; i < kMaxLights; ++i) {
             ImGui::PushID(i);
             bool on = s.lights[i].enabled;
@@ -337,11 +352,12 @@ void LecturePanel::menus(PanelContext& c) {
         }
         ImGui::Separator();
         if (ImGui::MenuItem("Orbit the selected light", "a", animating())) key(Key::Animate, c);
-        ImGui::EndMenu();
     }
-    const bool lecture_open = ImGui::BeginMenu("Lecture");
-    note_item("menu Lecture");
-    if (lecture_open) {
+}
+
+void LecturePanel::lecture_menu_items(PanelContext& c) {
+    const Scene& s = c.ts.scene();
+    {
         if (ImGui::BeginMenu("Scene preset")) {
             for (const std::string& n : scene_preset_names())
                 if (ImGui::MenuItem(n.c_str())) apply_scene_preset(c, n);
@@ -390,7 +406,6 @@ void LecturePanel::menus(PanelContext& c) {
         ImGui::Separator();
         if (ImGui::MenuItem("Shader source", "g", shader_open)) shader_open = !shader_open;
         if (ImGui::MenuItem("Lecture panel", "F6", panel_open)) panel_open = !panel_open;
-        ImGui::EndMenu();
     }
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string_view>
@@ -544,70 +545,123 @@ void TutorApp::menu_bar() {
         tutor_tab_rects_[static_cast<int>(t)] = {a.x, a.y, b.x - a.x, b.y - a.y};
     }
     ImGui::TextDisabled("|");
-    if (ImGui::BeginMenu("File")) {
-        if (ImGui::MenuItem("Open session or state...", "Ctrl+O")) open_dialog(FileDialog::OpenFile);
-        if (ImGui::MenuItem("Save session", "Ctrl+S")) key(Key::SaveSession);
-        if (ImGui::MenuItem("Save session as...")) open_dialog(FileDialog::SaveSession);
-        ImGui::Separator();
-        if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
-        ImGui::Separator();
-        if (ImGui::MenuItem("Save screen view as PNG...", "F12")) open_dialog(FileDialog::ScreenPng);
-        if (ImGui::MenuItem("Save window as PNG...", "Shift+F12")) open_dialog(FileDialog::WindowPng);
-        ImGui::Separator();
-        if (ImGui::MenuItem("Reset this page", "r")) reset_page();
-        if (ImGui::MenuItem("Reset everything", "Shift+R")) reset();
-        ImGui::Separator();
-        if (ImGui::MenuItem("Quit", "Esc")) requests_.quit = true;
-        ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Edit")) {
-        const std::string u = "Undo " + ts.editor.undo_label(), r = "Redo " + ts.editor.redo_label();
-        if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, ts.editor.can_undo())) undo(false);
-        if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, ts.editor.can_redo())) undo(true);
-        ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Export")) {
-        if (ImGui::MenuItem("Copy code", "Ctrl+C")) copy_code();
-        if (ImGui::MenuItem("Export C file...", "Ctrl+E")) open_dialog(FileDialog::Export);
-        ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Page")) {
-        for (Page p : tutor_pages(active_)) {
-            const char* shortcut = p == Page::Material ? "m" : p == Page::LightModel ? "l"
-                                 : p == Page::Spotlight ? "s" : p == Page::AllCode ? "c" : nullptr;
-            if (ImGui::MenuItem(page_title(p), shortcut, ts.page == p)) set_page(p);
-        }
-        ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Material")) {
-        for (const MaterialPreset& m : material_presets())
-            if (ImGui::MenuItem(m.name)) apply_preset(m.name);
-        ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Model")) {
-        for (const std::string& n : builtin_model_names())
-            if (ImGui::MenuItem(n.c_str(), nullptr, ts.scene().model.name == n)) open_model(n);
-        ImGui::Separator();
-        if (!is_builtin_model(ts.scene().model.name))
-            ImGui::MenuItem(ts.scene().model.name.c_str(), nullptr, true, false);
-        if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
-        ImGui::EndMenu();
-    }
+    // The menus, each a label and its items. What does not fit in the bar (a small window, the
+    // classic tutors' 587x587, lecture fonts) folds into a last menu "More", so every menu is
+    // always reachable.
+    struct TopMenu {
+        const char* label;
+        std::function<void()> items;
+    };
+    const std::vector<TopMenu> menus = {
+        {"File", [&] {
+             if (ImGui::MenuItem("Open session or state...", "Ctrl+O")) open_dialog(FileDialog::OpenFile);
+             if (ImGui::MenuItem("Save session", "Ctrl+S")) key(Key::SaveSession);
+             if (ImGui::MenuItem("Save session as...")) open_dialog(FileDialog::SaveSession);
+             ImGui::Separator();
+             if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
+             ImGui::Separator();
+             if (ImGui::MenuItem("Save screen view as PNG...", "F12")) open_dialog(FileDialog::ScreenPng);
+             if (ImGui::MenuItem("Save window as PNG...", "Shift+F12")) open_dialog(FileDialog::WindowPng);
+             ImGui::Separator();
+             if (ImGui::MenuItem("Reset this page", "r")) reset_page();
+             if (ImGui::MenuItem("Reset everything", "Shift+R")) reset();
+             ImGui::Separator();
+             if (ImGui::MenuItem("Quit", "Esc")) requests_.quit = true;
+         }},
+        {"Edit", [&] {
+             const std::string u = "Undo " + ts.editor.undo_label(), r = "Redo " + ts.editor.redo_label();
+             if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, ts.editor.can_undo())) undo(false);
+             if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, ts.editor.can_redo())) undo(true);
+         }},
+        {"Export", [&] {
+             if (ImGui::MenuItem("Copy code", "Ctrl+C")) copy_code();
+             if (ImGui::MenuItem("Export C file...", "Ctrl+E")) open_dialog(FileDialog::Export);
+         }},
+        {"Page", [&] {
+             for (Page p : tutor_pages(active_)) {
+                 const char* shortcut = p == Page::Material ? "m" : p == Page::LightModel ? "l"
+                                      : p == Page::Spotlight ? "s" : p == Page::AllCode ? "c" : nullptr;
+                 if (ImGui::MenuItem(page_title(p), shortcut, ts.page == p)) set_page(p);
+             }
+         }},
+        {"Material", [&] {
+             for (const MaterialPreset& m : material_presets())
+                 if (ImGui::MenuItem(m.name)) apply_preset(m.name);
+         }},
+        {"Model", [&] {
+             for (const std::string& n : builtin_model_names())
+                 if (ImGui::MenuItem(n.c_str(), nullptr, ts.scene().model.name == n)) open_model(n);
+             ImGui::Separator();
+             if (!is_builtin_model(ts.scene().model.name))
+                 ImGui::MenuItem(ts.scene().model.name.c_str(), nullptr, true, false);
+             if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
+         }},
+        {"Lights", [&] {
+             PanelContext pc = panel_context();
+             lecture_panel_.lights_menu_items(pc);
+         }},
+        {"Lecture", [&] {
+             PanelContext pc = panel_context();
+             lecture_panel_.lecture_menu_items(pc);
+         }},
+        {"View", [&] {
+             if (ImGui::MenuItem("Lecture mode", "F5", lecture_)) set_lecture(!lecture_);
+             if (ImGui::MenuItem("Fullscreen", "F11")) requests_.toggle_fullscreen = true;
+             ImGui::MenuItem("Model in world view", active_ == Tutor::LightPosition ? "m" : nullptr,
+                             &ts.show_model_in_world);
+             if (ImGui::MenuItem("Reset world view")) ts.world_camera = WorldCamera{};
+         }},
+        {"Help", [&] {
+             if (ImGui::MenuItem("Keyboard shortcuts", "F1", show_shortcuts_)) show_shortcuts_ = !show_shortcuts_;
+         }},
+    };
+    // A menu in the bar takes its label and the bar's spacing on both sides.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    auto width_of = [&](const char* label) { return ImGui::CalcTextSize(label).x + 2 * style.ItemSpacing.x; };
+    const float bar_right = ImGui::GetWindowContentRegionMax().x;
+    float x = ImGui::GetCursorPosX();
+    size_t in_bar = menus.size();
     {
-        PanelContext pc = panel_context();
-        lecture_panel_.menus(pc);  // Lights, Lecture
+        float total = 0;
+        for (const TopMenu& m : menus) total += width_of(m.label);
+        if (x + total > bar_right) {
+            const float room = bar_right - x - width_of(kMoreMenu);
+            float used = 0;
+            in_bar = 0;
+            while (in_bar < menus.size() && used + width_of(menus[in_bar].label) <= room)
+                used += width_of(menus[in_bar++].label);
+        }
     }
-    if (ImGui::BeginMenu("View")) {
-        if (ImGui::MenuItem("Lecture mode", "F5", lecture_)) set_lecture(!lecture_);
-        if (ImGui::MenuItem("Fullscreen", "F11")) requests_.toggle_fullscreen = true;
-        ImGui::MenuItem("Model in world view", active_ == Tutor::LightPosition ? "m" : nullptr,
-                        &ts.show_model_in_world);
-        if (ImGui::MenuItem("Reset world view")) ts.world_camera = WorldCamera{};
-        ImGui::EndMenu();
+    menu_rects_.clear();
+    auto note = [&](const char* label, bool folded, bool open) {
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        menu_rects_.push_back({label, Rect{a.x, a.y, b.x - a.x, b.y - a.y}, folded, open});
+        if (!std::strcmp(label, "Lights") || !std::strcmp(label, "Lecture")) lecture_panel_.note_menu(label);
+    };
+    for (size_t i = 0; i < in_bar; ++i) {
+        const bool open = ImGui::BeginMenu(menus[i].label);
+        note(menus[i].label, false, open);
+        if (open) {
+            menus[i].items();
+            ImGui::EndMenu();
+        }
     }
-    if (ImGui::BeginMenu("Help")) {
-        if (ImGui::MenuItem("Keyboard shortcuts", "F1", show_shortcuts_)) show_shortcuts_ = !show_shortcuts_;
-        ImGui::EndMenu();
+    if (in_bar < menus.size()) {
+        const bool open = ImGui::BeginMenu(kMoreMenu);
+        note(kMoreMenu, false, open);
+        if (open) {
+            for (size_t i = in_bar; i < menus.size(); ++i) {
+                const bool sub = ImGui::BeginMenu(menus[i].label);
+                note(menus[i].label, true, sub);
+                if (sub) {
+                    menus[i].items();
+                    ImGui::EndMenu();
+                }
+            }
+            ImGui::EndMenu();
+        } else {
+            for (size_t i = in_bar; i < menus.size(); ++i) menu_rects_.push_back({menus[i].label, Rect{}, true, false});
+        }
     }
     {
         PanelContext pc = panel_context();
@@ -821,6 +875,11 @@ std::string TutorApp::layout_json() const {
     j["status_is_error"] = status_error_;
     j["session_path"] = session_path_;
     j["line_highlights"] = command_.line_highlights();
+    json menus = json::array();
+    for (const MenuRect& m : menu_rects_)
+        menus.push_back({{"label", m.label}, {"rect", rect_json(m.rect)}, {"folded", m.folded}, {"open", m.open}});
+    j["menus"] = menus;
+    j["builds"] = build_count_;
     return j.dump();
 }
 

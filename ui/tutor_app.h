@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/render.h"
 #include "core/scene.h"
@@ -238,6 +239,14 @@ private:
     int fb_width_ = 1, fb_height_ = 1;
     Viewport screen_viewport_{};  // the screen view this frame, GL pixels
     std::array<Rect, 2> tutor_tab_rects_{};
+    static constexpr const char* kMoreMenu = "More";
+    struct MenuRect {
+        std::string label;
+        Rect rect;           // in the bar, or in the "More" menu when folded (empty when closed)
+        bool folded = false; // in "More"
+        bool open = false;   // open this frame
+    };
+    std::vector<MenuRect> menu_rects_;
     int frame_count_ = 0;  // frames drawn
     int build_count_ = 0;  // frames built (drawn or found unchanged)
     bool skip_unchanged_ = false;
