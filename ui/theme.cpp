@@ -25,7 +25,7 @@ ImFont* add_font(ImFontAtlas* atlas, const std::string& path, float px, bool& ok
 
 }  // namespace
 
-Fonts build_fonts(float content_scale, const std::string& mono_path) {
+Fonts build_fonts(float content_scale, const std::string& mono_path, bool lecture) {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     Fonts f;
@@ -37,10 +37,20 @@ Fonts build_fonts(float content_scale, const std::string& mono_path) {
         sans = std::filesystem::exists(p) ? p.string() : mono_path;
     }
     const float s = content_scale;
-    f.ui = add_font(io.Fonts, sans, kUiFontPx * s, ui_ok);  // the first font is ImGui's default
-    f.code = add_font(io.Fonts, mono_path, kCodeFontPx * s, mono_ok);
-    f.ui_lecture = add_font(io.Fonts, sans, kUiLecturePx * s, ui_ok);
-    f.code_lecture = add_font(io.Fonts, mono_path, kCodeLecturePx * s, mono_ok);
+    // Only the sizes in use: rasterising the lecture sizes too would double the start-up's
+    // atlas work. Switching lecture mode rebuilds the atlas (a few milliseconds, once).
+    f.lecture = lecture;
+    if (lecture) {
+        f.ui_lecture = add_font(io.Fonts, sans, kUiLecturePx * s, ui_ok);  // the first is ImGui's default
+        f.code_lecture = add_font(io.Fonts, mono_path, kCodeLecturePx * s, mono_ok);
+        f.ui = f.ui_lecture;
+        f.code = f.code_lecture;
+    } else {
+        f.ui = add_font(io.Fonts, sans, kUiFontPx * s, ui_ok);
+        f.code = add_font(io.Fonts, mono_path, kCodeFontPx * s, mono_ok);
+        f.ui_lecture = f.ui;
+        f.code_lecture = f.code;
+    }
     f.monospaced_ttf = mono_ok;
     io.Fonts->Build();
     return f;

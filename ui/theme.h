@@ -18,6 +18,7 @@ struct Fonts {
     ImFont* code_lecture = nullptr;
     bool monospaced_ttf = false;     // false: the TTF was missing, ImGui's built-in font is used
     float scale = 1;                 // the content scale they were built for
+    bool lecture = false;            // which pair was built (the other pair points at it)
 };
 
 // Pixel heights at content scale 1. Lecture code is 34 px so that it stays at least 32 px
@@ -27,7 +28,7 @@ constexpr float kUiFontPx = 15, kCodeFontPx = 16, kUiLecturePx = 26, kCodeLectur
 // Rebuilds the current ImGui context's font atlas. `mono_path` is the monospaced TTF; the
 // proportional UI font is looked for beside it (DejaVuSans.ttf), else the monospaced one is
 // used for both. The renderer backend's font texture must be recreated afterwards.
-Fonts build_fonts(float content_scale, const std::string& mono_path);
+Fonts build_fonts(float content_scale, const std::string& mono_path, bool lecture);
 
 // The colours and sizes of normal and lecture mode, scaled for the content scale.
 void apply_style(bool lecture, float content_scale);

@@ -85,7 +85,7 @@ void TutorApp::set_content_scale(float s) {
 void TutorApp::set_lecture(bool on) {
     if (on == lecture_) return;
     lecture_ = on;
-    fonts_dirty_ = true;  // only the style and the default font change; the atlas has both
+    fonts_dirty_ = true;  // the style, and the atlas for the other sizes, before the next frame
     extra_frames_ = 2;
 }
 
@@ -107,8 +107,8 @@ Requests TutorApp::take_requests() {
 
 void TutorApp::apply_fonts_if_needed() {
     if (!fonts_dirty_) return;
-    if (!fonts_.ui || fonts_.scale != content_scale_) {
-        fonts_ = build_fonts(content_scale_, font_path_);
+    if (!fonts_.ui || fonts_.scale != content_scale_ || fonts_.lecture != lecture_) {
+        fonts_ = build_fonts(content_scale_, font_path_, lecture_);
         ImGui_ImplOpenGL2_DestroyFontsTexture();  // NewFrame uploads the new atlas
     }
     apply_style(lecture_, content_scale_);
