@@ -613,3 +613,26 @@ TEST(Window, ATapLeavesTheRotationAtZeroADragTurnsTheModel) {
         EXPECT_GT(std::abs(st["rotation"][1].get<float>()), 5) << st["rotation"];
     }
 }
+
+// An orbiting light animates by itself, paced to the display (Xvfb reports no refresh rate, so
+// 60 Hz): never more than one frame per refresh, however fast the machine. Only an upper
+// bound is asserted, so a slow machine cannot fail it; the progress itself is waited for.
+TEST(Window, AnOrbitingLightDrawsAtMostOneFramePerRefresh) {
+    REQUIRE_X();
+    RunningTutor t(xserver, "--fresh", "orbit_pacing");
+    ASSERT_TRUE(t.started()) << t.err();
+    const json a = t.layout();
+    t.mouse(cx(a["command"]), cy(a["command"]));
+    t.key("a");
+    const int start = t.layout()["frame"];
+    ASSERT_TRUE(t.wait_layout([&](const json& j) { return j["frame"].get<int>() >= start + 5; }, 60))
+        << "the orbit draws frames with no input";
+    const auto t0 = std::chrono::steady_clock::now();
+    const int f0 = t.layout()["frame"];
+    pause_ms(1500);
+    const int f1 = t.layout()["frame"];
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LE(f1 - f0, static_cast<int>(seconds * 60) + 3) << (f1 - f0) << " frames in " << seconds << " s";
+    t.key("a");
+    EXPECT_EQ(t.quit(), 0);
+}
