@@ -332,10 +332,14 @@ bool TutorApp::frame(int fb_width, int fb_height) {
 
     // The menu bar's and the command window's backgrounds are cleared rather than drawn by
     // ImGui: on software GL a blended, textured quad over a third of the window costs more
-    // than everything else in the frame. The views clear their own rectangles.
+    // than everything else in the frame. The whole framebuffer is cleared at once (software GL
+    // clears a whole buffer without shading a pixel; a scissored clear is a drawn quad), then
+    // the small menu bar; the views clear their own rectangles.
     const ImGuiStyle& style = ImGui::GetStyle();
+    const ImVec4& bg = style.Colors[ImGuiCol_WindowBg];
+    glClearColor(bg.x, bg.y, bg.z, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
     clear_rect(layout_.menu, style.Colors[ImGuiCol_MenuBarBg], fb_width, fb_height);
-    clear_rect(layout_.command, style.Colors[ImGuiCol_WindowBg], fb_width, fb_height);
     draw_views_cached(fb_width, fb_height);
     {
         PanelContext pc = panel_context();
