@@ -116,6 +116,23 @@ if(GLTUTOR_HAVE_UI)
 endif()
 add_dependencies(gltutor gltutor-headless)
 
+# ---- version and manual page: gltutor.1 is help2man's reading of `gltutor --help` and
+# `--version`, made at build time so that it never drifts from the program ---------------
+set_source_files_properties(app/cli.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
+include(GNUInstallDirs)
+find_program(GLTUTOR_HELP2MAN help2man REQUIRED)  # Debian: help2man (scripts/deps.sh)
+set(GLTUTOR_MAN_PAGE ${PROJECT_BINARY_DIR}/gltutor.1)
+add_custom_command(OUTPUT ${GLTUTOR_MAN_PAGE} ${GLTUTOR_MAN_PAGE}.gz
+  COMMAND ${CMAKE_COMMAND} -DHELP2MAN=${GLTUTOR_HELP2MAN} -DPROGRAM=$<TARGET_FILE:gltutor>
+          -DINCLUDE=${PROJECT_SOURCE_DIR}/app/gltutor.h2m -DOUT=${GLTUTOR_MAN_PAGE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+  DEPENDS gltutor app/gltutor.h2m cmake/man_page.cmake
+  COMMENT "Generating gltutor.1 from gltutor --help"
+  VERBATIM)
+add_custom_target(gltutor_man ALL DEPENDS ${GLTUTOR_MAN_PAGE})
+# Installed compressed, as Debian packages carry manual pages.
+install(FILES ${GLTUTOR_MAN_PAGE}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
 if(GLTUTOR_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/export.h"
+#include "core/image.h"
 #include "core/mesh.h"
 #include "core/params.h"
 #include "core/state_json.h"
@@ -19,7 +20,6 @@
 #include <thread>
 
 #include "app/headless.h"
-#include "core/image.h"
 #include "core/sweep.h"
 #endif
 
@@ -54,7 +54,6 @@ Scene initial_scene(const std::string& tutor, const std::string& state_path, con
     Scene s = default_scene(tutor_from(tutor));
     if (!state_path.empty()) s = load_scene_file(state_path, s.tutor);
     if (!model.empty()) {
-        const std::string saved = s.model.name;
         s.model.name = model;
         // Fail now, with the file's own message, rather than half-way through a render.
         if (!is_builtin_model(model) && !std::filesystem::exists(model))
@@ -64,24 +63,77 @@ Scene initial_scene(const std::string& tutor, const std::string& state_path, con
     return s;
 }
 
+// The scene options, the same on the window and on every subcommand that draws, so that what
+// a student learned on one works on the others.
+struct SceneOptions {
+    std::string tutor = "lightmaterial", state_path, model, view = "screen";
+    CLI::Option* tutor_option = nullptr;
+
+    // Typed, not the default: the window then shows this tutor whatever the session says.
+    bool tutor_named() const { return tutor_option && tutor_option->count() > 0; }
+    Scene scene() const { return initial_scene(tutor, state_path, model); }
+    bool world_view() const {
+        if (view != "screen" && view != "world") throw BadInput("--view " + view + ": legal: screen, world");
+        return view == "world";
+    }
+};
+
+void add_scene_options(CLI::App& cmd, SceneOptions& so, bool with_view) {
+    so.tutor_option = cmd.add_option("--tutor", so.tutor, "lightmaterial or lightposition")
+                          ->type_name("TUTOR")
+                          ->capture_default_str();
+    cmd.add_option("--state", so.state_path, "Start from a state file (JSON), as `gltutor state` prints")
+        ->type_name("FILE");
+    cmd.add_option("--model", so.model, "A built-in model (see gltutor models) or an OBJ file")
+        ->type_name("NAME|FILE.obj");
+    if (with_view) cmd.add_option("--view", so.view, "screen or world")->type_name("VIEW")->capture_default_str();
+}
+
 #ifndef GLTUTOR_HEADLESS
-// `render` and `sweep` need OSMesa; run the headless twin that sits beside this executable.
-[[noreturn]] void exec_headless(int argc, char** argv) {
+// What needs OSMesa (render, sweep, inspect, the headless GL report) runs in the headless twin
+// that sits beside this executable, with the same arguments.
+[[noreturn]] void exec_headless(const char* argv0, std::vector<std::string> args) {
     std::error_code ec;
     auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    const auto twin = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "gltutor-headless";
-    std::vector<char*> args(argv, argv + argc);
-    args[0] = const_cast<char*>("gltutor");
-    args.push_back(nullptr);
-    ::execv(twin.c_str(), args.data());
+    const auto twin = (ec ? std::filesystem::path(argv0) : self).parent_path() / "gltutor-headless";
+    std::vector<char*> argp;
+    argp.push_back(const_cast<char*>("gltutor"));
+    for (auto& a : args) argp.push_back(a.data());
+    argp.push_back(nullptr);
+    std::cout.flush();  // what this process printed comes first
+    std::fflush(stdout);
+    ::execv(twin.c_str(), argp.data());
     std::cerr << "gltutor: error: cannot run " << twin.string()
               << " (the headless renderer that is built beside gltutor): " << std::strerror(errno)
               << "\n";
     std::exit(kExitBadInput);
 }
+
+[[noreturn]] void exec_headless(int argc, char** argv) {
+    exec_headless(argv[0], std::vector<std::string>(argv + 1, argv + argc));
+}
 #endif
 
+// `--version --verbose`: what a bug report needs.
+void print_session_path() {
+    const std::string path = default_session_path();
+    if (path.empty())
+        std::cout << "session file: none (neither XDG_CONFIG_HOME nor HOME is set)\n";
+    else
+        std::cout << "session file: " << path << (std::filesystem::exists(path) ? "" : " (not written yet)") << "\n";
+}
+
 }  // namespace
+
+void write_output(const std::string& path, const std::string& bytes) {
+    if (path != "-") {
+        write_file_atomic(path, bytes);
+        return;
+    }
+    std::cout.flush();
+    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
+        throw std::runtime_error(std::string("standard output: cannot write: ") + std::strerror(errno));
+}
 
 int run_cli(int argc, char** argv) {
     CLI::App app{"gltutor: an interactive tutor for the OpenGL lighting model"};
@@ -89,10 +141,8 @@ int run_cli(int argc, char** argv) {
     app.require_subcommand(0, 1);
 
     WindowOptions wo;
-    std::string tutor = "lightmaterial", state_path, model;
-    app.add_option("--tutor", tutor, "lightmaterial or lightposition")->capture_default_str();
-    app.add_option("--state", state_path, "Start from a state file (JSON)");
-    app.add_option("--model", model, "A built-in model name or an OBJ file");
+    SceneOptions window_scene;
+    add_scene_options(app, window_scene, false);
     app.add_flag("--lecture", wo.lecture, "Projector mode: large text, high contrast");
     std::string screenshot, save_state;
     app.add_option("--screenshot", screenshot, "Render, write the window's pixels to a PNG, exit");
@@ -101,41 +151,46 @@ int run_cli(int argc, char** argv) {
     std::string window_size;
     app.add_option("--window-size", window_size, "Initial window size WIDTHxHEIGHT (default 1280x800)");
     app.add_flag("--fresh", wo.fresh, "Do not restore the last session");
+    bool version = false, verbose = false, headless_gl_info = false;
+    app.add_flag("--version", version, "Print the version and exit");
+    app.add_flag("--verbose", verbose,
+                 "With --version: also the GL vendor, renderer and version of the window's and of "
+                 "the headless context, and where the session file is");
+    // The headless half of --version --verbose, which gltutor asks of gltutor-headless.
+    app.add_flag("--headless-gl-info", headless_gl_info)->group("");
+    app.footer("`gltutor SUBCOMMAND --help` lists a subcommand's options. An OUT of - is standard output.");
 
     // render
     auto* render = app.add_subcommand("render", "Render a view headless (OSMesa) to a PNG file");
-    std::string r_tutor = "lightmaterial", r_state, r_view = "screen", r_size = "512x512", r_out, r_model;
-    render->add_option("--tutor", r_tutor, "lightmaterial or lightposition")->capture_default_str();
-    render->add_option("--state", r_state, "State file (JSON), as `gltutor state` prints");
-    render->add_option("--view", r_view, "screen or world")->capture_default_str();
+    SceneOptions r_scene;
+    std::string r_size = "512x512", r_out;
+    add_scene_options(*render, r_scene, true);
     render->add_option("--size", r_size, "WIDTHxHEIGHT")->capture_default_str();
-    render->add_option("--model", r_model, "A built-in model name or an OBJ file");
-    render->add_option("--out", r_out, "The PNG file to write")->required();
+    render->add_option("--out", r_out, "The PNG file to write (- for standard output)")->required();
 
     // state
     auto* state = app.add_subcommand("state", "Print the default state (or --state FILE, checked) as JSON");
-    std::string s_tutor = "lightmaterial", s_state;
-    state->add_option("--tutor", s_tutor, "lightmaterial or lightposition")->capture_default_str();
-    state->add_option("--state", s_state, "Read, check and print this state file");
+    SceneOptions s_scene;
+    add_scene_options(*state, s_scene, false);
 
     // models
     auto* models = app.add_subcommand("models", "List the built-in models, one per line");
 
     // export: the code that makes the picture, as a snippet or a complete GLUT program (no GL)
     auto* exp = app.add_subcommand("export", "Write the C code that draws the screen view (no display needed)");
-    std::string e_tutor = "lightmaterial", e_state, e_model, e_format = "snippet", e_size = "512x512", e_out;
-    exp->add_option("--tutor", e_tutor, "lightmaterial or lightposition")->capture_default_str();
-    exp->add_option("--state", e_state, "State file (JSON), as `gltutor state` prints");
-    exp->add_option("--model", e_model, "A built-in model name or an OBJ file");
+    SceneOptions e_scene;
+    std::string e_format = "snippet", e_size = "512x512", e_out = "-";
+    add_scene_options(*exp, e_scene, false);
     exp->add_option("--format", e_format, "snippet (code for a function body) or glut (a whole program)")
         ->capture_default_str();
     exp->add_option("--size", e_size, "The view's WIDTHxHEIGHT (aspect ratio; the glut window)")
         ->capture_default_str();
-    exp->add_option("--out", e_out, "The .c file to write (- for standard output)")->required();
+    exp->add_option("--out", e_out, "The .c file to write (default -: standard output)");
 
     // sweep: a labelled contact sheet for slides (OSMesa, one context per core)
     auto* sweep = app.add_subcommand("sweep", "Render a labelled contact sheet of one parameter's values");
-    std::string w_tutor = "lightmaterial", w_state, w_param, w_size = "256x256", w_out;
+    SceneOptions w_scene;
+    std::string w_param, w_size = "256x256", w_out;
     float w_from = 0, w_to = 1;
     int w_steps = 8, w_cols = 4;
     sweep->add_option("--param", w_param, "A parameter path, e.g. material.front.shininess or lights[0].position[0]")->required();
@@ -143,16 +198,15 @@ int run_cli(int argc, char** argv) {
     sweep->add_option("--to", w_to, "Last value")->required();
     sweep->add_option("--steps", w_steps, "Number of images (1..256)")->capture_default_str();
     sweep->add_option("--cols", w_cols, "Images per row")->capture_default_str();
-    sweep->add_option("--tutor", w_tutor, "lightmaterial or lightposition")->capture_default_str();
-    sweep->add_option("--state", w_state, "State file (JSON) to start from");
+    add_scene_options(*sweep, w_scene, true);
     sweep->add_option("--size", w_size, "Each image's WIDTHxHEIGHT")->capture_default_str();
-    sweep->add_option("--out", w_out, "The PNG file to write")->required();
+    sweep->add_option("--out", w_out, "The PNG file to write (- for standard output)")->required();
 
     // inspect: every term of the lighting equation at one pixel of the screen view
     auto* inspect = app.add_subcommand("inspect", "Explain one pixel: every term of the lighting equation, as JSON");
-    std::string i_tutor = "lightmaterial", i_state, i_size = "512x512", i_at;
-    inspect->add_option("--tutor", i_tutor, "lightmaterial or lightposition")->capture_default_str();
-    inspect->add_option("--state", i_state, "State file (JSON)");
+    SceneOptions i_scene;
+    std::string i_size = "512x512", i_at;
+    add_scene_options(*inspect, i_scene, false);
     inspect->add_option("--size", i_size, "The view's WIDTHxHEIGHT")->capture_default_str();
     inspect->add_option("--at", i_at, "The pixel X,Y (origin top left)")->required();
 
@@ -168,13 +222,32 @@ int run_cli(int argc, char** argv) {
     }
 
     try {
+        if (headless_gl_info) {
+#ifdef GLTUTOR_HEADLESS
+            std::cout << headless_gl_report();
+            return 0;
+#else
+            exec_headless(argc, argv);
+#endif
+        }
+        if (version) {
+            std::cout << "gltutor " << GLTUTOR_VERSION << "\n";
+            if (!verbose) return 0;
+            print_session_path();
+#ifdef GLTUTOR_HEADLESS
+            std::cout << headless_gl_report();
+            return 0;
+#else
+            std::cout << window_gl_report();
+            exec_headless(argv[0], {"--headless-gl-info"});
+#endif
+        }
         if (*models) {
             for (const auto& n : builtin_model_names()) std::cout << n << "\n";
             return 0;
         }
         if (*state) {
-            const Scene s = initial_scene(s_tutor, s_state, "");
-            std::cout << scene_to_json(s);
+            std::cout << scene_to_json(s_scene.scene());
             return 0;
         }
         if (*exp) {
@@ -182,7 +255,7 @@ int run_cli(int argc, char** argv) {
             if (!parse_export_format(e_format, eo.format))
                 throw BadInput("--format " + e_format + ": legal: snippet, glut");
             parse_size(e_size, eo.width, eo.height);
-            const Scene s = initial_scene(e_tutor, e_state, e_model);
+            const Scene s = e_scene.scene();
             std::string code;
             if (eo.format == ExportFormat::Glut) {
                 const Mesh mesh = load_model(s.model);  // CPU only; throws ModelError (one line)
@@ -192,7 +265,7 @@ int run_cli(int argc, char** argv) {
                 code = export_snippet(s, eo);
             }
             if (e_out == "-")
-                std::cout << code;
+                write_output(e_out, code);
             else
                 write_export_file(e_out, code);  // atomic: no partial file on failure
             return 0;
@@ -200,7 +273,8 @@ int run_cli(int argc, char** argv) {
         if (*sweep) {
 #ifdef GLTUTOR_HEADLESS
             SweepRequest rq;
-            rq.base = initial_scene(w_tutor, w_state, "");
+            rq.base = w_scene.scene();
+            rq.world = w_scene.world_view();
             rq.param = w_param;
             rq.from = w_from;
             rq.to = w_to;
@@ -213,7 +287,7 @@ int run_cli(int argc, char** argv) {
             } catch (const std::invalid_argument& e) {
                 throw BadInput(e.what());
             }
-            write_png(w_out, render_sweep(rq));
+            write_output(w_out, encode_png(render_sweep(rq)));  // a file is written atomically
             return 0;
 #else
             exec_headless(argc, argv);
@@ -221,7 +295,7 @@ int run_cli(int argc, char** argv) {
         }
         if (*inspect) {
 #ifdef GLTUTOR_HEADLESS
-            const Scene s = initial_scene(i_tutor, i_state, "");
+            const Scene s = i_scene.scene();
             int w = 0, h = 0;
             parse_size(i_size, w, h);
             int x = -1, y = -1;
@@ -236,10 +310,8 @@ int run_cli(int argc, char** argv) {
         if (*render) {
 #ifdef GLTUTOR_HEADLESS
             RenderRequest rq;
-            rq.scene = initial_scene(r_tutor, r_state, r_model);
-            if (r_view != "screen" && r_view != "world")
-                throw BadInput("--view " + r_view + ": legal: screen, world");
-            rq.world = r_view == "world";
+            rq.scene = r_scene.scene();
+            rq.world = r_scene.world_view();
             parse_size(r_size, rq.width, rq.height);
             rq.out = r_out;
             return headless_render(rq);
@@ -252,13 +324,14 @@ int run_cli(int argc, char** argv) {
                      "renders (gltutor render ...)\n";
         return kExitBadInput;
 #else
-        wo.tutor = tutor_from(tutor);
-        if (!state_path.empty()) wo.state_path = state_path;
-        if (!model.empty()) wo.model = model;
+        // What the command line names wins over the last session (app/window.cpp).
+        if (window_scene.tutor_named()) wo.tutor = tutor_from(window_scene.tutor);
+        if (!window_scene.state_path.empty()) wo.state_path = window_scene.state_path;
+        if (!window_scene.model.empty()) wo.model = window_scene.model;
         if (!screenshot.empty()) wo.screenshot = screenshot;
         if (!save_state.empty()) wo.save_state_on_exit = save_state;
         if (!window_size.empty()) parse_size(window_size, wo.width, wo.height);
-        if (wo.state_path) (void)initial_scene(tutor, *wo.state_path, "");  // fail before a window opens
+        (void)window_scene.scene();  // a bad --state or --model fails before a window opens
         return run_window(wo);
 #endif
     } catch (const std::exception& e) {

@@ -13,7 +13,7 @@
 namespace gt {
 
 struct WindowOptions {
-    Tutor tutor = Tutor::LightMaterial;
+    std::optional<Tutor> tutor;  // named on the command line: it wins over the last session
     std::optional<std::string> state_path;
     std::optional<std::string> model;
     bool lecture = false;
@@ -26,6 +26,14 @@ struct WindowOptions {
 
 // Implemented by app/window.cpp in the windowed build; returns the exit status.
 int run_window(const WindowOptions& opt);
+
+// The window's GL context, as `gltutor --version --verbose` reports it: vendor, renderer and
+// version lines, or one line saying there is no display (app/window_info.cpp).
+std::string window_gl_report();
+
+// Writes a command's output: "-" is standard output (binary-safe), anything else a file,
+// written atomically. Throws std::runtime_error with one line.
+void write_output(const std::string& path, const std::string& bytes);
 
 // Parses argv and runs the command; returns the process exit status.
 int run_cli(int argc, char** argv);

@@ -1,6 +1,8 @@
 // headless.cpp: `gltutor render` through an OSMesa context; no display needed.
 #include "headless.h"
 
+#include <GL/gl.h>
+
 #include <iostream>
 
 #include "app/cli.h"
@@ -31,8 +33,22 @@ int headless_render(const RenderRequest& rq) {
         renderer.draw_screen_view(rq.scene, vp);
     const Image img = ctx.read_pixels();
     renderer.clear_cache();
-    write_png(rq.out, img);  // atomic: no partial file on failure
+    write_output(rq.out, encode_png(img));  // a file is written atomically: never partial
     return 0;
+}
+
+std::string headless_gl_report() {
+    try {
+        OffscreenContext ctx(16, 16);
+        auto text = [](GLenum name) {
+            const auto* s = reinterpret_cast<const char*>(glGetString(name));
+            return std::string(s ? s : "(none)");
+        };
+        return "headless GL vendor: " + text(GL_VENDOR) + "\nheadless GL renderer: " + text(GL_RENDERER) +
+               "\nheadless GL version: " + text(GL_VERSION) + "\n";
+    } catch (const std::exception& e) {
+        return std::string("headless GL: no OSMesa context: ") + e.what() + "\n";
+    }
 }
 
 int headless_inspect(const Scene& s, int width, int height, int x, int y) {

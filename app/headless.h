@@ -17,6 +17,9 @@ struct RenderRequest {
 // Renders and writes the PNG atomically; returns the exit status (2 on bad input).
 int headless_render(const RenderRequest& rq);
 
+// The headless OSMesa context's GL vendor, renderer and version, one line each.
+std::string headless_gl_report();
+
 // Renders the screen view, inspects pixel (x, y) and prints the terms as JSON on stdout.
 int headless_inspect(const Scene& s, int width, int height, int x, int y);
 

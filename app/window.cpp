@@ -119,11 +119,11 @@ int run_window(const WindowOptions& opt) {
     }
     ui::AppOptions ao;
     ao.tutor = opt.tutor;
-    if (opt.state_path) ao.state = load_scene_file(*opt.state_path, opt.tutor);
-    // The last session comes back unless the command line says what to start with.
+    if (opt.state_path) ao.state = load_scene_file(*opt.state_path, opt.tutor.value_or(Tutor::LightMaterial));
+    // The last session comes back unless --fresh; what the command line names (--tutor,
+    // --state, --model, --lecture) wins over it (ui::TutorApp's constructor).
     const std::string session_path = default_session_path();
-    if (!opt.fresh && !opt.state_path && !opt.model && !session_path.empty() &&
-        std::filesystem::exists(session_path)) {
+    if (!opt.fresh && !session_path.empty() && std::filesystem::exists(session_path)) {
         try {
             ao.session = load_session_file(session_path);
         } catch (const std::exception& e) {

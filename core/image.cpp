@@ -43,7 +43,7 @@ void write_file_atomic(const std::string& path, const std::string& data) {
     }
 }
 
-void write_png(const std::string& path, const Image& img) {
+std::string encode_png(const Image& img) {
     std::string bytes;
     auto sink = [](void* ctx, void* data, int size) {
         static_cast<std::string*>(ctx)->append(static_cast<const char*>(data),
@@ -51,7 +51,17 @@ void write_png(const std::string& path, const Image& img) {
     };
     if (!stbi_write_png_to_func(sink, &bytes, img.width, img.height, 4, img.rgba.data(),
                                 img.width * 4))
-        throw std::runtime_error(path + ": cannot encode PNG");
+        throw std::runtime_error("cannot encode PNG");
+    return bytes;
+}
+
+void write_png(const std::string& path, const Image& img) {
+    std::string bytes;
+    try {
+        bytes = encode_png(img);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(path + ": " + e.what());
+    }
     write_file_atomic(path, bytes);
 }
 

@@ -23,6 +23,8 @@ Image read_gl_pixels(int x, int y, int width, int height);
 // Writes atomically: a temporary file beside `path`, then rename, so a failed write never
 // leaves a partial PNG. Throws std::runtime_error with a one-line message naming the path.
 void write_png(const std::string& path, const Image& img);
+// The PNG file's bytes, for standard output (`--out -`). Throws std::runtime_error.
+std::string encode_png(const Image& img);
 Image read_png(const std::string& path);  // throws std::runtime_error
 
 // Writes `data` to `path` atomically (temporary file, fsync, rename). Throws on failure.

@@ -94,7 +94,12 @@ Image render_sweep(const SweepRequest& rq) {
             OffscreenContext ctx(rq.cell_width, rq.cell_height);
             Renderer r;
             for (int i = next++; i < rq.steps; i = next++) {
-                r.draw_screen_view(with_value(rq, t, sweep_value(rq, i)), {0, 0, rq.cell_width, rq.cell_height});
+                const Scene s = with_value(rq, t, sweep_value(rq, i));
+                const Viewport vp{0, 0, rq.cell_width, rq.cell_height};
+                if (rq.world)
+                    r.draw_world_view(s, vp, WorldCamera{});
+                else
+                    r.draw_screen_view(s, vp);
                 cells[static_cast<size_t>(i)] = ctx.read_pixels();
             }
             r.clear_cache();

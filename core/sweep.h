@@ -16,6 +16,7 @@ struct SweepRequest {
     int steps = 8;       // 1..256 images
     int columns = 4;     // 1..steps
     int cell_width = 256, cell_height = 256;
+    bool world = false;  // each cell shows the world-space view instead of the screen view
     int threads = 2;     // one OSMesa context per thread
 };
 

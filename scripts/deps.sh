@@ -8,7 +8,7 @@ packages=(
   libtinyobjloader-dev nlohmann-json3-dev libcli11-dev libstb-dev
   libgtest-dev libbenchmark-dev fonts-dejavu-core
   freeglut3-dev libglu1-mesa-dev xvfb xauth xdotool xclip x11-utils imagemagick
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev help2man
 )
 missing=()
 for p in "${packages[@]}"; do

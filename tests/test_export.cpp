@@ -333,8 +333,25 @@ TEST(ExportCli, FailureLeavesAnExistingFileAlone) {
     EXPECT_NE(w.err.find("/nonexistent-dir/x.c"), std::string::npos) << w.err;
 }
 
-TEST(ExportCli, OutIsRequired) {
-    const RunResult r = run(gltutor() + " export --format glut");
-    EXPECT_EQ(r.status, 2);
-    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+// `gltutor export > lighting.c`, as `gltutor state > mystate.json`: without --out (or with
+// --out -) the code goes to standard output, byte for byte what --out FILE writes.
+TEST(ExportCli, WithoutOutItPrintsWhatOutFileWrites) {
+    const std::string file = temp_dir() + "/stdout-twin.c";
+    for (const std::string args : {"", " --format glut --tutor lightposition --size 320x200"}) {
+        const RunResult printed = run(gltutor() + " export" + args);
+        ASSERT_EQ(printed.status, 0) << args << printed.err;
+        EXPECT_TRUE(printed.err.empty()) << printed.err;
+        const RunResult dash = run(gltutor() + " export" + args + " --out -");
+        ASSERT_EQ(dash.status, 0) << dash.err;
+        std::filesystem::remove(file);
+        const RunResult written = run(gltutor() + " export" + args + " --out " + file);
+        ASSERT_EQ(written.status, 0) << written.err;
+        EXPECT_TRUE(written.out.empty());
+        EXPECT_FALSE(printed.out.empty());
+        EXPECT_EQ(printed.out, slurp(file)) << args;
+        EXPECT_EQ(dash.out, printed.out) << args;
+    }
+    const Scene s = default_scene(Tutor::LightPosition);
+    EXPECT_EQ(run(gltutor() + " export --format glut --tutor lightposition --size 320x200").out,
+              export_glut_program(s, load_model(s.model), 320, 200));
 }

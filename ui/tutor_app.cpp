@@ -37,26 +37,35 @@ TutorApp::TutorApp(const AppOptions& opt)
     io.LogFilename = nullptr;
     ImGui_ImplOpenGL2_Init();
 
-    active_ = opt.state ? opt.state->tutor : opt.tutor;
+    // What the command line names wins; the last session restores the rest.
+    active_ = opt.tutor ? *opt.tutor
+              : opt.state ? opt.state->tutor
+              : opt.session ? opt.session->active
+                            : Tutor::LightMaterial;
     if (opt.session) {
-        active_ = opt.session->active;
         lecture_ = lecture_ || opt.session->lecture;
+        lecture_panel_.panel_open = opt.session->lecture_panel;
     }
     for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
-        Scene s = opt.state && opt.state->tutor == t ? *opt.state : default_scene(t);
-        if (opt.session) s = opt.session->scenes[static_cast<size_t>(t)];
-        if (opt.model && t == active_) s.model.name = *opt.model;
+        // r and Shift+R go back to the start: the defaults, or the state and model named.
+        Scene start = opt.state && opt.state->tutor == t ? *opt.state : default_scene(t);
+        if (opt.model && t == active_) start.model.name = *opt.model;
+        Scene s = start;
+        if (opt.session && !(opt.state && opt.state->tutor == t)) {
+            // Where the student left off, with the model named on the command line.
+            s = opt.session->scenes[static_cast<size_t>(t)];
+            if (opt.model && t == active_) s.model.name = *opt.model;
+        }
         auto ts = std::make_unique<TutorState>(s);
+        ts->initial = start;
         ts->page = tutor_pages(t).front();
         if (opt.session) {
-            // A restored session is where the student left off, not a starting point: r and
-            // Shift+R still go back to the defaults.
-            ts->initial = default_scene(t);
             Page p;
             const auto pages = tutor_pages(t);
             if (parse_page_key(opt.session->pages[static_cast<size_t>(t)], p) &&
                 std::find(pages.begin(), pages.end(), p) != pages.end())
                 ts->page = p;
+            ts->light = opt.session->selected_lights[static_cast<size_t>(t)];
         }
         ts->last_good_model = default_scene(t).model.name;
         tutors_[static_cast<int>(t)] = std::move(ts);

@@ -58,7 +58,7 @@ enum class Key {
 enum class FileDialog { None, SaveSession, OpenFile, Export, ScreenPng, WindowPng };
 
 struct AppOptions {
-    Tutor tutor = Tutor::LightMaterial;
+    std::optional<Tutor> tutor;         // the tab to show, else the state's, the session's, lightmaterial
     std::optional<Scene> state;         // a loaded state, for the tutor it names
     std::optional<std::string> model;   // a model for the starting tutor
     bool lecture = false;
