@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "core/params.h"
 #include "core/state_json.h"
 #include "test_helpers.h"
 
@@ -196,7 +197,7 @@ TEST(CliConventions, OutDashIsStandardOutputForRenderAndSweep) {
 
         ASSERT_GE(piped.out.size(), 8u) << cmd;
         EXPECT_EQ(piped.out.substr(0, 8), kPngSignature) << cmd;
-        EXPECT_EQ(piped.out, slurp(dir + "/file.png"))
+        EXPECT_TRUE(piped.out == slurp(dir + "/file.png"))
             << cmd << "standard output differs from the file";
         const Image decoded = decode_png(piped.out), from_file = read_png(dir + "/file.png");
         EXPECT_GT(decoded.width, 0) << cmd;
@@ -215,6 +216,8 @@ TEST(CliConventions, VersionIsTheProjectVersion) {
     }
 }
 
+namespace {
+
 // The lines of --version --verbose as key: value.
 std::map<std::string, std::string> report_lines(const std::string& out) {
     std::map<std::string, std::string> lines;
@@ -227,6 +230,8 @@ std::map<std::string, std::string> report_lines(const std::string& out) {
     }
     return lines;
 }
+
+}  // namespace
 
 TEST(CliConventions, VersionVerboseWithoutADisplay) {
     const std::string config = temp_dir() + "/verbose-config";
@@ -315,10 +320,10 @@ TEST(CliConventions, ManPageListsEverySubcommandThatHelpLists) {
 TEST(SceneOptions, EverySubcommandThatDrawsTakesModelAndView) {
     const std::string dir = temp_dir() + "/scene-options";
     std::filesystem::create_directories(dir);
-    // --model torus must do what a state file naming the torus does.
-    Scene torus = default_scene(Tutor::LightMaterial);
-    torus.model.name = "torus";
-    write_text(dir + "/torus.json", scene_to_json(torus));
+    // --model sphere must do what a state file naming the sphere does (the default is the torus).
+    Scene sphere = default_scene(Tutor::LightMaterial);
+    sphere.model.name = "sphere";
+    write_text(dir + "/sphere.json", scene_to_json(sphere));
     const std::string exe = "env -u DISPLAY " + gltutor();
     auto must_run = [](const std::string& cmd) {
         const RunResult r = run(cmd);
@@ -329,16 +334,18 @@ TEST(SceneOptions, EverySubcommandThatDrawsTakesModelAndView) {
     // render and sweep draw a view: --model and --view world.
     for (const std::string view : {"screen", "world"}) {
         const std::string png =
-            must_run(exe + " render --model torus --view " + view + " --size 128x128 --out -");
-        EXPECT_EQ(png, must_run(exe + " render --state " + dir + "/torus.json --view " + view +
-                                " --size 128x128 --out -"));
-        EXPECT_NE(png, must_run(exe + " render --view " + view + " --size 128x128 --out -"))
-            << "the teapot";
+            must_run(exe + " render --model sphere --view " + view + " --size 128x128 --out -");
+        // (EXPECT_TRUE: a failure names the view, not the PNG's bytes.)
+        EXPECT_TRUE(png == must_run(exe + " render --state " + dir + "/sphere.json --view " + view +
+                                    " --size 128x128 --out -"))
+            << view;
+        EXPECT_TRUE(png != must_run(exe + " render --view " + view + " --size 128x128 --out -"))
+            << view << ": the same as the default torus";
         // A sweep's first cell, at the state's own shininess, is that render.
         char shininess[32];
         std::snprintf(shininess, sizeof shininess, "%.9g",
-                      static_cast<double>(torus.front.shininess));
-        const std::string sheet = must_run(exe + " sweep --model torus --view " + view +
+                      static_cast<double>(sphere.front.shininess));
+        const std::string sheet = must_run(exe + " sweep --model sphere --view " + view +
                                            " --param material.front.shininess --from " + shininess +
                                            " --to 128 --steps 2 --size 128x128 --out -");
         const Image cells = decode_png(sheet), one = decode_png(png);
@@ -351,18 +358,18 @@ TEST(SceneOptions, EverySubcommandThatDrawsTakesModelAndView) {
         EXPECT_EQ(differ, 0) << view << ": the sweep's first cell is not the render";
     }
     const std::string world =
-        must_run(exe + " render --model torus --view world --size 128x128 --out -");
-    EXPECT_NE(world, must_run(exe + " render --model torus --view screen --size 128x128 --out -"));
+        must_run(exe + " render --model sphere --view world --size 128x128 --out -");
+    EXPECT_TRUE(world != must_run(exe + " render --model sphere --view screen --size 128x128 --out -"));
 
     // inspect, export and state take --model too.
     const std::string at = " inspect --size 128x128 --at 40,64";
-    const json hit = json::parse(must_run(exe + at + " --model torus"));
-    EXPECT_EQ(hit, json::parse(must_run(exe + at + " --state " + dir + "/torus.json")));
+    const json hit = json::parse(must_run(exe + at + " --model sphere"));
+    EXPECT_EQ(hit, json::parse(must_run(exe + at + " --state " + dir + "/sphere.json")));
     EXPECT_NE(hit, json::parse(must_run(exe + at)));
-    const std::string glut = must_run(exe + " export --format glut --model torus");
-    EXPECT_EQ(glut, must_run(exe + " export --format glut --state " + dir + "/torus.json"));
-    EXPECT_NE(glut.find("gltutor's torus"), std::string::npos);
-    EXPECT_EQ(json::parse(must_run(exe + " state --model torus"))["model"]["name"], "torus");
+    const std::string glut = must_run(exe + " export --format glut --model sphere");
+    EXPECT_EQ(glut, must_run(exe + " export --format glut --state " + dir + "/sphere.json"));
+    EXPECT_NE(glut.find("gltutor's sphere"), std::string::npos);
+    EXPECT_EQ(json::parse(must_run(exe + " state --model sphere"))["model"]["name"], "sphere");
 
     // A view that is not one is one line, exit 2, on both.
     for (const char* cmd :
