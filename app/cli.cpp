@@ -73,7 +73,8 @@ struct SceneOptions {
     bool tutor_named() const { return tutor_option && tutor_option->count() > 0; }
     Scene scene() const { return initial_scene(tutor, state_path, model); }
     bool world_view() const {
-        if (view != "screen" && view != "world") throw BadInput("--view " + view + ": legal: screen, world");
+        if (view != "screen" && view != "world")
+            throw BadInput("--view " + view + ": legal: screen, world");
         return view == "world";
     }
 };
@@ -82,11 +83,15 @@ void add_scene_options(CLI::App& cmd, SceneOptions& so, bool with_view) {
     so.tutor_option = cmd.add_option("--tutor", so.tutor, "lightmaterial or lightposition")
                           ->type_name("TUTOR")
                           ->capture_default_str();
-    cmd.add_option("--state", so.state_path, "Start from a state file (JSON), as `gltutor state` prints")
+    cmd.add_option("--state", so.state_path,
+                   "Start from a state file (JSON), as `gltutor state` prints")
         ->type_name("FILE");
     cmd.add_option("--model", so.model, "A built-in model (see gltutor models) or an OBJ file")
         ->type_name("NAME|FILE.obj");
-    if (with_view) cmd.add_option("--view", so.view, "screen or world")->type_name("VIEW")->capture_default_str();
+    if (with_view)
+        cmd.add_option("--view", so.view, "screen or world")
+            ->type_name("VIEW")
+            ->capture_default_str();
 }
 
 #ifndef GLTUTOR_HEADLESS
@@ -120,7 +125,8 @@ void print_session_path() {
     if (path.empty())
         std::cout << "session file: none (neither XDG_CONFIG_HOME nor HOME is set)\n";
     else
-        std::cout << "session file: " << path << (std::filesystem::exists(path) ? "" : " (not written yet)") << "\n";
+        std::cout << "session file: " << path
+                  << (std::filesystem::exists(path) ? "" : " (not written yet)") << "\n";
 }
 
 }  // namespace
@@ -158,7 +164,8 @@ int run_cli(int argc, char** argv) {
                  "the headless context, and where the session file is");
     // The headless half of --version --verbose, which gltutor asks of gltutor-headless.
     app.add_flag("--headless-gl-info", headless_gl_info)->group("");
-    app.footer("`gltutor SUBCOMMAND --help` lists a subcommand's options. An OUT of - is standard output.");
+    app.footer("`gltutor SUBCOMMAND --help` lists a subcommand's options. "
+               "An OUT of - is standard output.");
 
     // render
     auto* render = app.add_subcommand("render", "Render a view headless (OSMesa) to a PNG file");
