@@ -145,6 +145,9 @@ int run_cli(int argc, char** argv) {
     CLI::App app{"gltutor: an interactive tutor for the OpenGL lighting model"};
     app.name("gltutor");
     app.require_subcommand(0, 1);
+    // Room for "--tutor TUTOR=lightmaterial" and two spaces: help2man needs them to tell an
+    // option from its description. Subcommands made after this share the formatter.
+    app.get_formatter()->column_width(32);
 
     WindowOptions wo;
     SceneOptions window_scene;

@@ -313,6 +313,30 @@ TEST(CliConventions, ManPageListsEverySubcommandThatHelpLists) {
                     man.out.find("\n       " + name + "\n", at) != std::string::npos)
             << name << "\n"
             << man.out;
+    // Each option of --help is an option of the page, its description below it (help2man
+    // needs two spaces between the two in --help to tell them apart).
+    std::istringstream help_lines(help.out);
+    int options = 0;
+    while (std::getline(help_lines, line)) {
+        if (line.rfind("  -", 0) != 0) continue;
+        const size_t gap = line.find("  ", 2);
+        if (gap == std::string::npos) {
+            // Else the description must be on the next line, indented as CLI11 indents it.
+            std::string next;
+            std::getline(help_lines, next);
+            EXPECT_EQ(next.rfind(std::string(20, ' '), 0), 0u) << line << " | " << next;
+            continue;
+        }
+        const std::string tag = line.substr(2, gap - 2);
+        const size_t text = line.find_first_not_of(' ', gap);
+        const std::string first_word = line.substr(text, line.find(' ', text) - text);
+        EXPECT_NE(man.out.find("\n       " + tag + "\n              " + first_word),
+                  std::string::npos)
+            << tag << "\n"
+            << man.out;
+        ++options;
+    }
+    EXPECT_GE(options, 10) << help.out;
 }
 
 // ---- the same scene options on every subcommand that draws (issue 11) -----------------------
