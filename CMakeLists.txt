@@ -53,8 +53,28 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-# Where the program looks for the DejaVu Sans Mono font (fonts-dejavu-core).
+# Where the program looks for the DejaVu Sans Mono font (fonts-dejavu-core, a dependency of
+# the Debian package: its path is Debian's, not the build tree's).
 set(GLTUTOR_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf" CACHE FILEPATH "Monospaced font")
+
+# ---- where things are, installed and in the build tree ---------------------------------------
+#   PREFIX/bin/gltutor                          build/gltutor
+#   PREFIX/libexec/gltutor/gltutor-headless     build/gltutor-headless
+#   PREFIX/share/gltutor/models/*.obj, *.mtl    build/share/gltutor/models/ (copied at configure)
+# Each executable finds the others relative to itself (core/data_dir.h, app/cli.cpp), so no
+# prefix and no build-tree path is baked in, and an installed tree can be moved.
+include(GNUInstallDirs)
+if(NOT CMAKE_INSTALL_DATADIR STREQUAL "share")
+  message(FATAL_ERROR "gltutor looks for its data in share/gltutor beside or above its executables; "
+                      "CMAKE_INSTALL_DATADIR must be share")
+endif()
+set(GLTUTOR_HELPER_DIR "${CMAKE_INSTALL_LIBEXECDIR}/gltutor")
+file(RELATIVE_PATH GLTUTOR_HELPER_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_LIBEXECDIR}/gltutor")
+set(GLTUTOR_MODEL_FILES soccerball.obj soccerball.mtl al.obj al.mtl)
+foreach(f ${GLTUTOR_MODEL_FILES})
+  configure_file(data/models/${f} ${PROJECT_BINARY_DIR}/share/gltutor/models/${f} COPYONLY)
+endforeach()
 
 # ---- core: state, command list, executor, reference equation, models, OSMesa, PNG ----------
 add_library(gltutor_core STATIC
@@ -76,6 +96,7 @@ add_library(gltutor_core STATIC
   core/image.cpp
   core/gl_readback.cpp
   core/offscreen.cpp
+  core/data_dir.cpp
   core/models/builtin.cpp
   core/models/teapot.cpp
   core/models/obj_loader.cpp
@@ -107,6 +128,7 @@ target_compile_definitions(gltutor-headless PRIVATE GLTUTOR_HEADLESS=1)
 file(GLOB GLTUTOR_WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/window*.cpp)
 add_executable(gltutor app/main.cpp app/cli.cpp ${GLTUTOR_WINDOW_SOURCES})
 target_link_libraries(gltutor PRIVATE gltutor_core CLI11::CLI11 glfw OpenGL::GL)
+target_compile_definitions(gltutor PRIVATE GLTUTOR_HELPER_FROM_BINDIR="${GLTUTOR_HELPER_FROM_BINDIR}")
 if(GLTUTOR_HAVE_UI)
   target_link_libraries(gltutor PRIVATE gltutor_ui PkgConfig::IMGUI)
   target_compile_definitions(gltutor PRIVATE GLTUTOR_HAVE_UI=1)
@@ -115,6 +137,43 @@ if(GLTUTOR_HAVE_UI)
   target_compile_definitions(gltutor-headless PRIVATE GLTUTOR_HAVE_UI=1)
 endif()
 add_dependencies(gltutor gltutor-headless)
+
+# The icon: a lit teapot on a transparent background, rendered by gltutor-headless itself.
+set(GLTUTOR_ICON ${PROJECT_BINARY_DIR}/share/icons/hicolor/256x256/apps/gltutor.png)
+add_custom_command(OUTPUT ${GLTUTOR_ICON}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/icons/hicolor/256x256/apps
+  # Mesa's own allocations are not ours to answer for in a sanitizer build.
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:gltutor-headless> render
+          --state ${CMAKE_CURRENT_SOURCE_DIR}/data/icon.json --size 256x256 --out ${GLTUTOR_ICON}
+  DEPENDS gltutor-headless data/icon.json
+  COMMENT "Rendering the icon (gltutor-headless render)" VERBATIM)
+add_custom_target(gltutor_icon ALL DEPENDS ${GLTUTOR_ICON})
+
+# ---- install: cmake --install build --prefix P; the Debian package: scripts/package.sh -----
+install(TARGETS gltutor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS gltutor-headless RUNTIME DESTINATION ${GLTUTOR_HELPER_DIR})
+list(TRANSFORM GLTUTOR_MODEL_FILES PREPEND data/models/ OUTPUT_VARIABLE GLTUTOR_MODEL_SOURCES)
+install(FILES ${GLTUTOR_MODEL_SOURCES} DESTINATION ${CMAKE_INSTALL_DATADIR}/gltutor/models)
+install(FILES data/gltutor.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${GLTUTOR_ICON} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME gltutor)
+set(CPACK_PACKAGE_VENDOR gltutor)
+set(CPACK_PACKAGE_CONTACT "gltutor maintainers <gltutor@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "interactive tutor for the OpenGL fixed-function lighting model")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Students drag the numbers in real OpenGL C code (glLightfv, glMaterialfv, gluLookAt) and "
+    "watch a lit model change, in the spirit of the classic lightmaterial and lightposition "
+    "tutors. It renders headless too (gltutor render) and exports the code as a GLUT program.")
+set(CPACK_DEBIAN_PACKAGE_SECTION education)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+# The Debian runtime libraries it links (dpkg-shlibdeps, from dpkg-dev), and the font it draws.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+include(CPack)
 
 if(GLTUTOR_TESTS)
   enable_testing()

@@ -57,26 +57,36 @@ Scene initial_scene(const std::string& tutor, const std::string& state_path, con
         const std::string saved = s.model.name;
         s.model.name = model;
         // Fail now, with the file's own message, rather than half-way through a render.
-        if (!is_builtin_model(model) && !std::filesystem::exists(model))
-            throw BadInput("--model " + model + ": not a built-in model (see gltutor models) "
+        if (!is_builtin_model(model) && !is_classic_model(model) && !std::filesystem::exists(model))
+            throw BadInput("--model " + model + ": not a model's name (see gltutor models) "
                            "and no such file");
     }
     return s;
 }
 
 #ifndef GLTUTOR_HEADLESS
-// `render` and `sweep` need OSMesa; run the headless twin that sits beside this executable.
+#ifndef GLTUTOR_HELPER_FROM_BINDIR
+#define GLTUTOR_HELPER_FROM_BINDIR "../libexec/gltutor"
+#endif
+// `render` and `sweep` need OSMesa; run the headless twin. It is built beside this executable
+// and installed in PREFIX/libexec/gltutor (the relative path from the bin directory, which
+// CMake computes): both are found from where this executable is, nothing absolute is baked in.
 [[noreturn]] void exec_headless(int argc, char** argv) {
     std::error_code ec;
     auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    const auto twin = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "gltutor-headless";
+    const auto dir = (ec ? std::filesystem::path(argv[0]) : self).parent_path();
+    const std::filesystem::path candidates[] = {dir / "gltutor-headless",
+                                                dir / GLTUTOR_HELPER_FROM_BINDIR / "gltutor-headless"};
     std::vector<char*> args(argv, argv + argc);
     args[0] = const_cast<char*>("gltutor");
     args.push_back(nullptr);
-    ::execv(twin.c_str(), args.data());
-    std::cerr << "gltutor: error: cannot run " << twin.string()
-              << " (the headless renderer that is built beside gltutor): " << std::strerror(errno)
-              << "\n";
+    int err = ENOENT;
+    for (const auto& twin : candidates) {
+        ::execv(twin.c_str(), args.data());
+        if (errno != ENOENT) err = errno;  // "permission denied" says more than "no such file"
+    }
+    std::cerr << "gltutor: error: cannot run the headless renderer " << candidates[0].string() << " or "
+              << candidates[1].lexically_normal().string() << ": " << std::strerror(err) << "\n";
     std::exit(kExitBadInput);
 }
 #endif
@@ -119,7 +129,7 @@ int run_cli(int argc, char** argv) {
     state->add_option("--state", s_state, "Read, check and print this state file");
 
     // models
-    auto* models = app.add_subcommand("models", "List the built-in models, one per line");
+    auto* models = app.add_subcommand("models", "List the models known by name (built-ins, then the classic OBJ models), one per line");
 
     // export: the code that makes the picture, as a snippet or a complete GLUT program (no GL)
     auto* exp = app.add_subcommand("export", "Write the C code that draws the screen view (no display needed)");
@@ -169,7 +179,7 @@ int run_cli(int argc, char** argv) {
 
     try {
         if (*models) {
-            for (const auto& n : builtin_model_names()) std::cout << n << "\n";
+            for (const auto& n : model_names()) std::cout << n << "\n";
             return 0;
         }
         if (*state) {

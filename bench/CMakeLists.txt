@@ -3,8 +3,6 @@ file(GLOB GLTUTOR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/be
 if(GLTUTOR_BENCH_SOURCES)
   add_executable(gltutor_bench ${GLTUTOR_BENCH_SOURCES})
   target_link_libraries(gltutor_bench PRIVATE gltutor_core PkgConfig::OSMESA benchmark::benchmark)
-  target_compile_definitions(gltutor_bench PRIVATE
-    GLTUTOR_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/models")
 endif()
 
 # The whole UI (ImGui over the render core) drawn offscreen: frame-time median and p95.

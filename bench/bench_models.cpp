@@ -12,10 +12,12 @@ using namespace gt;
 
 namespace {
 
-void BM_LoadObj(benchmark::State& st, const char* file) {
-    const std::string path = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/" + file;
-    if (!std::filesystem::exists(path)) {
-        st.SkipWithError(("shared model not found: " + path).c_str());
+void BM_LoadObj(benchmark::State& st, const char* name) {
+    std::string path;
+    try {
+        path = classic_model_path(name);  // the project's copy, beside the benchmark's build
+    } catch (const ModelError& e) {
+        st.SkipWithError(e.what());
         return;
     }
     size_t triangles = 0;
@@ -42,6 +44,6 @@ void BM_Teapot(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_LoadObj, soccerball, "soccerball.obj")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LoadObj, al, "al.obj")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LoadObj, soccerball, "soccerball")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LoadObj, al, "al")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Teapot)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);

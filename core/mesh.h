@@ -42,6 +42,17 @@ struct ModelError : std::runtime_error {
 const std::vector<std::string>& builtin_model_names();
 bool is_builtin_model(const std::string& name);
 
+// The classic tutors' OBJ models that ship with gltutor (soccerball, al), loaded by name from
+// models/NAME.obj in the data folder (core/data_dir.h). Not tessellated: drawn as loaded.
+const std::vector<std::string>& classic_model_names();
+bool is_classic_model(const std::string& name);
+
+// Every model known by name: the built-ins, then the classic models (`gltutor models`).
+std::vector<std::string> model_names();
+
+// The OBJ file of a classic model. Throws ModelError when the data folder is not found.
+std::string classic_model_path(const std::string& name);
+
 // Builds a built-in model at a tessellation level (clamped to the model's legal range),
 // fitted to the view: centred at the origin, largest half-extent 1 (except the torus, which
 // is GLUT's glutSolidTorus(0.25, 0.75, n, n) as is, so the default view is the classic one).
@@ -50,7 +61,7 @@ Mesh make_builtin_model(const std::string& name, int tessellation);
 // Loads a Wavefront OBJ (and its MTL) and unitizes it. Throws ModelError.
 Mesh load_obj_model(const std::string& path);
 
-// The model a ModelChoice names: a built-in, or an OBJ path. Throws ModelError.
+// The model a ModelChoice names: a built-in, a classic model, or an OBJ path. Throws ModelError.
 Mesh load_model(const ModelChoice& choice);
 
 // Centre at the origin and scale so the largest half-extent is 1.

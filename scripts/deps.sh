@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages gltutor builds, runs and tests with, when any is missing.
+# Installs the Debian packages gltutor builds, runs, tests and packages (dpkg-dev: CPack's
+# dpkg-shlibdeps) with, when any is missing.
 # Uses sudo when not root. Safe to run again: it does nothing when all are present.
 set -euo pipefail
 packages=(
@@ -9,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev fonts-dejavu-core
   freeglut3-dev libglu1-mesa-dev xvfb xauth xdotool xclip x11-utils imagemagick
   clang libclang-rt-14-dev
+  strace dpkg-dev
 )
 missing=()
 for p in "${packages[@]}"; do

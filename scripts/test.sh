@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds gltutor and runs every test (ctest), then runs the suite once more under
 # AddressSanitizer and UndefinedBehaviorSanitizer, then each libFuzzer target for a bounded
-# time on its seed corpus. Window tests run under xvfb-run.
+# time on its seed corpus. Window tests each start an Xvfb of their own.
 #   GLTUTOR_QUICK=1 scripts/test.sh     only the first part (a normal build and ctest)
 #   GLTUTOR_FUZZ_SECONDS=N               seconds per fuzzer (default 60)
 set -euo pipefail

@@ -4,9 +4,10 @@ add_executable(gltutor_tests ${GLTUTOR_TEST_SOURCES})
 target_link_libraries(gltutor_tests PRIVATE gltutor_core PkgConfig::OSMESA GTest::gtest_main)
 target_compile_definitions(gltutor_tests PRIVATE
   GLTUTOR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  GLTUTOR_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/data/models"
+  GLTUTOR_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"
   GLTUTOR_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  GLTUTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  GLTUTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GLTUTOR_CMAKE_COMMAND="${CMAKE_COMMAND}")
 # The code export tests compile C as a student would (the GLUT programs) and against
 # libOSMesa alone (the snippet harness, tests/harness/).
 list(JOIN OSMESA_CFLAGS " " GLTUTOR_OSMESA_CFLAGS_TEXT)
@@ -17,7 +18,7 @@ target_compile_definitions(gltutor_tests PRIVATE
   GLTUTOR_OSMESA_LDFLAGS="${GLTUTOR_OSMESA_LDFLAGS_TEXT}")
 include(GoogleTest)
 gtest_discover_tests(gltutor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-add_dependencies(gltutor_tests gltutor gltutor-headless)
+add_dependencies(gltutor_tests gltutor gltutor-headless gltutor_icon)
 # The UI tests draw the whole window offscreen (ImGui over OSMesa, test_ui.cpp) and drive the
 # real window under Xvfb with xdotool (test_window.cpp).
 if(TARGET gltutor_ui)

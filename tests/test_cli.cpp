@@ -84,11 +84,43 @@ TEST(Cli, StatePrintsJsonThatRenderAccepts) {
     EXPECT_EQ(r3.status, 0) << r3.err;
 }
 
-TEST(Cli, ModelsListsTheBuiltIns) {
+TEST(Cli, ModelsListsTheBuiltInsAndTheClassicModels) {
     const RunResult r = run(gltutor() + " models");
     ASSERT_EQ(r.status, 0);
-    EXPECT_NE(r.out.find("teapot\n"), std::string::npos);
-    EXPECT_NE(r.out.find("torus\n"), std::string::npos);
+    EXPECT_EQ(r.out, "teapot\ntorus\nsphere\ncube\ncone\ncylinder\nplane\nicosahedron\nsoccerball\nal\n");
+}
+
+// The classic models load by name, from the data folder beside the executables (here the
+// build tree's copy of the project's data/models), on the command line and in state files.
+TEST(Cli, ClassicModelsRenderByNameAndFromAStateFile) {
+    const std::string d = temp_dir();
+    const RunResult r = run("env -u DISPLAY " + gltutor() + " render --model soccerball --tutor lightposition "
+                            "--size 200x200 --out " + d + "/ball.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    // lightposition draws the ball in its own materials: white and black patches.
+    const Image ball = read_png(d + "/ball.png");
+    int white = 0, black = 0;
+    for (int y = 0; y < ball.height; ++y)
+        for (int x = 0; x < ball.width; ++x) {
+            const uint8_t* p = ball.at(x, y);
+            white += p[0] > 180 && p[1] > 180 && p[2] > 180;
+            black += p[0] < 30 && p[1] < 30 && p[2] < 30;
+        }
+    EXPECT_GT(white, 2000);
+    EXPECT_GT(black, 500);
+    write_text(d + "/al.json", R"({"tutor": "lightmaterial", "model": {"name": "al"}})");
+    const RunResult s = run("env -u DISPLAY " + gltutor() + " state --state " + d + "/al.json");
+    ASSERT_EQ(s.status, 0) << s.err;
+    EXPECT_EQ(nlohmann::json::parse(s.out)["model"]["name"], "al");
+    const RunResult a = run("env -u DISPLAY " + gltutor() + " render --state " + d + "/al.json --size 64x64 --out " +
+                            d + "/al.png");
+    ASSERT_EQ(a.status, 0) << a.err;
+    const RunResult g = run(gltutor() + " export --format glut --model soccerball --out " + d + "/ball.c");
+    ASSERT_EQ(g.status, 0) << g.err;
+    EXPECT_NE(slurp(d + "/ball.c").find("soccerball: "), std::string::npos);
+    // A misspelt name is one line that lists the names.
+    expect_bad_render("--model soccerbal", "--model soccerbal: not a model's name (see gltutor models)");
 }
 
 TEST(Cli, BadInputGivesOneLineAndNoFile) {

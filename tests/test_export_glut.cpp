@@ -1,6 +1,6 @@
 // test_export_glut.cpp: the exported GLUT programs as a student meets them. Each compiles with
 // `cc -std=c99 -Wall -Wextra -Werror prog.c -lglut -lGLU -lGL -lm`, runs in a GLX window
-// under Xvfb (one server for all of them), and its window, grabbed with ImageMagick's import,
+// under Xvfb (one server of this test's own for all of them), and its window, grabbed with ImageMagick's import,
 // must show the pixels of `gltutor render` of the same state and size (OSMesa): the same GL
 // calls on the same Mesa, so at most 1/255 apart anywhere, and in practice identical.
 // Also: glu_exact.c (the snippet harness's gluLookAt / gluPerspective) is the real libGLU,
@@ -13,6 +13,7 @@
 #include "core/state_json.h"
 #include "export_test_util.h"
 #include "test_helpers.h"
+#include "x_server.h"
 
 using namespace gt;
 using namespace gt::test;
@@ -27,13 +28,13 @@ std::vector<NamedScene> glut_scenes() {
     out.push_back({"lightposition default (teapot arrays)", default_scene(Tutor::LightPosition), 512, 512});
     {
         Scene s = default_scene(Tutor::LightPosition);
-        s.model.name = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/soccerball.obj";
+        s.model.name = "soccerball";
         s.rotation = {20, 30, 0};
         out.push_back({"soccerball in its own materials", s, 400, 300});
     }
     {
         Scene s = default_scene(Tutor::LightMaterial);
-        s.model.name = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/al.obj";
+        s.model.name = "al";
         s.rotation = {0, -35, 0};
         s.front = *find_preset("Polished Gold");
         out.push_back({"al in the panel's material", s, 300, 400});
@@ -75,7 +76,7 @@ std::vector<NamedScene> glut_scenes() {
 TEST(ExportGlut, ProgramsCompileRunAndShowTheTutorsPixels) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
-    for (const char* tool : {"xvfb-run", "xdotool", "import"})
+    for (const char* tool : {"Xvfb", "xdotool", "import"})
         ASSERT_TRUE(have(tool)) << tool << " is needed (Debian: xvfb, xdotool, imagemagick)";
     const std::string dir = temp_dir() + "/glut";
     std::filesystem::create_directories(dir);
@@ -109,7 +110,7 @@ TEST(ExportGlut, ProgramsCompileRunAndShowTheTutorsPixels) {
                   "while [ -z \"$wid\" ] && [ $attempt -lt 3 ]; do\n"
                   "  attempt=$((attempt + 1))\n"
                   "  ./" + p + " & pid=$!\n"
-                  "  wid=$(timeout 30 xdotool search --sync --onlyvisible --name '^" + eo.window_title + "$' | head -1)\n"
+                  "  wid=$(timeout 60 xdotool search --sync --onlyvisible --name '^" + eo.window_title + "$' | head -1)\n"
                   "  if [ -z \"$wid\" ]; then kill $pid 2>/dev/null; wait $pid 2>/dev/null; sleep 1; fi\n"
                   "done\n"
                   "if [ -n \"$wid\" ]; then\n"
@@ -133,7 +134,9 @@ TEST(ExportGlut, ProgramsCompileRunAndShowTheTutorsPixels) {
     write_text(dir + "/run.sh", script);
 
     const auto t_x = clock::now();
-    const RunResult x = run("xvfb-run -a -s '-noreset -screen 0 1280x1024x24' sh " + dir + "/run.sh");
+    const XServer xserver;  // -displayfd: a display of its own, whatever else runs in parallel
+    ASSERT_TRUE(xserver.ok()) << "Xvfb did not start";
+    const RunResult x = run("DISPLAY=" + xserver.display() + " sh " + dir + "/run.sh");
     EXPECT_EQ(x.status, 0) << x.err;
     const auto t_cmp = clock::now();
 

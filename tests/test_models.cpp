@@ -1,8 +1,10 @@
 // test_models.cpp: the models layer without GL: built-in geometry (unit normals, outward
 // counter-clockwise winding, unitized extents, the teapot's orientation and degenerate
-// corners, GLUT's torus), OBJ/MTL loading (the shared classic models, crease-angle smoothing,
+// corners, GLUT's torus), OBJ/MTL loading (the classic models, crease-angle smoothing,
 // materials) and a corpus of malformed files that must each fail with one clear line.
 #include <gtest/gtest.h>
+
+#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -540,11 +542,36 @@ TEST(ObjLoader, UndefinedMaterialIsAWarning) {
     EXPECT_FALSE(m.groups[0].material.has_value());
 }
 
-TEST(ObjLoader, SharedSoccerball) {
-    const std::string path = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/soccerball.obj";
-    if (!fs::exists(path))
-        GTEST_SKIP() << "shared models not found at " << GLTUTOR_SHARED_MODELS_DIR;
-    const Mesh m = load_obj_model(path);
+// The classic models ship with the program: by name they load from the data folder found
+// beside the executable (for the tests, build/share/gltutor, the build's copy of the project's
+// data/models), the very files of the project.
+TEST(ObjLoader, ClassicModelsLoadByNameFromTheDataFolder) {
+    ASSERT_EQ(classic_model_names(), (std::vector<std::string>{"soccerball", "al"}));
+    for (const std::string& name : classic_model_names()) {
+        SCOPED_TRACE(name);
+        EXPECT_TRUE(is_classic_model(name));
+        EXPECT_FALSE(is_builtin_model(name));
+        const fs::path path = classic_model_path(name);
+        EXPECT_EQ(fs::weakly_canonical(path),
+                  fs::weakly_canonical(fs::path(GLTUTOR_BINARY_DIR) / "share/gltutor/models" / (name + ".obj")));
+        const std::string project = std::string(GLTUTOR_MODELS_DIR) + "/" + name;
+        for (const char* ext : {".obj", ".mtl"}) {
+            const std::string found = path.parent_path() / (name + ext);
+            ASSERT_TRUE(fs::exists(found));
+            EXPECT_EQ(gt::test::slurp(found), gt::test::slurp(project + ext)) << ext;
+        }
+        const Mesh by_name = load_model({name, 10});
+        const Mesh by_path = load_obj_model(project + ".obj");
+        EXPECT_EQ(by_name.positions, by_path.positions);
+        EXPECT_EQ(by_name.indices, by_path.indices);
+        EXPECT_EQ(by_name.groups.size(), by_path.groups.size());
+        EXPECT_TRUE(by_name.warnings.empty());
+    }
+    EXPECT_FALSE(is_classic_model("teapot"));
+}
+
+TEST(ObjLoader, ClassicSoccerball) {
+    const Mesh m = load_obj_model(std::string(GLTUTOR_MODELS_DIR) + "/soccerball.obj");
     expect_well_formed(m, "soccerball");
     expect_unitized(m, "soccerball");
     EXPECT_TRUE(m.warnings.empty());
@@ -558,11 +585,8 @@ TEST(ObjLoader, SharedSoccerball) {
     EXPECT_GT(signed_volume(m), 3.5);  // a ball of radius ~1: 4.19
 }
 
-TEST(ObjLoader, SharedAl) {
-    const std::string path = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/al.obj";
-    if (!fs::exists(path))
-        GTEST_SKIP() << "shared models not found at " << GLTUTOR_SHARED_MODELS_DIR;
-    const Mesh m = load_obj_model(path);
+TEST(ObjLoader, ClassicAl) {
+    const Mesh m = load_obj_model(std::string(GLTUTOR_MODELS_DIR) + "/al.obj");
     expect_well_formed(m, "al");
     expect_unitized(m, "al");
     EXPECT_TRUE(m.warnings.empty());
@@ -660,9 +684,38 @@ TEST(BadObj, LongLine) {
     fs::remove(p);
 }
 
-TEST(BadObj, HugeFaceLoadsInLinearTime) {
-    // One convex polygon of 50000 vertices on the unit circle.
-    const int n = 50000;
+namespace {
+
+// The CPU time this thread has used, in seconds: other processes on a busy machine do not add
+// to it, as they add to the wall clock.
+double thread_cpu_seconds() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+// How much more CPU time loading `big` takes than loading `small`, each the least of `reps`
+// loads taken in turn. A ratio of two sizes, not seconds: it holds on a slow machine as on a
+// fast one.
+double load_time_ratio(const std::string& small, const std::string& big, int reps) {
+    double best_small = 1e30, best_big = 1e30;
+    const auto seconds = [](const std::string& path) {
+        const double t0 = thread_cpu_seconds();
+        const Mesh m = load_obj_model(path);
+        EXPECT_GT(m.triangle_count(), 0u);
+        return thread_cpu_seconds() - t0;
+    };
+    for (int i = 0; i < reps; ++i) {
+        best_small = std::min(best_small, seconds(small));
+        best_big = std::min(best_big, seconds(big));
+    }
+    std::printf("[ info     ] %s: %.4f s, %s: %.4f s, ratio %.2f\n", fs::path(small).filename().c_str(),
+                best_small, fs::path(big).filename().c_str(), best_big, best_big / best_small);
+    return best_big / best_small;
+}
+
+// One convex polygon of n vertices on the unit circle.
+std::string huge_face(int n) {
     std::string text;
     for (int i = 0; i < n; ++i) {
         const double a = 2 * std::numbers::pi * i / n;
@@ -670,16 +723,43 @@ TEST(BadObj, HugeFaceLoadsInLinearTime) {
     }
     text += "f";
     for (int i = 1; i <= n; ++i) text += " " + std::to_string(i);
-    text += "\n";
-    const std::string p = write_temp("huge-face.obj", text);
-    const auto t0 = std::chrono::steady_clock::now();
-    const Mesh m = load_obj_model(p);
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fs::remove(p);
+    return text + "\n";
+}
+
+// An n x n grid of quads without normals, so the smoothing path runs at full size.
+std::string quad_grid(int n) {
+    std::string text;
+    text.reserve(size_t(n + 1) * size_t(n + 1) * 64);
+    char buf[96];
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j) {
+            std::snprintf(buf, sizeof buf, "v %.6f %.6f %.6f\n", i / double(n), j / double(n),
+                          0.1 * std::sin(i * 0.05) * std::cos(j * 0.05));
+            text += buf;
+        }
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const int a = i * (n + 1) + j + 1;
+            std::snprintf(buf, sizeof buf, "f %d %d %d %d\n", a, a + n + 1, a + n + 2, a + 1);
+            text += buf;
+        }
+    return text;
+}
+
+}  // namespace
+
+TEST(BadObj, HugeFaceLoadsInLinearTime) {
+    const int n = 100000;
+    const std::string big = write_temp("huge-face.obj", huge_face(n));
+    const std::string small = write_temp("huge-face-eighth.obj", huge_face(n / 8));
+    const Mesh m = load_obj_model(big);
     EXPECT_EQ(m.triangle_count(), size_t(n - 2));
-    EXPECT_LT(secs, 2.0);
     for (size_t i = 0; i < m.vertex_count(); ++i) ASSERT_GT(nrm(m, i).z, 0.999);
+    // Eight times the corners: about eight times the work when linear (a little more, as the
+    // larger data falls out of the caches), 64 times if quadratic.
+    EXPECT_LT(load_time_ratio(small, big, 5), 24.0);
+    fs::remove(big);
+    fs::remove(small);
 }
 
 TEST(BadObj, Directory) {
@@ -713,34 +793,20 @@ TEST(BadObj, OtherMalformedLines) {
 }
 
 TEST(BadObj, LargeFileLoadsInProportionalTime) {
-    // A 450 x 450 grid of quads without normals (~12 MB): the smoothing path at full size.
+    // A 450 x 450 grid (~11 MB) against a 150 x 150 one, a ninth of it.
     const int n = 450;
-    std::string text;
-    text.reserve(14 << 20);
-    char buf[96];
-    for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) {
-            std::snprintf(buf, sizeof buf, "v %.6f %.6f %.6f\n", i / double(n), j / double(n),
-                          0.1 * std::sin(i * 0.05) * std::cos(j * 0.05));
-            text += buf;
-        }
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const int a = i * (n + 1) + j + 1;
-            std::snprintf(buf, sizeof buf, "f %d %d %d %d\n", a, a + n + 1, a + n + 2, a + 1);
-            text += buf;
-        }
+    const std::string text = quad_grid(n);
     ASSERT_GT(text.size(), size_t(8) << 20);
-    const std::string p = write_temp("large.obj", text);
-    const auto t0 = std::chrono::steady_clock::now();
-    const Mesh m = load_obj_model(p);
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    fs::remove(p);
+    const std::string big = write_temp("large.obj", text);
+    const std::string small = write_temp("large-ninth.obj", quad_grid(n / 3));
+    const Mesh m = load_obj_model(big);
     EXPECT_EQ(m.triangle_count(), size_t(2 * n * n));
     EXPECT_EQ(m.vertex_count(), size_t((n + 1) * (n + 1)));  // smooth: nothing split
-    EXPECT_LT(secs, 5.0);
     expect_well_formed(m, "large");
-    std::printf("[ info     ] %.1f MB OBJ loaded in %.3f s\n", double(text.size()) / (1 << 20),
-                secs);
+    // Nine times the faces: about nine times the work when proportional (here 15 to 17, as the
+    // larger data falls out of the caches), 81 times if quadratic.
+    EXPECT_LT(load_time_ratio(small, big, 3), 40.0);
+    std::printf("[ info     ] %.1f MB OBJ\n", double(text.size()) / (1 << 20));
+    fs::remove(big);
+    fs::remove(small);
 }

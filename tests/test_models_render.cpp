@@ -110,10 +110,7 @@ TEST(ModelsRender, NoModelPixelIsBlackForLackOfANormal) {
     std::vector<Case> cases{{"teapot", 10}, {"teapot", 2},      {"torus", 28},   {"sphere", 28},
                             {"cube", 4},    {"cone", 16},       {"cylinder", 16}, {"plane", 4},
                             {"icosahedron", 1}, {"icosahedron", 64}};
-    for (const char* obj : {"soccerball.obj", "al.obj"}) {
-        const std::string p = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/" + obj;
-        if (std::filesystem::exists(p)) cases.push_back({p, 10});
-    }
+    for (const std::string& name : classic_model_names()) cases.push_back({name, 10});
     const float d = 0.35f;  // min lit 0.35 (89/255), max 0.61: no clamping, far from black
     for (const Case& c : cases) {
         for (const Vec3& rot : {Vec3{0, 0, 0}, Vec3{35, -50, 20}, Vec3{-80, 0, 0}}) {
@@ -187,15 +184,6 @@ TEST(ModelsRender, TeapotLidTopIsLitSmoothly) {
 
 namespace {
 
-std::vector<std::string> shared_models() {
-    std::vector<std::string> out;
-    for (const char* obj : {"soccerball.obj", "al.obj"}) {
-        const std::string p = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/" + obj;
-        if (std::filesystem::exists(p)) out.push_back(p);
-    }
-    return out;
-}
-
 // Pixels that are not the tutor's grey background.
 int model_pixel_count(const Image& img, const Scene& s) {
     const auto bg = [&](int c) { return static_cast<int>(std::lround(s.clear_color[c] * 255)); };
@@ -210,14 +198,11 @@ int model_pixel_count(const Image& img, const Scene& s) {
 
 }  // namespace
 
-// Every built-in and both shared OBJ models, in each tutor's own default scene.
+// Every model known by name (the built-ins and the classic OBJ models), in each tutor's own
+// default scene.
 TEST(ModelsRender, EveryModelRendersInBothTutors) {
-    std::vector<std::string> models = builtin_model_names();
-    const std::vector<std::string> shared = shared_models();
-    if (shared.size() < 2)
-        std::printf("[ skipped ] the shared OBJ models are absent (%s); built-ins only\n",
-                    GLTUTOR_SHARED_MODELS_DIR);
-    models.insert(models.end(), shared.begin(), shared.end());
+    const std::vector<std::string> models = model_names();
+    ASSERT_EQ(models.size(), builtin_model_names().size() + 2);
     for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition})
         for (const std::string& m : models) {
             Scene s = default_scene(t);
@@ -238,8 +223,7 @@ TEST(ModelsRender, EveryModelRendersInBothTutors) {
 // lightposition draws an OBJ model in its MTL materials (the soccer ball's white and black
 // patches); lightmaterial draws it all in the panel's material.
 TEST(ModelsRender, ObjMaterialsInLightpositionPanelMaterialInLightmaterial) {
-    const std::string ball = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/soccerball.obj";
-    if (!std::filesystem::exists(ball)) GTEST_SKIP() << ball << " is absent";
+    const std::string ball = "soccerball";  // by name, from the data folder
     auto dark_and_bright = [](const Image& img, const Scene& s) {
         int dark = 0, bright = 0;
         const int bg = static_cast<int>(std::lround(s.clear_color[0] * 255));

@@ -324,12 +324,35 @@ TEST(UiApp, ABadModelFileLeavesTheStateIntactAndSaysWhy) {
     ui.frames(2);
     EXPECT_EQ(ui.scene().model.name, "torus");
     EXPECT_NE(ui.app().status().find("broken.obj"), std::string::npos) << ui.app().status();
-    const std::string good = std::string(GLTUTOR_SHARED_MODELS_DIR) + "/soccerball.obj";
-    if (std::filesystem::exists(good)) {
-        ui.app().drop_file(good);
-        ui.frames(2);
-        EXPECT_EQ(ui.scene().model.name, good);
-    }
+    const std::string good = std::string(GLTUTOR_MODELS_DIR) + "/soccerball.obj";
+    ui.app().drop_file(good);
+    ui.frames(2);
+    EXPECT_EQ(ui.scene().model.name, good);
+    EXPECT_EQ(ui.app().status(), "");
+}
+
+// The Model menu lists the classic models after the built-ins; choosing one loads it by name.
+TEST(UiApp, TheModelMenuOpensTheClassicModelsByName) {
+    UiHarness ui(1280, 800);
+    const auto item = [&](const std::string& id) {
+        const auto& items = ui.app().model_menu_items();
+        const auto it = items.find(id);
+        if (it == items.end()) throw std::runtime_error("the Model menu drew no " + id);
+        return it->second;
+    };
+    ui.click(UiHarness::centre(item("Model")));
+    ui.frames(2);
+    const ui::Rect al = item("al"), ball = item("soccerball"), ico = item("icosahedron");
+    EXPECT_GT(ball.y, ico.y) << "after the built-ins";
+    EXPECT_GT(al.y, ball.y);
+    ui.click(UiHarness::centre(ball));
+    ui.frames(2);
+    EXPECT_EQ(ui.scene().model.name, "soccerball");
+    EXPECT_EQ(ui.app().status(), "") << "it loaded";
+    // One undo step back to the torus.
+    ui.app().key(ui::Key::Undo);
+    ui.frames(2);
+    EXPECT_EQ(ui.scene().model.name, "torus");
 }
 
 TEST(UiApp, LayoutFollowsTheWindowAndLectureIsBigEnoughForAProjector) {

@@ -23,6 +23,7 @@
 #include "core/params.h"
 #include "core/state_json.h"
 #include "test_helpers.h"
+#include "x_server.h"
 
 using namespace gt;
 using namespace gt::test;
@@ -37,60 +38,7 @@ const bool kConfigIsolated = [] {
     return true;
 }();
 
-bool on_path(const char* tool) {
-    return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
-}
-
-bool wait_until(const std::function<bool()>& pred, double seconds = 10) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) {
-        if (pred()) return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(40));
-    }
-    return pred();
-}
-
 void pause_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
-
-// A virtual X server owned by one test.
-class XServer {
-public:
-    XServer() {
-        int fds[2];
-        if (::pipe(fds) != 0) return;
-        pid_ = ::fork();
-        if (pid_ == 0) {
-            ::close(fds[0]);
-            const std::string fd = std::to_string(fds[1]);
-            ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1080x24",
-                     "-nolisten", "tcp", "-noreset", static_cast<char*>(nullptr));
-            ::_exit(127);
-        }
-        ::close(fds[1]);
-        char buf[32] = {};
-        size_t n = 0;
-        while (n < sizeof buf - 1) {  // Xvfb writes "N\n" when it is ready
-            const ssize_t r = ::read(fds[0], buf + n, sizeof buf - 1 - n);
-            if (r <= 0) break;
-            n += static_cast<size_t>(r);
-            if (std::memchr(buf, '\n', n)) break;
-        }
-        ::close(fds[0]);
-        if (n > 0) display_ = ":" + std::string(buf, std::strcspn(buf, "\n"));
-    }
-    ~XServer() {
-        if (pid_ > 0) {
-            ::kill(pid_, SIGTERM);
-            ::waitpid(pid_, nullptr, 0);
-        }
-    }
-    bool ok() const { return !display_.empty(); }
-    const std::string& display() const { return display_; }
-
-private:
-    pid_t pid_ = -1;
-    std::string display_;
-};
 
 // The tutor running in the virtual server.
 class RunningTutor {
@@ -101,7 +49,10 @@ public:
         std::filesystem::create_directories(dir_);
         layout_path_ = dir_ + "/layout.json";
         state_path_ = dir_ + "/state.json";
-        const std::string cmd = "exec env DISPLAY=" + x.display() + " GLTUTOR_LAYOUT_FILE=" + layout_path_ +
+        // Its own XDG_CONFIG_HOME: the session one tutor saves is never another's to restore.
+        config_dir_ = dir_ + "/xdg-config";
+        const std::string cmd = "exec env DISPLAY=" + x.display() + " XDG_CONFIG_HOME=" + config_dir_ +
+                                " GLTUTOR_LAYOUT_FILE=" + layout_path_ +
                                 " " + gltutor() + " --save-state-on-exit " + state_path_ + " " + args +
                                 " >" + dir_ + "/out.txt 2>" + dir_ + "/err.txt";
         pid_ = ::fork();
@@ -118,7 +69,7 @@ public:
     }
 
     bool started() {
-        return wait_until([&] { return std::filesystem::exists(layout_path_) && !window().empty(); }, 20);
+        return wait_until([&] { return std::filesystem::exists(layout_path_) && !window().empty(); });
     }
     json layout() {
         try {
@@ -127,7 +78,7 @@ public:
             return json::object();
         }
     }
-    bool wait_layout(const std::function<bool(const json&)>& pred, double seconds = 10) {
+    bool wait_layout(const std::function<bool(const json&)>& pred, double seconds = kEventDeadlineSeconds) {
         return wait_until([&] {
             const json j = layout();
             return !j.empty() && pred(j);
@@ -152,23 +103,64 @@ public:
         EXPECT_EQ(r.status, 0) << r.err;
         return read_png(path);
     }
+    // The window's pixels once `pred` holds for them: the frame a change asked for has been
+    // drawn and swapped (the layout file is written before the swap, so it can be ahead).
+    Image screenshot_when(const std::string& name, const std::function<bool(const Image&)>& pred) {
+        Image img;
+        wait_until([&] {
+            img = screenshot(name);
+            return pred(img);
+        });
+        return img;
+    }
+    // Holds a key down until `pred` holds, then releases it. ImGui 1.86 reads a key's state
+    // once per frame, so a press and release between two frames of a busy tutor would be lost;
+    // held, it cannot be, however slow the frames.
+    bool hold_key_until(const std::string& k, const std::function<bool()>& pred) {
+        xdo("keydown " + k);
+        const bool ok = wait_until(pred);
+        xdo("keyup " + k);
+        return ok;
+    }
+    // The window is idle: no frame for a second and the process asleep (in glfwWaitEvents).
+    bool wait_idle() {
+        int last = -1;
+        auto since = std::chrono::steady_clock::now();
+        return wait_until([&] {
+            const int f = layout().value("frame", -1);
+            const auto now = std::chrono::steady_clock::now();
+            if (f != last) {
+                last = f;
+                since = now;
+                return false;
+            }
+            return now - since >= std::chrono::seconds(1) && process_state() == 'S';
+        });
+    }
+    char process_state() {
+        std::ifstream in("/proc/" + std::to_string(pid_) + "/stat");
+        const std::string st((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const size_t p = st.rfind(')');
+        return p == std::string::npos || p + 2 >= st.size() ? '?' : st[p + 2];
+    }
     // Esc, then the exit status and the saved state.
     int quit() {
         key("Escape");
         int status = -1;
-        wait_until([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; }, 10);
+        wait_until([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; });
         exited_ = true;
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
     json saved_state() { return json::parse(slurp(state_path_)); }
     pid_t pid() const { return pid_; }
     std::string err() { return slurp(dir_ + "/err.txt"); }
+    const std::string& config_dir() const { return config_dir_; }
 
 private:
     const XServer& x_;
     pid_t pid_ = -1;
     bool exited_ = false;
-    std::string dir_, layout_path_, state_path_, window_;
+    std::string dir_, layout_path_, state_path_, window_, config_dir_;
 };
 
 #define REQUIRE_X()                                                                          \
@@ -199,6 +191,17 @@ int changed_in(const Image& a, const Image& b, const json& rect) {
     return n;
 }
 
+int near_colour_in(const Image& img, const json& rect, int r, int g, int b) {
+    int n = 0;
+    const int x0 = rect[0].get<int>(), y0 = rect[1].get<int>();
+    for (int y = y0; y < y0 + rect[3].get<int>() && y < img.height; ++y)
+        for (int x = x0; x < x0 + rect[2].get<int>() && x < img.width; ++x) {
+            const uint8_t* p = img.at(x, y);
+            n += std::abs(p[0] - r) + std::abs(p[1] - g) + std::abs(p[2] - b) <= 6;
+        }
+    return n;
+}
+
 }  // namespace
 
 TEST(Window, WithoutADisplayItSaysSoAndPointsToRender) {
@@ -223,18 +226,19 @@ TEST(Window, DraggingANumberChangesThePictureAndTheState) {
     ASSERT_TRUE(t.wait_layout([](const json& j) {
         return j["help"].get<std::string>().find("diffuse RGBA reflectance") != std::string::npos;
     })) << "hovering a number shows its help line";
+    // ImGui polls the pointer once a frame: the drag starts where a frame first sees the button
+    // down, so wait for that frame (the number on its "dragging" background) before moving, and
+    // for the last position's value before letting go.
     t.xdo("mousedown 1");
-    pause_ms(80);
-    for (int d = 10; d <= 60; d += 10) {
-        t.mouse(x + static_cast<float>(d), y);
-        pause_ms(40);
-    }
+    t.screenshot_when("pressed", [&](const Image& img) { return near_colour_in(img, kd["rect"], 40, 110, 190) > 20; });
+    for (int d = 10; d <= 60; d += 10) t.mouse(x + static_cast<float>(d), y);
+    const bool reached = t.wait_layout([](const json& j) { return span_of(j, "material.front.diffuse", 0)["text"] == "0.73"; });
     t.xdo("mouseup 1");
-    ASSERT_TRUE(t.wait_layout([](const json& j) { return span_of(j, "material.front.diffuse", 0)["text"] == "0.73"; }))
-        << t.layout()["code"];
-    pause_ms(150);
-    const Image after = t.screenshot("after");
-    EXPECT_GT(changed_in(before, after, t.layout()["screen"]), 2000) << "the screen view changed";
+    ASSERT_TRUE(reached) << t.layout()["code"];
+    const json screen = t.layout()["screen"];
+    const Image after = t.screenshot_when("after", [&](const Image& img) { return changed_in(before, img, screen) > 2000; });
+    EXPECT_GT(changed_in(before, after, screen), 2000) << "the screen view changed";
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["undo_depth"] == 1; })) << "the release ends the drag: one step";
     EXPECT_EQ(t.quit(), 0);
     const json st = t.saved_state();
     EXPECT_NEAR(st["material"]["front"]["diffuse"][0].get<float>(), 0.427451f + 0.3f, 0.01f) << st.dump();
@@ -310,13 +314,11 @@ TEST(Window, LightPositionSSwapsTheOrderAndTheLighting) {
     const std::string code_b = t.layout()["code"];
     EXPECT_EQ(t.layout()["screen"], a["screen"]) << "the views stay put when the code changes";
     EXPECT_GT(code_b.find("gluLookAt("), code_b.find("glLightfv(GL_LIGHT0, GL_POSITION, light_pos);")) << code_b;
-    pause_ms(150);
-    const Image after = t.screenshot("after");
+    const Image after = t.screenshot_when("after", [&](const Image& img) { return changed_in(before, img, a["screen"]) > 2000; });
     EXPECT_GT(changed_in(before, after, a["screen"]), 2000) << "the light moved with the eye";
     // m hides the model in the world view (the screen view stays).
     t.key("m");
-    pause_ms(300);
-    const Image no_model = t.screenshot("no_model");
+    const Image no_model = t.screenshot_when("no_model", [&](const Image& img) { return changed_in(after, img, a["world"]) > 200; });
     EXPECT_GT(changed_in(after, no_model, a["world"]), 200);
     EXPECT_EQ(changed_in(after, no_model, a["screen"]), 0);
     EXPECT_EQ(t.quit(), 0);
@@ -327,7 +329,8 @@ TEST(Window, AnIdleWindowUsesNoCpu) {
     REQUIRE_X();
     RunningTutor t(xserver, "", "idle");
     ASSERT_TRUE(t.started()) << t.err();
-    pause_ms(500);
+    // Measured once the start-up frames are over, however long they take on this machine.
+    ASSERT_TRUE(t.wait_idle()) << "the window settles and sleeps";
     auto cpu_ticks = [&] {
         std::ifstream in("/proc/" + std::to_string(t.pid()) + "/stat");
         std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -386,27 +389,22 @@ TEST(Window, ScreenshotsAtNormalAndLectureSize) {
 // saves the session under XDG_CONFIG_HOME.
 TEST(Window, CtrlSSavesTheSessionAndCtrlCCopiesTheCode) {
     REQUIRE_X();
-    ASSERT_TRUE(kConfigIsolated);
-    const std::string config = std::getenv("XDG_CONFIG_HOME");
-    std::filesystem::remove_all(config);
     RunningTutor t(xserver, "", "keys");
     ASSERT_TRUE(t.started()) << t.err();
     const std::string path = temp_dir() + "/keys/lesson.json";
     // The first key can arrive before the new window has the focus; pressing again is harmless
     // (Ctrl+S with the dialog open does nothing).
     t.mouse(100, 100);
-    bool asked = false;
-    for (int i = 0; i < 5 && !asked; ++i) {
+    const bool asked = wait_until([&] {
         t.key("ctrl+s");
-        asked = t.wait_layout([](const json& j) { return j["dialog"] == "Save session"; }, 2);
-    }
+        return t.wait_layout([](const json& j) { return j["dialog"] == "Save session"; }, 2);
+    });
     ASSERT_TRUE(asked) << t.layout().dump();
-    pause_ms(100);
+    // The dialog's field takes the keyboard on the frame after the one that opened it; typed
+    // characters queue until a frame reads them.
     t.xdo("type --delay 5 '" + path + "'");
-    t.xdo("keydown Return");  // held over a frame, as for ImGui's Ctrl+C below
-    pause_ms(120);
-    t.xdo("keyup Return");
-    ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(path); })) << t.layout()["status"];
+    ASSERT_TRUE(t.hold_key_until("Return", [&] { return std::filesystem::exists(path); }))
+        << t.layout()["status"];
     const Session saved = load_session_file(path);
     EXPECT_TRUE(saved.scenes[0] == default_scene(Tutor::LightMaterial));
     ASSERT_TRUE(t.wait_layout([&](const json& j) { return j["session_path"] == path && j["dialog"] == ""; }));
@@ -429,20 +427,19 @@ TEST(Window, CtrlSSavesTheSessionAndCtrlCCopiesTheCode) {
         // In a text field, Ctrl+C is the field's: the path, not the code.
         t.key("ctrl+o");
         ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dialog"] == "Open session or state"; }));
-        pause_ms(150);
-        // Held for a few frames: ImGui 1.86 reads key state per frame, and xdotool's press and
-        // release would otherwise land in the same one.
-        for (const char* k : {"ctrl+a", "ctrl+c"}) {
-            t.xdo(std::string("keydown ") + k);
-            pause_ms(120);
-            t.xdo(std::string("keyup ") + k);
-            pause_ms(60);
-        }
-        ASSERT_TRUE(wait_until([&] { return run(clip_cmd).out == path; }, 5)) << run(clip_cmd).out;
-        t.xdo("keydown Escape");
-        pause_ms(120);
-        t.xdo("keyup Escape");
-        ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dialog"] == ""; }));
+        // Ctrl+A then Ctrl+C, each held over a few frames (ImGui 1.86 reads key state per
+        // frame), again until the clipboard has the path: on a busy machine one try may fall
+        // between frames, and selecting and copying again is harmless.
+        const bool copied = wait_until([&] {
+            for (const char* k : {"ctrl+a", "ctrl+c"}) {
+                t.xdo(std::string("keydown ") + k);
+                pause_ms(120);
+                t.xdo(std::string("keyup ") + k);
+            }
+            return wait_until([&] { return run(clip_cmd).out == path; }, 2);
+        });
+        ASSERT_TRUE(copied) << run(clip_cmd).out;
+        ASSERT_TRUE(t.hold_key_until("Escape", [&] { return t.layout()["dialog"] == ""; }));
     }
     // A second Ctrl+S writes the same file without asking.
     std::filesystem::remove(path);
@@ -451,7 +448,7 @@ TEST(Window, CtrlSSavesTheSessionAndCtrlCCopiesTheCode) {
     EXPECT_EQ(t.layout()["dialog"], "");
     EXPECT_EQ(t.quit(), 0);
     // Quitting kept the session for next time.
-    const std::string last = config + "/gltutor/session.json";
+    const std::string last = t.config_dir() + "/gltutor/session.json";
     ASSERT_TRUE(std::filesystem::exists(last));
     EXPECT_TRUE(load_session_file(last) == saved);
 }
@@ -523,19 +520,24 @@ TEST(Window, LectureKeysAndTheInspectorClick) {
     ASSERT_TRUE(t.wait_layout([](const json& j) { return j["light"] == 3; }));
     t.key("0");
     ASSERT_TRUE(t.wait_layout([](const json& j) { return j["light"] == 0; }));
-    // The orbit: frames keep coming (the layout's frame count rises) with no input at all.
+    // The orbit: frames keep coming (the layout's frame count rises) and the light's position
+    // in the code keeps changing, with no input at all. Counted in frames, not per second: a
+    // busy machine draws fewer of them, but they come.
     const std::string still = t.layout()["code"];
     t.key("a");
     ASSERT_TRUE(t.wait_layout([&](const json& j) { return j["code"] != still; })) << "the light moves";
-    const int f0 = t.layout()["frame"];
-    pause_ms(600);
-    const int f1 = t.layout()["frame"];
-    EXPECT_GT(f1 - f0, 10) << "the orbit redraws by itself";
+    const json moving = t.layout();
+    const int f0 = moving["frame"];
+    EXPECT_TRUE(t.wait_layout([&](const json& j) { return j["frame"].get<int>() >= f0 + 10; }))
+        << "the orbit redraws by itself";
+    EXPECT_TRUE(t.wait_layout([&](const json& j) { return j["code"] != moving["code"] && j["code"] != still; }))
+        << "and the light goes on moving";
     t.key("a");
-    pause_ms(1500);  // the changed numbers' highlight fades
-    const int f2 = t.layout()["frame"];
-    pause_ms(600);
-    EXPECT_LE(t.layout()["frame"].get<int>() - f2, 2) << "stopped: idle again";
+    // Stopped: the changed numbers' highlight fades, then no frame comes and the tutor sleeps.
+    EXPECT_TRUE(t.wait_idle()) << "stopped: idle again (frame " << t.layout()["frame"] << ")";
+    const json stopped = t.layout();
+    EXPECT_TRUE(t.wait_idle());
+    EXPECT_EQ(t.layout()["code"], stopped["code"]) << "the light stays where the orbit left it";
     // A click (no drag) on the model inspects it.
     t.mouse(cx(a["screen"]) + a["screen"][2].get<float>() * 0.1f, cy(a["screen"]));
     pause_ms(150);

@@ -474,11 +474,25 @@ void TutorApp::menu_bar() {
             if (ImGui::MenuItem(m.name)) apply_preset(m.name);
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("Model")) {
-        for (const std::string& n : builtin_model_names())
-            if (ImGui::MenuItem(n.c_str(), nullptr, ts.scene().model.name == n)) open_model(n);
+    const auto note_model_item = [&](const std::string& id) {
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        model_menu_items_[id] = {a.x, a.y, b.x - a.x, b.y - a.y};
+    };
+    const bool model_menu = ImGui::BeginMenu("Model");
+    if (!model_menu) {  // once open, the last item is the popup's, not the label
+        model_menu_items_.clear();
+        note_model_item("Model");
+    } else {
+        const auto model_item = [&](const std::string& n) {
+            const bool chosen = ImGui::MenuItem(n.c_str(), nullptr, ts.scene().model.name == n);
+            note_model_item(n);
+            if (chosen) open_model(n);
+        };
+        for (const std::string& n : builtin_model_names()) model_item(n);
+        ImGui::Separator();  // the classic tutors' OBJ models, shipped in the data folder
+        for (const std::string& n : classic_model_names()) model_item(n);
         ImGui::Separator();
-        if (!is_builtin_model(ts.scene().model.name))
+        if (!is_builtin_model(ts.scene().model.name) && !is_classic_model(ts.scene().model.name))
             ImGui::MenuItem(ts.scene().model.name.c_str(), nullptr, true, false);
         if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
         ImGui::EndMenu();

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -151,6 +152,9 @@ public:
     // The last frame's layout, span hit rectangles, menu items and code, as JSON (for tests
     // that drive the real window with xdotool; see app/window.cpp GLTUTOR_LAYOUT_FILE).
     std::string layout_json() const;
+    // The Model menu's label ("Model") and, while it is open, each model's item, as the last
+    // frame drew them (tests click them).
+    const std::map<std::string, Rect>& model_menu_items() const { return model_menu_items_; }
 
 private:
     void build_ui();
@@ -214,6 +218,7 @@ private:
     int fb_width_ = 1, fb_height_ = 1;
     Viewport screen_viewport_{};  // the screen view this frame, GL pixels
     std::array<Rect, 2> tutor_tab_rects_{};
+    std::map<std::string, Rect> model_menu_items_;
     int frame_count_ = 0;
 };
 

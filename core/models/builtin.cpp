@@ -25,6 +25,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/data_dir.h"
 #include "core/mesh.h"
 #include "core/models/models_internal.h"
 
@@ -337,6 +338,30 @@ bool is_builtin_model(const std::string& name) {
     return std::find(n.begin(), n.end(), name) != n.end();
 }
 
+const std::vector<std::string>& classic_model_names() {
+    static const std::vector<std::string> names{"soccerball", "al"};
+    return names;
+}
+
+bool is_classic_model(const std::string& name) {
+    const auto& n = classic_model_names();
+    return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+std::vector<std::string> model_names() {
+    std::vector<std::string> all = builtin_model_names();
+    all.insert(all.end(), classic_model_names().begin(), classic_model_names().end());
+    return all;
+}
+
+std::string classic_model_path(const std::string& name) {
+    if (const auto dir = data_dir()) return (*dir / "models" / (name + ".obj")).string();
+    std::string looked;
+    for (const auto& d : data_dir_candidates()) looked += (looked.empty() ? "" : ", ") + d.string();
+    throw ModelError(name + ": gltutor's data folder with the classic models was not found (looked for "
+                     "models/ in " + (looked.empty() ? std::string("nothing: no /proc/self/exe") : looked) + ")");
+}
+
 Mesh make_builtin_model(const std::string& name, int tessellation) {
     Mesh m;
     if (name == "torus") return make_torus(tessellation);  // GLUT's own size, not unitized
@@ -362,12 +387,13 @@ Mesh make_builtin_model(const std::string& name, int tessellation) {
 
 Mesh load_model(const ModelChoice& choice) {
     if (is_builtin_model(choice.name)) return make_builtin_model(choice.name, choice.tessellation);
-    // A word that is neither a built-in nor an existing file is most likely a typo.
+    if (is_classic_model(choice.name)) return load_obj_model(classic_model_path(choice.name));
+    // A word that is neither a model's name nor an existing file is most likely a typo.
     std::error_code ec;
     if (!ends_with_obj(choice.name) && !std::filesystem::exists(choice.name, ec)) {
         std::string list;
-        for (const auto& n : builtin_model_names()) list += (list.empty() ? "" : ", ") + n;
-        throw ModelError(choice.name + ": unknown model (built-ins: " + list +
+        for (const auto& n : model_names()) list += (list.empty() ? "" : ", ") + n;
+        throw ModelError(choice.name + ": unknown model (models: " + list +
                          "; or a path to a .obj file)");
     }
     return load_obj_model(choice.name);
