@@ -162,10 +162,11 @@ set(CPACK_PACKAGE_NAME gltutor)
 set(CPACK_PACKAGE_VENDOR gltutor)
 set(CPACK_PACKAGE_CONTACT "gltutor maintainers <gltutor@example.org>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "interactive tutor for the OpenGL fixed-function lighting model")
-set(CPACK_PACKAGE_DESCRIPTION
-    "Students drag the numbers in real OpenGL C code (glLightfv, glMaterialfv, gluLookAt) and "
-    "watch a lit model change, in the spirit of the classic lightmaterial and lightposition "
-    "tutors. It renders headless too (gltutor render) and exports the code as a GLUT program.")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+    "Students drag the numbers in real OpenGL C code (glLightfv, glMaterialfv,\n"
+    "gluLookAt) and watch a lit model change, in the spirit of the classic\n"
+    "lightmaterial and lightposition tutors. It renders headless too (gltutor\n"
+    "render) and exports the code as a GLUT program.")
 set(CPACK_DEBIAN_PACKAGE_SECTION education)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 # The Debian runtime libraries it links (dpkg-shlibdeps, from dpkg-dev), and the font it draws.

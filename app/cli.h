@@ -1,8 +1,8 @@
 // cli.h: the gltutor command line, shared by the windowed and the headless executables.
 //
 // `gltutor` (GLFW + libGL) runs the window and the subcommands that need no GL; for `render`
-// and `sweep` it runs `gltutor-headless` (libOSMesa) from its own directory, so one process
-// never links both GL libraries.
+// and `sweep` it runs `gltutor-headless` (libOSMesa) from its own directory or, installed,
+// from ../libexec/gltutor, so one process never links both GL libraries.
 #pragma once
 
 #include <optional>

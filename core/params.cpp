@@ -209,7 +209,7 @@ std::vector<ParamDesc> build_table() {
         ParamDesc p;
         p.path = "model.name";
         p.kind = ParamKind::String;
-        p.help = "The model drawn: a built-in name (gltutor models) or a path to a .obj file.";
+        p.help = "The model drawn: a model's name (gltutor models) or a path to a .obj file.";
         p.text = [](Scene& s) { return &s.model.name; };
         t.push_back(std::move(p));
     }

@@ -88,7 +88,7 @@ struct Terms {
 };
 
 struct ModelChoice {
-    std::string name = "torus";  // a built-in name or a path to a .obj file
+    std::string name = "torus";  // a built-in or classic model's name, or a path to a .obj file
     int tessellation = 28;       // per-model meaning (torus: sides and rings; teapot: per patch)
     bool operator==(const ModelChoice&) const = default;
 };
