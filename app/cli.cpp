@@ -129,7 +129,8 @@ int run_cli(int argc, char** argv) {
     state->add_option("--state", s_state, "Read, check and print this state file");
 
     // models
-    auto* models = app.add_subcommand("models", "List the models known by name (built-ins, then the classic OBJ models), one per line");
+    auto* models = app.add_subcommand(
+        "models", "List the models known by name (built-ins, then the classic OBJ models), one per line");
 
     // export: the code that makes the picture, as a snippet or a complete GLUT program (no GL)
     auto* exp = app.add_subcommand("export", "Write the C code that draws the screen view (no display needed)");

@@ -18,4 +18,4 @@ std::vector<std::filesystem::path> data_dir_candidates();
 // The first candidate that holds a models/ folder, if any.
 std::optional<std::filesystem::path> data_dir();
 
-} // namespace gt
+}  // namespace gt

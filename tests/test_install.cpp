@@ -21,11 +21,11 @@ namespace fs = std::filesystem;
 namespace {
 
 // The classic ball as lightposition draws it (its own materials): white and black patches.
-void expect_soccerball(const Image &img, int x0, int y0, int w, int h) {
+void expect_soccerball(const Image& img, int x0, int y0, int w, int h) {
     int white = 0, black = 0;
     for (int y = y0; y < y0 + h; ++y)
         for (int x = x0; x < x0 + w; ++x) {
-            const uint8_t *p = img.at(x, y);
+            const uint8_t* p = img.at(x, y);
             white += p[0] > 180 && p[1] > 180 && p[2] > 180;
             black += p[0] < 30 && p[1] < 30 && p[2] < 30;
         }
@@ -34,18 +34,17 @@ void expect_soccerball(const Image &img, int x0, int y0, int w, int h) {
 }
 
 // Every file path the traced processes asked for, one per line of strace's output.
-std::vector<std::string> lines_of(const std::string &text) {
+std::vector<std::string> lines_of(const std::string& text) {
     std::vector<std::string> out;
     std::istringstream in(text);
-    for (std::string l; std::getline(in, l);)
-        out.push_back(l);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
     return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Install, IntoATemporaryPrefixAndRunFromThereAlone) {
-    for (const char *tool : {"strace", "Xvfb"})
+    for (const char* tool : {"strace", "Xvfb"})
         ASSERT_TRUE(on_path(tool)) << tool << " is needed (scripts/deps.sh installs it)";
     const fs::path source = fs::weakly_canonical(GLTUTOR_SOURCE_DIR);
     const fs::path build = fs::weakly_canonical(GLTUTOR_BINARY_DIR);
@@ -60,14 +59,14 @@ TEST(Install, IntoATemporaryPrefixAndRunFromThereAlone) {
     const RunResult inst = run(std::string(GLTUTOR_CMAKE_COMMAND) + " --install " + build.string() +
                                " --prefix " + prefix.string());
     ASSERT_EQ(inst.status, 0) << inst.out << inst.err;
-    for (const char *f :
+    for (const char* f :
          {"bin/gltutor", "libexec/gltutor/gltutor-headless", "share/gltutor/models/soccerball.obj",
           "share/gltutor/models/soccerball.mtl", "share/gltutor/models/al.obj",
           "share/gltutor/models/al.mtl", "share/applications/gltutor.desktop",
           "share/icons/hicolor/256x256/apps/gltutor.png"})
         EXPECT_TRUE(fs::exists(prefix / f)) << f;
     const std::string desktop = slurp(prefix / "share/applications/gltutor.desktop");
-    for (const char *line :
+    for (const char* line :
          {"[Desktop Entry]\n", "\nType=Application\n", "\nExec=gltutor\n", "\nIcon=gltutor\n"})
         EXPECT_NE(desktop.find(line), std::string::npos) << line << " in\n" << desktop;
     // The icon: a lit teapot on a transparent square.
@@ -78,11 +77,11 @@ TEST(Install, IntoATemporaryPrefixAndRunFromThereAlone) {
     EXPECT_EQ(icon.at(128, 128)[3], 255);
     EXPECT_GT(icon.at(128, 128)[0] + icon.at(128, 128)[1] + icon.at(128, 128)[2], 60) << "lit";
 
-    fs::rename(prefix, moved); // relocated: found relative to itself, or not at all
+    fs::rename(prefix, moved);  // relocated: found relative to itself, or not at all
     const std::string gltutor_bin = (moved / "bin/gltutor").string();
     const std::string cfg = (root / "config").string();
     int traced = 0;
-    const auto run_there = [&](const std::string &env, const std::string &args) {
+    const auto run_there = [&](const std::string& env, const std::string& args) {
         const std::string trace = (root / ("trace" + std::to_string(traced++) + ".txt")).string();
         RunResult r =
             run("cd " + elsewhere.string() +
@@ -90,7 +89,7 @@ TEST(Install, IntoATemporaryPrefixAndRunFromThereAlone) {
                 " strace -f -qq -e trace=%file -o " + trace + " " + gltutor_bin + " " + args);
         const std::string t = slurp(trace);
         EXPECT_FALSE(t.empty()) << "strace wrote nothing";
-        for (const std::string &l : lines_of(t)) {
+        for (const std::string& l : lines_of(t)) {
             EXPECT_EQ(l.find(source.string()), std::string::npos)
                 << args << ": touched the source tree: " << l;
             EXPECT_EQ(l.find(build.string()), std::string::npos)
@@ -141,7 +140,7 @@ TEST(Install, IntoATemporaryPrefixAndRunFromThereAlone) {
         EXPECT_EQ(shot.height, 800);
         const nlohmann::json l = nlohmann::json::parse(slurp(layout));
         EXPECT_EQ(l["monospaced_ttf"], true) << "the font was found";
-        const auto &sc = l["screen"];
+        const auto& sc = l["screen"];
         expect_soccerball(shot, sc[0].get<int>(), sc[1].get<int>(), sc[2].get<int>(),
                           sc[3].get<int>());
     }

@@ -4,6 +4,9 @@
 // order and the lighting change; an idle window uses no CPU; screenshots at normal and lecture
 // size. Each test starts its own Xvfb (-displayfd picks a free display), the tutor with
 // GLTUTOR_LAYOUT_FILE so it reports where its numbers are, and reads back what it wrote.
+// Every wait is for the event itself (the layout file saying so, a frame count reached, the
+// pixels showing it) with a generous deadline, never a number of frames in a time: a busy
+// machine makes these tests slower, not red.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -32,7 +35,7 @@ using nlohmann::json;
 namespace {
 
 // Every tutor these tests start restores and saves its session under XDG_CONFIG_HOME: point it
-// at this test's own directory, never at the real ~/.config.
+// at this test's own directory, never at the real ~/.config (a RunningTutor has one of its own).
 const bool kConfigIsolated = [] {
     ::setenv("XDG_CONFIG_HOME", (temp_dir() + "/xdg-config").c_str(), 1);
     return true;
@@ -229,16 +232,21 @@ TEST(Window, DraggingANumberChangesThePictureAndTheState) {
     // ImGui polls the pointer once a frame: the drag starts where a frame first sees the button
     // down, so wait for that frame (the number on its "dragging" background) before moving, and
     // for the last position's value before letting go.
+    const auto dragging_bg = [&](const Image& img) { return near_colour_in(img, kd["rect"], 40, 110, 190); };
     t.xdo("mousedown 1");
-    t.screenshot_when("pressed", [&](const Image& img) { return near_colour_in(img, kd["rect"], 40, 110, 190) > 20; });
+    const Image pressed = t.screenshot_when("pressed", [&](const Image& img) { return dragging_bg(img) > 20; });
+    EXPECT_GT(dragging_bg(pressed), 20) << "the press starts a drag";
     for (int d = 10; d <= 60; d += 10) t.mouse(x + static_cast<float>(d), y);
-    const bool reached = t.wait_layout([](const json& j) { return span_of(j, "material.front.diffuse", 0)["text"] == "0.73"; });
+    const bool reached = t.wait_layout(
+        [](const json& j) { return span_of(j, "material.front.diffuse", 0)["text"] == "0.73"; });
     t.xdo("mouseup 1");
     ASSERT_TRUE(reached) << t.layout()["code"];
     const json screen = t.layout()["screen"];
-    const Image after = t.screenshot_when("after", [&](const Image& img) { return changed_in(before, img, screen) > 2000; });
+    const Image after =
+        t.screenshot_when("after", [&](const Image& img) { return changed_in(before, img, screen) > 2000; });
     EXPECT_GT(changed_in(before, after, screen), 2000) << "the screen view changed";
-    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["undo_depth"] == 1; })) << "the release ends the drag: one step";
+    EXPECT_TRUE(t.wait_layout([](const json& j) { return j["undo_depth"] == 1; }))
+        << "the release ends the drag: one undo step";
     EXPECT_EQ(t.quit(), 0);
     const json st = t.saved_state();
     EXPECT_NEAR(st["material"]["front"]["diffuse"][0].get<float>(), 0.427451f + 0.3f, 0.01f) << st.dump();
@@ -314,11 +322,13 @@ TEST(Window, LightPositionSSwapsTheOrderAndTheLighting) {
     const std::string code_b = t.layout()["code"];
     EXPECT_EQ(t.layout()["screen"], a["screen"]) << "the views stay put when the code changes";
     EXPECT_GT(code_b.find("gluLookAt("), code_b.find("glLightfv(GL_LIGHT0, GL_POSITION, light_pos);")) << code_b;
-    const Image after = t.screenshot_when("after", [&](const Image& img) { return changed_in(before, img, a["screen"]) > 2000; });
+    const Image after =
+        t.screenshot_when("after", [&](const Image& img) { return changed_in(before, img, a["screen"]) > 2000; });
     EXPECT_GT(changed_in(before, after, a["screen"]), 2000) << "the light moved with the eye";
     // m hides the model in the world view (the screen view stays).
     t.key("m");
-    const Image no_model = t.screenshot_when("no_model", [&](const Image& img) { return changed_in(after, img, a["world"]) > 200; });
+    const Image no_model =
+        t.screenshot_when("no_model", [&](const Image& img) { return changed_in(after, img, a["world"]) > 200; });
     EXPECT_GT(changed_in(after, no_model, a["world"]), 200);
     EXPECT_EQ(changed_in(after, no_model, a["screen"]), 0);
     EXPECT_EQ(t.quit(), 0);

@@ -358,8 +358,9 @@ std::string classic_model_path(const std::string& name) {
     if (const auto dir = data_dir()) return (*dir / "models" / (name + ".obj")).string();
     std::string looked;
     for (const auto& d : data_dir_candidates()) looked += (looked.empty() ? "" : ", ") + d.string();
-    throw ModelError(name + ": gltutor's data folder with the classic models was not found (looked for "
-                     "models/ in " + (looked.empty() ? std::string("nothing: no /proc/self/exe") : looked) + ")");
+    if (looked.empty()) looked = "nothing: /proc/self/exe is unreadable";
+    throw ModelError(name + ": gltutor's data folder with the classic models was not found "
+                            "(looked for models/ in " + looked + ")");
 }
 
 Mesh make_builtin_model(const std::string& name, int tessellation) {
