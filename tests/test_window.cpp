@@ -125,6 +125,16 @@ public:
         xdo("keyup " + k);
         return ok;
     }
+    // Presses a shortcut again until `pred` holds: a key that arrives before the window has
+    // the focus is lost, and one that arrives while ImGui still counts a text field as active
+    // (up to a frame after a dialog closed) is text, not a command. Only for keys that are
+    // harmless to press twice.
+    bool press_until(const std::string& k, const std::function<bool()>& pred) {
+        return wait_until([&] {
+            key(k);
+            return wait_until(pred, 2);
+        });
+    }
     // The window is idle: no frame for a second and the process asleep (in glfwWaitEvents).
     bool wait_idle() {
         int last = -1;
@@ -402,14 +412,10 @@ TEST(Window, CtrlSSavesTheSessionAndCtrlCCopiesTheCode) {
     RunningTutor t(xserver, "", "keys");
     ASSERT_TRUE(t.started()) << t.err();
     const std::string path = temp_dir() + "/keys/lesson.json";
-    // The first key can arrive before the new window has the focus; pressing again is harmless
-    // (Ctrl+S with the dialog open does nothing).
+    // Ctrl+S with the dialog open does nothing, so it may be pressed again.
     t.mouse(100, 100);
-    const bool asked = wait_until([&] {
-        t.key("ctrl+s");
-        return t.wait_layout([](const json& j) { return j["dialog"] == "Save session"; }, 2);
-    });
-    ASSERT_TRUE(asked) << t.layout().dump();
+    ASSERT_TRUE(t.press_until("ctrl+s", [&] { return t.layout()["dialog"] == "Save session"; }))
+        << t.layout().dump();
     // The dialog's field takes the keyboard on the frame after the one that opened it; typed
     // characters queue until a frame reads them.
     t.xdo("type --delay 5 '" + path + "'");
@@ -419,9 +425,8 @@ TEST(Window, CtrlSSavesTheSessionAndCtrlCCopiesTheCode) {
     EXPECT_TRUE(saved.scenes[0] == default_scene(Tutor::LightMaterial));
     ASSERT_TRUE(t.wait_layout([&](const json& j) { return j["session_path"] == path && j["dialog"] == ""; }));
 
-    t.key("ctrl+c");
-    ASSERT_TRUE(t.wait_layout([](const json& j) {
-        return j["status"].get<std::string>().find("lines to the clipboard") != std::string::npos;
+    ASSERT_TRUE(t.press_until("ctrl+c", [&] {
+        return t.layout()["status"].get<std::string>().find("lines to the clipboard") != std::string::npos;
     })) << t.layout()["status"];
     if (!on_path("xclip")) {
         std::cout << "[ SKIPPED  ] the clipboard's contents: xclip is not installed (apt-get install xclip)\n";
@@ -453,8 +458,7 @@ TEST(Window, CtrlSSavesTheSessionAndCtrlCCopiesTheCode) {
     }
     // A second Ctrl+S writes the same file without asking.
     std::filesystem::remove(path);
-    t.key("ctrl+s");
-    EXPECT_TRUE(wait_until([&] { return std::filesystem::exists(path); })) << t.layout()["status"];
+    EXPECT_TRUE(t.press_until("ctrl+s", [&] { return std::filesystem::exists(path); })) << t.layout()["status"];
     EXPECT_EQ(t.layout()["dialog"], "");
     EXPECT_EQ(t.quit(), 0);
     // Quitting kept the session for next time.
