@@ -602,10 +602,17 @@ void TutorApp::menu_bar() {
                  if (ImGui::MenuItem(m.name)) apply_preset(m.name);
          }},
         {"Model", [&] {
-             for (const std::string& n : builtin_model_names())
-                 if (ImGui::MenuItem(n.c_str(), nullptr, ts.scene().model.name == n)) open_model(n);
+             const auto model_item = [&](const std::string& n) {
+                 const bool chosen = ImGui::MenuItem(n.c_str(), nullptr, ts.scene().model.name == n);
+                 const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+                 model_menu_items_[n] = {a.x, a.y, b.x - a.x, b.y - a.y};
+                 if (chosen) open_model(n);
+             };
+             for (const std::string& n : builtin_model_names()) model_item(n);
+             ImGui::Separator();  // the classic tutors' OBJ models, shipped in the data folder
+             for (const std::string& n : classic_model_names()) model_item(n);
              ImGui::Separator();
-             if (!is_builtin_model(ts.scene().model.name))
+             if (!is_builtin_model(ts.scene().model.name) && !is_classic_model(ts.scene().model.name))
                  ImGui::MenuItem(ts.scene().model.name.c_str(), nullptr, true, false);
              if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
          }},
@@ -650,6 +657,10 @@ void TutorApp::menu_bar() {
         const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
         menu_rects_.push_back({label, Rect{a.x, a.y, b.x - a.x, b.y - a.y}, folded, open});
         if (!std::strcmp(label, "Lights") || !std::strcmp(label, "Lecture")) lecture_panel_.note_menu(label);
+        if (!std::strcmp(label, "Model") && !open) {  // once open, its items note themselves
+            model_menu_items_.clear();
+            model_menu_items_["Model"] = {a.x, a.y, b.x - a.x, b.y - a.y};
+        }
     };
     for (size_t i = 0; i < in_bar; ++i) {
         const bool open = ImGui::BeginMenu(menus[i].label);

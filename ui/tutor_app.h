@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -173,6 +174,9 @@ public:
     // The last frame's layout, span hit rectangles, menu items and code, as JSON (for tests
     // that drive the real window with xdotool; see app/window.cpp GLTUTOR_LAYOUT_FILE).
     std::string layout_json() const;
+    // The Model menu's label ("Model") and, while it is open, each model's item, as the last
+    // frame drew them (tests click them).
+    const std::map<std::string, Rect>& model_menu_items() const { return model_menu_items_; }
 
 private:
     void build_ui();
@@ -254,6 +258,7 @@ private:
     size_t last_ui_signature_ = 0;
     std::array<ViewCache, 2> view_cache_;  // screen, world
     std::array<std::optional<ViewKey>, 2> last_rendered_;  // rendered, not yet kept
+    std::map<std::string, Rect> model_menu_items_;
 };
 
 }  // namespace gt::ui
