@@ -4,7 +4,9 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
 
 #include "glmath.h"
 
@@ -73,6 +75,149 @@ void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt) {
             break;
         }
     }
+}
+
+namespace {
+
+// GL's state at context creation (GL 2.1 tables 6.9-6.11): light 0 is white, the others black.
+std::array<EyeLight, kMaxLights> default_gl_lights() {
+    std::array<EyeLight, kMaxLights> out{};
+    for (EyeLight& l : out) {
+        l.params = Light{};
+        l.position = glm::vec4(0, 0, 1, 0);
+        l.spot_direction = glm::vec3(0, 0, -1);
+    }
+    out[0].params.diffuse = out[0].params.specular = {1, 1, 1, 1};
+    return out;
+}
+
+Vec4 vec4_of(const GlCall& c) { return {c.v[0], c.v[1], c.v[2], c.v[3]}; }
+
+void set_material(TracedGlState& st, uint32_t face, uint32_t pname, const GlCall& c) {
+    for (Material* m : {&st.front, &st.back}) {
+        if (face != GL_FRONT_AND_BACK && face != (m == &st.front ? GL_FRONT : GL_BACK)) continue;
+        switch (pname) {
+        case GL_AMBIENT: m->ambient = vec4_of(c); break;
+        case GL_DIFFUSE: m->diffuse = vec4_of(c); break;
+        case GL_AMBIENT_AND_DIFFUSE: m->ambient = m->diffuse = vec4_of(c); break;
+        case GL_SPECULAR: m->specular = vec4_of(c); break;
+        case GL_EMISSION: m->emission = vec4_of(c); break;
+        case GL_SHININESS: m->shininess = c.v[0]; break;
+        default: break;
+        }
+    }
+}
+
+}  // namespace
+
+TracedGlState trace_gl_state(const std::vector<GlCall>& calls) {
+    TracedGlState st;
+    st.lights = default_gl_lights();
+    // Both stacks, top last. Mesa keeps its matrices in float and multiplies them in float;
+    // gluLookAt and gluPerspective hand it the matrices glmath.h computes.
+    std::vector<glm::mat4> modelview{glm::mat4(1.0f)}, projection{glm::mat4(1.0f)};
+    GLenum matrix_mode = GL_MODELVIEW;
+    auto top = [&]() -> glm::mat4& {
+        return matrix_mode == GL_PROJECTION ? projection.back() : modelview.back();
+    };
+    auto light_of = [&](const GlCall& c) -> EyeLight* {
+        const uint32_t i = c.target - GL_LIGHT0;
+        return i < kMaxLights ? &st.lights[i] : nullptr;
+    };
+    for (const GlCall& c : calls) {
+        switch (c.fn) {
+        case GlFn::MatrixMode: matrix_mode = c.target; break;
+        case GlFn::LoadIdentity: top() = glm::mat4(1.0f); break;
+        case GlFn::Perspective:
+            top() *= glm::mat4(glu_perspective(c.v[0], c.v[1], c.v[2], c.v[3]));
+            break;
+        case GlFn::LookAt:
+            top() *= glu_look_at_rotation(c.v[0], c.v[1], c.v[2], c.v[3], c.v[4], c.v[5], c.v[6], c.v[7], c.v[8]);
+            top() = glm::translate(top(), -glm::vec3(c.v[0], c.v[1], c.v[2]));
+            break;
+        case GlFn::PushMatrix: {
+            auto& stack = matrix_mode == GL_PROJECTION ? projection : modelview;
+            stack.push_back(stack.back());
+            break;
+        }
+        case GlFn::PopMatrix: {
+            auto& stack = matrix_mode == GL_PROJECTION ? projection : modelview;
+            if (stack.size() > 1) stack.pop_back();  // GL: GL_STACK_UNDERFLOW, no change
+            break;
+        }
+        case GlFn::Rotatef:
+            if (glm::vec3 axis(c.v[1], c.v[2], c.v[3]); glm::length(axis) > 0)
+                top() = glm::rotate(top(), glm::radians(c.v[0]), axis);
+            break;
+        case GlFn::Translatef: top() = glm::translate(top(), glm::vec3(c.v[0], c.v[1], c.v[2])); break;
+        case GlFn::Scalef: top() = glm::scale(top(), glm::vec3(c.v[0], c.v[1], c.v[2])); break;
+        case GlFn::Lightfv:
+            if (EyeLight* l = light_of(c)) {
+                const glm::mat4& mv = modelview.back();
+                switch (c.pname) {
+                case GL_AMBIENT: l->params.ambient = vec4_of(c); break;
+                case GL_DIFFUSE: l->params.diffuse = vec4_of(c); break;
+                case GL_SPECULAR: l->params.specular = vec4_of(c); break;
+                case GL_POSITION:
+                    l->params.position = vec4_of(c);
+                    l->position = mv * glm::vec4(c.v[0], c.v[1], c.v[2], c.v[3]);
+                    break;
+                case GL_SPOT_DIRECTION:
+                    // A direction: the upper 3x3 of the modelview, not renormalised.
+                    l->params.spot_direction = {c.v[0], c.v[1], c.v[2]};
+                    l->spot_direction = glm::mat3(mv) * glm::vec3(c.v[0], c.v[1], c.v[2]);
+                    break;
+                default: break;
+                }
+            }
+            break;
+        case GlFn::Lightf:
+            if (EyeLight* l = light_of(c)) {
+                switch (c.pname) {
+                case GL_SPOT_EXPONENT: l->params.spot_exponent = c.v[0]; break;
+                case GL_SPOT_CUTOFF: l->params.spot_cutoff = c.v[0]; break;
+                case GL_CONSTANT_ATTENUATION: l->params.constant_attenuation = c.v[0]; break;
+                case GL_LINEAR_ATTENUATION: l->params.linear_attenuation = c.v[0]; break;
+                case GL_QUADRATIC_ATTENUATION: l->params.quadratic_attenuation = c.v[0]; break;
+                default: break;
+                }
+            }
+            break;
+        case GlFn::Materialfv:
+        case GlFn::Materialf: set_material(st, c.target, c.pname, c); break;
+        case GlFn::LightModelfv:
+            if (c.pname == GL_LIGHT_MODEL_AMBIENT) st.light_model.ambient = vec4_of(c);
+            break;
+        case GlFn::LightModeli:
+            if (c.pname == GL_LIGHT_MODEL_LOCAL_VIEWER) st.light_model.local_viewer = c.v[0] != 0;
+            if (c.pname == GL_LIGHT_MODEL_TWO_SIDE) st.light_model.two_side = c.v[0] != 0;
+            break;
+        case GlFn::Enable:
+        case GlFn::Disable: {
+            const bool on = c.fn == GlFn::Enable;
+            if (EyeLight* l = light_of(c)) l->enabled = l->params.enabled = on;
+            if (c.target == GL_NORMALIZE) st.normalize = on;
+            break;
+        }
+        case GlFn::ShadeModel: st.shade_model = c.target == GL_FLAT ? ShadeModel::Flat : ShadeModel::Smooth; break;
+        case GlFn::DrawModel:
+            if (!st.draws_model) {
+                st.draws_model = true;
+                st.projection = projection.back();
+                st.modelview = modelview.back();
+            }
+            break;
+        case GlFn::ClearColor:
+        case GlFn::Clear:
+        case GlFn::PolygonMode:
+        case GlFn::PolygonOffset:
+        case GlFn::Color3f:
+        case GlFn::UseProgram:
+        case GlFn::Uniform1i:
+        case GlFn::Scissor: break;  // no lighting state
+        }
+    }
+    return st;
 }
 
 }  // namespace gt

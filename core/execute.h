@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "gl_calls.h"
+#include "reference_lighting.h"
 
 namespace gt {
 
@@ -27,5 +28,21 @@ struct ExecuteOptions {
 };
 
 void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt = {});
+
+// What executing `calls` in a fresh context leaves in GL's lighting state, computed on the CPU
+// call by call as GL computes it: every glLightfv(GL_POSITION / GL_SPOT_DIRECTION) is multiplied
+// by the modelview current when it runs, whatever pushes, rotations or gluLookAt came before.
+// The inspector and the reference read lights from here, so they cannot drift from the render.
+struct TracedGlState {
+    std::array<EyeLight, kMaxLights> lights{};  // GL's defaults where the list sets nothing
+    Material front{}, back{};
+    LightModel light_model{};
+    ShadeModel shade_model = ShadeModel::Smooth;
+    bool normalize = false;
+    // The matrices in effect at the first draw_model() (identity when nothing is drawn).
+    glm::mat4 projection{1.0f}, modelview{1.0f};
+    bool draws_model = false;
+};
+TracedGlState trace_gl_state(const std::vector<GlCall>& calls);
 
 }  // namespace gt

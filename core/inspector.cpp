@@ -1,5 +1,6 @@
 // inspector.cpp: a ray through the pixel, the nearest triangle it hits, and the reference
-// equation at that point and at the triangle's corners.
+// equation at that point and at the triangle's corners. Everything GL would use comes from
+// tracing the command list the screen view executes, never from the Scene directly.
 #include "inspector.h"
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
+#include "execute.h"
 #include "render.h"
 
 namespace gt {
@@ -43,13 +45,13 @@ bool intersect(const glm::vec3& o, const glm::vec3& d, const glm::vec3& v0, cons
 
 }  // namespace
 
-std::optional<Inspection> inspect_pixel(const Scene& scene, const Mesh& mesh, float x, float y,
+std::optional<Inspection> inspect_pixel(const Scene& s, const Mesh& mesh, float x, float y,
                                         int width, int height) {
-    const Scene s = isolate_terms(scene);
-    const glm::mat4 view = view_matrix(s.camera);
-    const glm::mat4 model = model_matrix(s);
-    const glm::mat4 modelview = view * model;
-    const glm::mat4 proj = projection_matrix(s.camera, static_cast<float>(width) / height);
+    // The very command list the screen view executes for this viewport, traced as GL runs it:
+    // lights where each glLightfv put them, the materials, and the matrices at draw_model().
+    const TracedGlState gl = trace_gl_state(Renderer::screen_calls(s, {0, 0, width, height}));
+    const glm::mat4& modelview = gl.modelview;
+    const glm::mat4& proj = gl.projection;
     const glm::mat4 inv = glm::inverse(proj * modelview);
     const float nx = 2 * x / width - 1, ny = 1 - 2 * y / height;
     glm::vec4 a = inv * glm::vec4(nx, ny, -1, 1), b = inv * glm::vec4(nx, ny, 1, 1);
@@ -70,19 +72,25 @@ std::optional<Inspection> inspect_pixel(const Scene& scene, const Mesh& mesh, fl
     }
     if (hit < 0) return std::nullopt;
 
-    // Which material the triangle is drawn with: the group's (lightposition draws OBJ
-    // materials), else the scene's.
-    Material front = s.front, back = s.back;
+    // Which pipeline drew this pixel: the split view's left half is fixed function.
+    const bool per_pixel = s.shading == Shading::Phong ||
+                           (s.shading == Shading::Split && static_cast<int>(x) >= width / 2);
+
+    // Which material the triangle is drawn with: the list's glMaterialfv, except that
+    // lightposition's display list sets each OBJ group's own (GL_FRONT_AND_BACK, as given). A
+    // group without one keeps what was current, which for the split's second draw is what the
+    // first draw's groups left.
+    Material front = gl.front, back = gl.back;
     if (s.tutor == Tutor::LightPosition) {
-        for (const MeshGroup& g : mesh.groups)
-            if (g.material && hit * 3u >= g.first_index && hit * 3u < g.first_index + g.index_count) {
-                front = back = *g.material;
-                Scene tmp = s;
-                tmp.front = front;
-                tmp.back = back;
-                tmp = isolate_terms(tmp);
-                front = tmp.front;
-                back = tmp.back;
+        const int draws = s.shading == Shading::Split && per_pixel ? 2 : 1;
+        bool found = false;
+        for (int d = 0; d < draws && !found; ++d)
+            for (const MeshGroup& g : mesh.groups) {
+                if (g.material) front = back = *g.material;
+                if (d + 1 == draws && hit * 3u >= g.first_index && hit * 3u < g.first_index + g.index_count) {
+                    found = true;
+                    break;
+                }
             }
     }
 
@@ -93,7 +101,7 @@ std::optional<Inspection> inspect_pixel(const Scene& scene, const Mesh& mesh, fl
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(modelview)));
     auto eye_n = [&](const glm::vec3& n) {
         glm::vec3 e = normal_matrix * n;
-        return s.normalize && glm::length(e) > 0 ? glm::normalize(e) : e;
+        return gl.normalize && glm::length(e) > 0 ? glm::normalize(e) : e;
     };
     glm::vec3 obj_p(0), obj_n(0);
     for (int k = 0; k < 3; ++k) {
@@ -110,26 +118,25 @@ std::optional<Inspection> inspect_pixel(const Scene& scene, const Mesh& mesh, fl
     }
     const float area = (w[1].x - w[0].x) * (w[2].y - w[0].y) - (w[2].x - w[0].x) * (w[1].y - w[0].y);
     r.front_facing = area > 0;
-    const auto lights = eye_lights(s);
+    const auto& lights = gl.lights;
     // Per-pixel: the interpolated normal, renormalized as the Phong shader does.
     r.eye_normal = eye_n(glm::length(obj_n) > 0 ? glm::normalize(obj_n) : obj_n);
     const glm::vec3 phong_n = glm::length(r.eye_normal) > 0 ? glm::normalize(r.eye_normal) : r.eye_normal;
-    r.at_point = evaluate_lighting(lights, front, back, s.light_model, r.eye_point,
-                                   s.shading == Shading::FixedFunction ? r.eye_normal : phong_n,
-                                   r.front_facing);
+    r.at_point = evaluate_lighting(lights, front, back, gl.light_model, r.eye_point,
+                                   per_pixel ? phong_n : r.eye_normal, r.front_facing);
     glm::vec4 corner[3];
     for (int k = 0; k < 3; ++k) {
         const glm::vec3 pe = glm::vec3(modelview * glm::vec4(vertex(mesh, idx[k]), 1));
-        corner[k] = evaluate_lighting(lights, front, back, s.light_model, pe, eye_n(normal(mesh, idx[k])),
+        corner[k] = evaluate_lighting(lights, front, back, gl.light_model, pe, eye_n(normal(mesh, idx[k])),
                                       r.front_facing)
                         .color;
         r.gouraud += r.barycentric[k] * corner[k];
     }
     r.flat = corner[2];
-    if (s.shading != Shading::FixedFunction)
+    if (per_pixel)
         r.expected = r.at_point.color;
     else
-        r.expected = s.shade_model == ShadeModel::Flat ? r.flat : r.gouraud;
+        r.expected = gl.shade_model == ShadeModel::Flat ? r.flat : r.gouraud;
     return r;
 }
 

@@ -17,10 +17,12 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/trigonometric.hpp>
+
+#include "execute.h"
+#include "gl_calls.h"
 
 namespace gt {
 
@@ -134,30 +136,10 @@ LightingResult evaluate_lighting(const std::array<EyeLight, kMaxLights>& lights,
 }
 
 std::array<EyeLight, kMaxLights> eye_lights(const Scene& s) {
-    // The modelview current at glLightfv(GL_POSITION / GL_SPOT_DIRECTION) time: the viewing
-    // transform for world-space lights, identity for eye-space lights. The object rotation comes
-    // later and never moves a light.
-    glm::mat4 view(1.0f);
-    if (s.light_space == LightSpace::World) {
-        const Camera& c = s.camera;
-        view = glm::lookAt(glm::vec3(c.eye[0], c.eye[1], c.eye[2]),
-                           glm::vec3(c.center[0], c.center[1], c.center[2]),
-                           glm::vec3(c.up[0], c.up[1], c.up[2]));
-    }
-    const glm::mat3 view3(view);
-
-    std::array<EyeLight, kMaxLights> out{};
-    for (size_t i = 0; i < out.size(); ++i) {
-        const Light& l = s.lights[i];
-        out[i].enabled = l.enabled;
-        out[i].params = l;
-        out[i].position = view * glm::vec4(l.position[0], l.position[1], l.position[2],
-                                           l.position[3]);
-        // GL transforms the spot direction as a direction (upper 3x3) and keeps it unnormalised.
-        out[i].spot_direction =
-            view3 * glm::vec3(l.spot_direction[0], l.spot_direction[1], l.spot_direction[2]);
-    }
-    return out;
+    // Not recomputed from light_space: the lowered list says where each glLightfv runs (before
+    // gluLookAt, after it, or under the model's rotation), and tracing it applies the modelview
+    // in effect there, exactly as the executor's GL does.
+    return trace_gl_state(lower(s)).lights;
 }
 
 }  // namespace gt

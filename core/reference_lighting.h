@@ -41,8 +41,9 @@ LightingResult evaluate_lighting(const std::array<EyeLight, kMaxLights>& lights,
                                  const LightModel& model, const glm::vec3& eye_point,
                                  const glm::vec3& eye_normal, bool front_facing = true);
 
-// Positions and directions of the scene's lights in eye space, as the scene's command list
-// specifies them (light_space world: after the viewing transform; eye: before it).
+// The scene's lights in eye space, as GL holds them after the scene's command list ran
+// (trace_gl_state of lower(s)): enabled lights carry the values the list gives them, the others
+// GL's defaults.
 std::array<EyeLight, kMaxLights> eye_lights(const Scene& s);
 
 }  // namespace gt

@@ -18,6 +18,7 @@
 #include "execute.h"
 #include "glmath.h"
 #include "phong.h"
+#include "reference_lighting.h"
 
 namespace gt {
 
@@ -256,20 +257,15 @@ void draw_eye_and_frustum(const Scene& s, float aspect) {
 }
 
 void draw_lights(const Scene& s) {
+    // Where the screen view's command list puts each light (in eye space), taken back to the
+    // world: the markers cannot disagree with the lighting, whatever the light space.
     const glm::mat4 eye_to_world = glm::inverse(view_matrix(s.camera));
+    const auto eye = eye_lights(s);
     for (int i = 0; i < kMaxLights; ++i) {
         const Light& l = s.lights[i];
         if (!l.enabled) continue;
-        glm::vec4 p(l.position[0], l.position[1], l.position[2], l.position[3]);
-        glm::vec3 dir(l.spot_direction[0], l.spot_direction[1], l.spot_direction[2]);
-        if (s.light_space == LightSpace::Eye) {
-            p = eye_to_world * p;
-            dir = glm::mat3(eye_to_world) * dir;
-        } else if (s.light_space == LightSpace::Object) {
-            const glm::mat4 r = model_rotation_matrix(s);
-            p = r * p;
-            dir = glm::mat3(r) * dir;
-        }
+        const glm::vec4 p = eye_to_world * eye[static_cast<size_t>(i)].position;
+        const glm::vec3 dir = glm::mat3(eye_to_world) * eye[static_cast<size_t>(i)].spot_direction;
         const glm::vec3 colour = light_marker_colour(l);
         glColor3fv(glm::value_ptr(colour));
         if (p.w == 0) {

@@ -165,6 +165,14 @@ struct LocatingSax {
         return &slot;
     }
     bool open(json v) {
+        // Checked as each container opens, before it is built: a hostile file of 50 000 nested
+        // brackets stops at the 33rd, after reading 33 bytes.
+        if (stack.size() >= static_cast<size_t>(kMaxStateNesting)) {
+            error_pos = *consumed;
+            error_text = "arrays and objects nested more than " + std::to_string(kMaxStateNesting) +
+                         " deep; legal: at most " + std::to_string(kMaxStateNesting) + " levels";
+            return false;
+        }
         const std::string path = stack.empty() ? "" : child_path(*stack.back());
         json* node = put(std::move(v));
         stack.push_back(node);
@@ -366,7 +374,13 @@ std::string scene_to_json(const Scene& scene) {
 
 namespace {
 
+std::string too_large(const std::string& source, size_t bytes) {
+    return source + ": " + std::to_string(bytes) + " bytes is too large for a state or session file; legal: at most " +
+           std::to_string(kMaxStateFileBytes) + " bytes";
+}
+
 json parse_located(const std::string& text, const std::string& source, std::map<std::string, size_t>& where) {
+    if (text.size() > kMaxStateFileBytes) throw StateError(too_large(source, text.size()));
     size_t consumed = 0;
     LocatingSax sax;
     sax.consumed = &consumed;
@@ -478,7 +492,7 @@ Session session_from_json(const std::string& text, const std::string& source) {
 Session load_session_file(const std::string& path) {
     std::string text;
     try {
-        text = read_text_file(path, 16u << 20);
+        text = read_text_file(path, kMaxStateFileBytes);
     } catch (const std::runtime_error& e) {
         throw StateError(e.what());
     }
@@ -505,20 +519,30 @@ std::string read_text_file(const std::string& path, size_t max_bytes) {
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0) throw std::runtime_error(path + ": " + std::strerror(errno));
     if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory, not a file");
-    if (static_cast<size_t>(st.st_size) > max_bytes)
-        throw std::runtime_error(path + ": too large (" + std::to_string(st.st_size) +
-                                 " bytes; at most " + std::to_string(max_bytes) + ")");
+    auto too_big = [&](const std::string& size) {
+        return std::runtime_error(path + ": " + size + " bytes is too large; legal: at most " +
+                                  std::to_string(max_bytes) + " bytes");
+    };
+    if (static_cast<size_t>(st.st_size) > max_bytes) throw too_big(std::to_string(st.st_size));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw std::runtime_error(path + ": " + std::strerror(errno));
-    std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // At most one byte past the limit: a file that grew since stat(), or one with no size (a
+    // pipe, /dev/zero), is refused without being read to its end.
+    std::string data;
+    char chunk[1 << 16];
+    while (in && data.size() <= max_bytes) {
+        in.read(chunk, static_cast<std::streamsize>(std::min(sizeof chunk, max_bytes + 1 - data.size())));
+        data.append(chunk, static_cast<size_t>(in.gcount()));
+    }
     if (in.bad()) throw std::runtime_error(path + ": read error");
+    if (data.size() > max_bytes) throw too_big("more than " + std::to_string(max_bytes));
     return data;
 }
 
 Scene load_scene_file(const std::string& path, Tutor fallback_tutor) {
     std::string text;
     try {
-        text = read_text_file(path, 16u << 20);
+        text = read_text_file(path, kMaxStateFileBytes);
     } catch (const std::runtime_error& e) {
         throw StateError(e.what());
     }

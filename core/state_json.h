@@ -15,10 +15,16 @@ struct StateError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// What a state or session file may be, checked before anything is built from it. A real state
+// is about 4 KB and 4 levels deep (a session 8 KB, 6 levels), so these are far above any real
+// file, and a hostile one is rejected in one pass over at most this many bytes.
+constexpr size_t kMaxStateFileBytes = 256u << 10;
+constexpr int kMaxStateNesting = 32;  // arrays and objects inside one another
+
 // The scene as JSON text (two-space indent, arrays on one line, floats exact and short).
 std::string scene_to_json(const Scene& s);
 
-// Parses a state. Fields absent from the text keep the tutor's defaults: the tutor named in
+// Parses a state (after checking kMaxStateFileBytes and kMaxStateNesting). Fields absent from the text keep the tutor's defaults: the tutor named in
 // the text, else `fallback_tutor`. `source` names the file in error messages. Throws StateError.
 Scene scene_from_json(const std::string& text, const std::string& source, Tutor fallback_tutor);
 
@@ -48,6 +54,7 @@ void save_session_file(const std::string& path, const Session& s);
 Scene load_scene_file(const std::string& path, Tutor fallback_tutor);
 
 // Reads a whole file, or throws std::runtime_error naming it ("FILE: No such file or directory").
-std::string read_text_file(const std::string& path, size_t max_bytes = 64u << 20);
+// Never reads more than max_bytes + 1, so a device or a pipe that does not end is refused too.
+std::string read_text_file(const std::string& path, size_t max_bytes = kMaxStateFileBytes);
 
 }  // namespace gt

@@ -32,10 +32,15 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/state" "$work/obj"
 cp tests/fuzz/corpus/state/* "$work/state/"
 cp tests/fuzz/corpus/obj/* tests/data/bad_obj/* "$work/obj/"
+# A budget per input, not only crashes: one input may take 2 s and the process 1 GB (ASan's
+# shadow memory and quarantine included; an instrumented run of the seeds peaks well below
+# that). A 16 KB state nested 16 000 deep took longer and more memory than this before the
+# nesting limit, so a regression of that kind fails here as a timeout or an out-of-memory.
 for f in state obj; do
   echo "-- fuzz_$f for ${seconds}s"
-  build-fuzz/fuzz_$f -max_total_time="$seconds" -max_len=16384 -timeout=20 -print_final_stats=1 \
-    "$work/$f" 2>&1 | grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|ERROR|SUMMARY" || true
+  build-fuzz/fuzz_$f -max_total_time="$seconds" -max_len=16384 -timeout=2 -rss_limit_mb=1024 \
+    -print_final_stats=1 "$work/$f" 2>&1 |
+    grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|ERROR|SUMMARY" || true
   # libFuzzer exits non-zero on a crash; PIPESTATUS keeps that.
   [[ ${PIPESTATUS[0]} -eq 0 ]] || { echo "fuzz_$f found a crash"; exit 1; }
 done

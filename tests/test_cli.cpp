@@ -110,6 +110,25 @@ TEST(Cli, BadInputGivesOneLineAndNoFile) {
     expect_bad_render("--model nosuchmodel", "nosuchmodel");
 }
 
+// The hostile files: 50 000 nested arrays (100 KB) and objects. Refused with one line
+// naming the file and the limit, like any other bad state.
+TEST(Cli, DeeplyNestedStateIsOneLineExit2) {
+    const std::string d = temp_dir();
+    std::string arrays(50000, '[');
+    arrays += std::string(50000, ']');
+    write_text(d + "/deep-arrays.json", arrays);
+    std::string objects;
+    for (int i = 0; i < 50000; ++i) objects += "{\"a\":";
+    write_text(d + "/deep-objects.json", objects);
+    for (const char* name : {"deep-arrays.json", "deep-objects.json"})
+        expect_bad_render("--state " + d + "/" + name,
+                          std::string(name) + ":1: arrays and objects nested more than 32 deep; legal: at most 32 levels");
+    write_text(d + "/huge.json", "{}" + std::string(kMaxStateFileBytes, ' '));
+    expect_bad_render("--state " + d + "/huge.json", "huge.json: " + std::to_string(kMaxStateFileBytes + 2) +
+                                                         " bytes is too large; legal: at most " +
+                                                         std::to_string(kMaxStateFileBytes) + " bytes");
+}
+
 TEST(Cli, UnwritableOutputIsOneLineExit2) {
     const RunResult r = run("env -u DISPLAY " + gltutor() + " render --out /nonexistent-dir/x.png");
     EXPECT_EQ(r.status, 2);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -127,6 +129,100 @@ TEST(StateJson, UnreadableFileIsAStateError) {
     } catch (const StateError& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/state.json"), std::string::npos);
     }
+}
+
+namespace {
+
+std::string repeat(const std::string& s, int n) {
+    std::string out;
+    out.reserve(s.size() * static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) out += s;
+    return out;
+}
+
+const std::string kTooDeep = "arrays and objects nested more than 32 deep; legal: at most 32 levels";
+
+}  // namespace
+
+// A file of 50 000 nested brackets once took 45 s and 7.5 GB before it crashed; it is refused
+// at the 33rd bracket with one line. (The time is not asserted; the suite's timeout would see it.)
+TEST(StateJson, DeepNestingIsRefusedWithTheLimit) {
+    const std::string arrays = repeat("[", 50000) + repeat("]", 50000);
+    const std::string objects = repeat("{\"a\":", 50000);
+    for (const std::string* text : {&arrays, &objects}) {
+        const std::string e = error_of(*text);
+        EXPECT_EQ(e, "state.json:1: " + kTooDeep) << e.substr(0, 200);
+    }
+    // On its own line: the error names where the 33rd level opens.
+    EXPECT_EQ(error_of("{\"lights\":\n" + repeat("[", 40)), "state.json:2: " + kTooDeep);
+    // 32 levels are a JSON document like any other: what is wrong with it is its content.
+    const std::string at_limit = "{\"camera\": " + repeat("[", 31) + repeat("]", 31) + "}";
+    EXPECT_EQ(error_of(at_limit).find(kTooDeep), std::string::npos) << error_of(at_limit);
+    EXPECT_NE(error_of(at_limit).find("field camera: expected an object"), std::string::npos) << error_of(at_limit);
+    EXPECT_NE(error_of("{\"camera\": " + repeat("[", 32) + repeat("]", 32) + "}").find(kTooDeep), std::string::npos);
+}
+
+TEST(StateJson, OversizedTextIsRefusedBeforeParsing) {
+    std::string text = "{}";
+    text.resize(kMaxStateFileBytes, ' ');  // trailing white space: still a state, exactly at the limit
+    EXPECT_TRUE(scene_from_json(text, "big.json", Tutor::LightMaterial) == default_scene(Tutor::LightMaterial));
+    text += ' ';
+    EXPECT_EQ(error_of(text), "state.json: " + std::to_string(kMaxStateFileBytes + 1) +
+                                  " bytes is too large for a state or session file; legal: at most " +
+                                  std::to_string(kMaxStateFileBytes) + " bytes");
+    // Balanced nested objects 50 000 deep are 300 000 bytes: refused for their size alone.
+    const std::string objects = repeat("{\"a\":", 50000) + "0" + repeat("}", 50000);
+    EXPECT_NE(error_of(objects).find("is too large for a state or session file"), std::string::npos);
+}
+
+TEST(StateJson, FilesOverTheLimitAreRefusedUnread) {
+    const std::string dir = ::testing::TempDir();
+    const std::string path = dir + "/gltutor-big-state.json";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "{}" << std::string(kMaxStateFileBytes, ' ');
+    }
+    try {
+        load_scene_file(path, Tutor::LightMaterial);
+        FAIL() << "accepted a file over the limit";
+    } catch (const StateError& e) {
+        EXPECT_EQ(std::string(e.what()), path + ": " + std::to_string(kMaxStateFileBytes + 2) +
+                                             " bytes is too large; legal: at most " +
+                                             std::to_string(kMaxStateFileBytes) + " bytes");
+    }
+    // A file with no size that never ends is cut off at the limit, not read forever.
+    try {
+        load_scene_file("/dev/zero", Tutor::LightMaterial);
+        FAIL() << "accepted /dev/zero";
+    } catch (const StateError& e) {
+        EXPECT_NE(std::string(e.what()).find("/dev/zero: more than " + std::to_string(kMaxStateFileBytes)),
+                  std::string::npos)
+            << e.what();
+    }
+    std::remove(path.c_str());
+}
+
+// Sessions go through the same loader, with the same limits.
+TEST(StateJson, SessionsHaveTheSameLimits) {
+    const std::string deep = "{\"gltutor_session\": 1, \"lightmaterial\": {\"state\": " + repeat("[", 50000);
+    try {
+        session_from_json(deep, "ses.json");
+        FAIL() << "accepted a session nested 50 000 deep";
+    } catch (const StateError& e) {
+        EXPECT_EQ(std::string(e.what()), "ses.json:1: " + kTooDeep);
+    }
+    const std::string path = ::testing::TempDir() + "/gltutor-deep-session.json";
+    std::ofstream(path, std::ios::binary) << deep;
+    try {
+        load_session_file(path);
+        FAIL() << "accepted a session file nested 50 000 deep";
+    } catch (const StateError& e) {
+        EXPECT_EQ(std::string(e.what()), path + ":1: " + kTooDeep);
+    }
+    std::string big = session_to_json(Session{});
+    big.resize(kMaxStateFileBytes + 1, '\n');
+    EXPECT_THROW(session_from_json(big, "big-session.json"), StateError);
+    std::remove(path.c_str());
 }
 
 TEST(Params, TableCoversTheRangesGlDefines) {

@@ -816,15 +816,20 @@ TEST(EyeLights, WorldSpaceLightsGoThroughTheViewingTransform) {
     s.light_space = gt::LightSpace::World;
     s.lights[0].enabled = true;
     s.lights[0].position = {1, 2, 3, 1};
+    s.lights[1].enabled = true;
     s.lights[1].position = {0, 0, 1, 0};
     s.lights[1].spot_direction = {0, 2, 0};
+    s.lights[1].spot_cutoff = 45;
+    s.lights[2].position = {5, 5, 5, 1};  // disabled: the list never sets it, GL keeps its default
     s.rotation = {30, 40, 50};  // moves the model only
     const Lights e = gt::eye_lights(s);
     EXPECT_TRUE(e[0].enabled);
-    EXPECT_FALSE(e[1].enabled);
+    EXPECT_TRUE(e[1].enabled);
+    EXPECT_FALSE(e[2].enabled);
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(e[0].position[k], glm::vec4(1, 2, 0, 1)[k], 1e-6f);
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(e[1].position[k], glm::vec4(0, 0, 1, 0)[k], 1e-6f);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[1].spot_direction[k], glm::vec3(0, 2, 0)[k], 1e-6f);
+    EXPECT_EQ(e[2].position, glm::vec4(0, 0, 1, 0));
     EXPECT_EQ(e[0].params, s.lights[0]);
 
     // Looking from +x at the origin: world +x points at the viewer (eye +z), world +z to the
@@ -837,6 +842,25 @@ TEST(EyeLights, WorldSpaceLightsGoThroughTheViewingTransform) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(f[1].spot_direction[k], glm::vec3(-2, 0, 0)[k], 1e-6f);
 }
 
+TEST(EyeLights, ObjectSpaceLightsTurnWithTheModel) {
+    gt::Scene s;
+    s.camera.eye = {0, 0, 3};
+    s.light_space = gt::LightSpace::Object;
+    s.rotation = {0, 90, 0};
+    s.lights[0].enabled = true;
+    s.lights[0].position = {1, 0, 0, 1};
+    s.lights[0].spot_direction = {0, 0, -2};
+    s.lights[0].spot_cutoff = 30;
+    // glRotatef(90, 0, 1, 0) takes +x to -z and -z to -x; then the viewing transform, 3 back.
+    const Lights e = gt::eye_lights(s);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(e[0].position[k], glm::vec4(0, 0, -4, 1)[k], 1e-6f);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[0].spot_direction[k], glm::vec3(-2, 0, 0)[k], 1e-6f);
+    // The model's glScalef comes after the light: it scales the model only.
+    s.model_scale = {2, 2, 2};
+    const Lights f = gt::eye_lights(s);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(f[0].position[k], e[0].position[k], 1e-6f);
+}
+
 TEST(EyeLights, EyeSpaceLightsIgnoreTheCamera) {
     gt::Scene s;
     s.camera.eye = {3, 1, 0};
@@ -844,6 +868,7 @@ TEST(EyeLights, EyeSpaceLightsIgnoreTheCamera) {
     s.lights[2].enabled = true;
     s.lights[2].position = {-2, 2, 2, 1};
     s.lights[2].spot_direction = {1, -1, -1};
+    s.lights[2].spot_cutoff = 60;  // a spotlight: its direction is part of the list
     const Lights e = gt::eye_lights(s);
     EXPECT_EQ(e[2].position, glm::vec4(-2, 2, 2, 1));
     EXPECT_EQ(e[2].spot_direction, glm::vec3(1, -1, -1));

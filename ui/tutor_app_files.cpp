@@ -108,7 +108,7 @@ void TutorApp::apply_session(const Session& ses, const std::string& label) {
 
 bool TutorApp::open_file(const std::string& path) {
     try {
-        const std::string text = read_text_file(path, 16u << 20);
+        const std::string text = read_text_file(path, kMaxStateFileBytes);
         // A session names itself ("gltutor_session"); anything else is one tutor's state file.
         const bool is_session = text.find("\"gltutor_session\"") != std::string::npos;
         Session ses = session();
