@@ -58,6 +58,19 @@ glm::mat4 model_matrix(const Scene& s) {
            glm::scale(glm::mat4(1.0f), glm::vec3(s.model_scale[0], s.model_scale[1], s.model_scale[2]));
 }
 
+namespace {
+glm::vec3 marker_position(const glm::vec4& world) {
+    if (world.w != 0) return glm::vec3(world) / world.w;
+    const glm::vec3 d(world);
+    return (glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, 1)) * 3.0f;
+}
+}  // namespace
+
+glm::vec3 light_marker_position(const Scene& s, int light) {
+    const glm::vec4 eye = eye_lights(s)[static_cast<size_t>(light)].position;
+    return marker_position(glm::inverse(view_matrix(s.camera)) * eye);
+}
+
 glm::vec3 light_marker_colour(const Light& l) {
     const glm::vec3 d(l.diffuse[0], l.diffuse[1], l.diffuse[2]);
     const float m = std::max({d.r, d.g, d.b});
@@ -268,21 +281,19 @@ void draw_lights(const Scene& s) {
         const glm::vec3 dir = glm::mat3(eye_to_world) * eye[static_cast<size_t>(i)].spot_direction;
         const glm::vec3 colour = light_marker_colour(l);
         glColor3fv(glm::value_ptr(colour));
+        const glm::vec3 pos = marker_position(p);
         if (p.w == 0) {
             // A directional light: a line from far away toward the origin.
-            const glm::vec3 d = glm::length(glm::vec3(p)) > 0 ? glm::normalize(glm::vec3(p))
-                                                              : glm::vec3(0, 0, 1);
             glBegin(GL_LINES);
-            line(d * 3.0f, glm::vec3(0));
+            line(pos, glm::vec3(0));
             glEnd();
             glPointSize(6);
             glBegin(GL_POINTS);
-            glVertex3fv(glm::value_ptr(d * 3.0f));
+            glVertex3fv(glm::value_ptr(pos));
             glEnd();
             glPointSize(1);
             continue;
         }
-        const glm::vec3 pos = glm::vec3(p) / p.w;
         // A drop line to the floor (y = 0) helps place the light in depth; the marker on top.
         glBegin(GL_LINES);
         glColor3f(0.6f, 0.6f, 0.3f);

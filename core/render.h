@@ -78,6 +78,10 @@ glm::mat4 projection_matrix(const Camera& c, float aspect);
 // The model's rotation (glRotatef x, y, z), and with its glScalef: what the Model section does.
 glm::mat4 model_rotation_matrix(const Scene& s);
 glm::mat4 model_matrix(const Scene& s);
+// Where the world view draws light i's marker, in world coordinates: the eye-space position the
+// screen view's command list gives it, taken back through the viewing transform (a directional
+// light's marker sits 3 units out along its direction).
+glm::vec3 light_marker_position(const Scene& s, int light);
 // A light's marker colour in the world view (and in the UI's light buttons): its diffuse hue,
 // lifted so that a dim light still shows; grey for a black one (GL's default for lights 1..7).
 glm::vec3 light_marker_colour(const Light& l);

@@ -255,3 +255,37 @@ TEST(Inspector, CommandLineInspectIsRightForALightThatMovesWithTheObject) {
         }
     EXPECT_EQ(hits, 16);
 }
+
+// The world view's markers (and the window's labels beside them) come from the same traced
+// list: each is where the lighting says the light is, in every light space.
+TEST(Inspector, WorldViewMarkersAreWhereTheLightingPutsTheLights) {
+    Scene s = default_scene(Tutor::LightMaterial);
+    s.camera.eye = {1, 2, 3};
+    s.rotation = {0, 90, 0};
+    s.lights[0].position = {0, 2.5f, 1.5f, 1};
+    const glm::vec3 given(0, 2.5f, 1.5f);
+    s.light_space = LightSpace::World;
+    const glm::vec3 world = light_marker_position(s, 0);
+    s.light_space = LightSpace::Eye;
+    const glm::vec3 eye = light_marker_position(s, 0);
+    s.light_space = LightSpace::Object;
+    const glm::vec3 object = light_marker_position(s, 0);
+    const glm::vec3 from_eye = glm::vec3(glm::inverse(view_matrix(s.camera)) * glm::vec4(given, 1));
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(world[k], given[k], 1e-5f);
+        EXPECT_NEAR(eye[k], from_eye[k], 1e-5f);
+        EXPECT_NEAR(object[k], glm::vec3(1.5f, 2.5f, 0)[k], 1e-5f) << "glRotatef(90, 0, 1, 0) takes +z to +x";
+    }
+    // And the marker is drawn there.
+    OffscreenContext ctx(320, 240);
+    Renderer r;
+    WorldCamera cam;
+    r.draw_world_view(s, {0, 0, 320, 240}, cam);
+    const Image img = ctx.read_pixels();
+    r.clear_cache();
+    const glm::vec4 c = cam.projection(320.0f / 240) * cam.view() * glm::vec4(object, 1);
+    const int x = static_cast<int>((c.x / c.w * 0.5f + 0.5f) * 320), y = static_cast<int>((0.5f - c.y / c.w * 0.5f) * 240);
+    const glm::vec3 want = light_marker_colour(s.lights[0]) * 255.0f;
+    const uint8_t* px = img.at(x + 3, y);  // beside the drop line through the marker's centre
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(px[k], want[k], 2) << "marker at " << x << "," << y;
+}

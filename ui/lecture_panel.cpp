@@ -591,20 +591,12 @@ void LecturePanel::world_labels(PanelContext& c) {
     const Rect& w = c.world;
     if (w.w < 1 || w.h < 1) return;
     const glm::mat4 pv = c.ts.world_camera.projection(w.w / w.h) * c.ts.world_camera.view();
-    const glm::mat4 eye_to_world = glm::inverse(view_matrix(s.camera));
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     dl->PushClipRect(ImVec2(w.x, w.y), ImVec2(w.x + w.w, w.y + w.h), true);
     for (int i = 0; i < kMaxLights; ++i) {
         const Light& l = s.lights[i];
         if (!l.enabled) continue;
-        // Where draw_world_view puts the marker (core/render.cpp draw_lights).
-        glm::vec4 p(l.position[0], l.position[1], l.position[2], l.position[3]);
-        if (s.light_space == LightSpace::Eye) p = eye_to_world * p;
-        if (s.light_space == LightSpace::Object) p = model_rotation_matrix(s) * p;
-        const glm::vec3 at =
-            p.w == 0
-                ? (glm::length(glm::vec3(p)) > 0 ? glm::normalize(glm::vec3(p)) : glm::vec3(0, 0, 1)) * 3.0f
-                : glm::vec3(p) / p.w;
+        const glm::vec3 at = light_marker_position(s, i);  // where draw_world_view puts the marker
         const glm::vec4 clip = pv * glm::vec4(at, 1);
         if (clip.w <= 0) continue;
         const ImVec2 px(w.x + (clip.x / clip.w * 0.5f + 0.5f) * w.w,
