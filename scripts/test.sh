@@ -33,9 +33,9 @@ mkdir -p "$work/state" "$work/obj"
 cp tests/fuzz/corpus/state/* "$work/state/"
 cp tests/fuzz/corpus/obj/* tests/data/bad_obj/* "$work/obj/"
 # A budget per input, not only crashes: one input may take 2 s and the process 1 GB (ASan's
-# shadow memory and quarantine included; an instrumented run of the seeds peaks well below
-# that). A 16 KB state nested 16 000 deep took longer and more memory than this before the
-# nesting limit, so a regression of that kind fails here as a timeout or an out-of-memory.
+# quarantine included; a 60 s run peaks near 500 MB). Before the nesting limit a 16 KB state of
+# 8 000 nested brackets took 2.9 s and 290 MB here, so a regression of that kind fails as a
+# timeout or an out-of-memory, not only as a crash.
 for f in state obj; do
   echo "-- fuzz_$f for ${seconds}s"
   build-fuzz/fuzz_$f -max_total_time="$seconds" -max_len=16384 -timeout=2 -rss_limit_mb=1024 \
