@@ -29,7 +29,9 @@ struct Inspection {
 };
 
 // x, y: pixel coordinates in the screen view, origin top left, pixel centres at +0.5.
-// Returns nothing when the ray misses the model.
+// Returns nothing when the ray misses the model. The lights, materials and matrices are those
+// the screen view's command list for a width x height viewport leaves in GL (trace_gl_state),
+// and the split view's left half counts as fixed function.
 std::optional<Inspection> inspect_pixel(const Scene& s, const Mesh& mesh, float x, float y,
                                         int width, int height);
 

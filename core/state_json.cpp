@@ -166,7 +166,7 @@ struct LocatingSax {
     }
     bool open(json v) {
         // Checked as each container opens, before it is built: a hostile file of 50 000 nested
-        // brackets stops at the 33rd, after reading 33 bytes.
+        // brackets stops at the 33rd level, having read no further.
         if (stack.size() >= static_cast<size_t>(kMaxStateNesting)) {
             error_pos = *consumed;
             error_text = "arrays and objects nested more than " + std::to_string(kMaxStateNesting) +
@@ -374,13 +374,11 @@ std::string scene_to_json(const Scene& scene) {
 
 namespace {
 
-std::string too_large(const std::string& source, size_t bytes) {
-    return source + ": " + std::to_string(bytes) + " bytes is too large for a state or session file; legal: at most " +
-           std::to_string(kMaxStateFileBytes) + " bytes";
-}
-
 json parse_located(const std::string& text, const std::string& source, std::map<std::string, size_t>& where) {
-    if (text.size() > kMaxStateFileBytes) throw StateError(too_large(source, text.size()));
+    if (text.size() > kMaxStateFileBytes)
+        throw StateError(source + ": " + std::to_string(text.size()) +
+                         " bytes is too large for a state or session file; legal: at most " +
+                         std::to_string(kMaxStateFileBytes) + " bytes");
     size_t consumed = 0;
     LocatingSax sax;
     sax.consumed = &consumed;

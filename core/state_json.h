@@ -24,8 +24,9 @@ constexpr int kMaxStateNesting = 32;  // arrays and objects inside one another
 // The scene as JSON text (two-space indent, arrays on one line, floats exact and short).
 std::string scene_to_json(const Scene& s);
 
-// Parses a state (after checking kMaxStateFileBytes and kMaxStateNesting). Fields absent from the text keep the tutor's defaults: the tutor named in
-// the text, else `fallback_tutor`. `source` names the file in error messages. Throws StateError.
+// Parses a state (within kMaxStateFileBytes and kMaxStateNesting). Fields absent from the text
+// keep the tutor's defaults: the tutor named in the text, else `fallback_tutor`. `source` names
+// the file in error messages. Throws StateError.
 Scene scene_from_json(const std::string& text, const std::string& source, Tutor fallback_tutor);
 
 // A whole session: both tutors' states, the page each shows, the lecture setting.
