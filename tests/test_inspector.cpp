@@ -202,8 +202,9 @@ TEST(Inspector, AgreesWithPhongPixelsInEveryLightSpace) {
     EXPECT_LE(misses_on_model + hits_on_background + on_edges, total / 200);
 }
 
-// The traced lights are GL's own: read back with glGetLightfv after the screen view ran, every
-// enabled light's eye-space position and spot direction equal what eye_lights() reports.
+// The traced state is GL's own: read back with glGetLightfv after the screen view's list ran,
+// every enabled light's eye-space position and spot direction equal what eye_lights() reports,
+// and the matrices left in effect are the traced ones.
 TEST(Inspector, TracedLightsAreWhatGlHolds) {
     std::mt19937 rng(5);
     for (LightSpace space : {LightSpace::World, LightSpace::Eye, LightSpace::Object}) {
@@ -226,6 +227,15 @@ TEST(Inspector, TracedLightsAreWhatGlHolds) {
                 EXPECT_NEAR(traced[static_cast<size_t>(i)].spot_direction[k], dir[k], 1e-5f)
                     << space_name(space) << " light " << i << " spot_direction[" << k << "]";
             }
+        }
+        // And the matrices the inspector casts its ray with are the ones the model was drawn with.
+        const TracedGlState traced_gl = trace_gl_state(Renderer::screen_calls(s, {0, 0, 64, 64}));
+        GLfloat modelview[16], projection[16];
+        glGetFloatv(GL_MODELVIEW_MATRIX, modelview);
+        glGetFloatv(GL_PROJECTION_MATRIX, projection);
+        for (int k = 0; k < 16; ++k) {
+            EXPECT_NEAR(traced_gl.modelview[k / 4][k % 4], modelview[k], 1e-5f) << space_name(space) << " " << k;
+            EXPECT_NEAR(traced_gl.projection[k / 4][k % 4], projection[k], 1e-5f) << space_name(space) << " " << k;
         }
         EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     }
