@@ -18,6 +18,7 @@
 #include "execute.h"
 #include "glmath.h"
 #include "phong.h"
+#include "reference_lighting.h"
 
 namespace gt {
 
@@ -55,6 +56,19 @@ glm::mat4 model_rotation_matrix(const Scene& s) {
 glm::mat4 model_matrix(const Scene& s) {
     return model_rotation_matrix(s) *
            glm::scale(glm::mat4(1.0f), glm::vec3(s.model_scale[0], s.model_scale[1], s.model_scale[2]));
+}
+
+namespace {
+glm::vec3 marker_position(const glm::vec4& world) {
+    if (world.w != 0) return glm::vec3(world) / world.w;
+    const glm::vec3 d(world);
+    return (glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, 1)) * 3.0f;
+}
+}  // namespace
+
+glm::vec3 light_marker_position(const Scene& s, int light) {
+    const glm::vec4 eye = eye_lights(s)[static_cast<size_t>(light)].position;
+    return marker_position(glm::inverse(view_matrix(s.camera)) * eye);
 }
 
 glm::vec3 light_marker_colour(const Light& l) {
@@ -258,37 +272,30 @@ void draw_eye_and_frustum(const Scene& s, float aspect) {
 }
 
 void draw_lights(const Scene& s) {
+    // Where the screen view's command list puts each light (in eye space), taken back to the
+    // world: the markers cannot disagree with the lighting, whatever the light space.
     const glm::mat4 eye_to_world = glm::inverse(view_matrix(s.camera));
+    const auto eye = eye_lights(s);
     for (int i = 0; i < kMaxLights; ++i) {
         const Light& l = s.lights[i];
         if (!l.enabled) continue;
-        glm::vec4 p(l.position[0], l.position[1], l.position[2], l.position[3]);
-        glm::vec3 dir(l.spot_direction[0], l.spot_direction[1], l.spot_direction[2]);
-        if (s.light_space == LightSpace::Eye) {
-            p = eye_to_world * p;
-            dir = glm::mat3(eye_to_world) * dir;
-        } else if (s.light_space == LightSpace::Object) {
-            const glm::mat4 r = model_rotation_matrix(s);
-            p = r * p;
-            dir = glm::mat3(r) * dir;
-        }
+        const glm::vec4 p = eye_to_world * eye[static_cast<size_t>(i)].position;
+        const glm::vec3 dir = glm::mat3(eye_to_world) * eye[static_cast<size_t>(i)].spot_direction;
         const glm::vec3 colour = light_marker_colour(l);
         glColor3fv(glm::value_ptr(colour));
+        const glm::vec3 pos = marker_position(p);
         if (p.w == 0) {
             // A directional light: a line from far away toward the origin.
-            const glm::vec3 d = glm::length(glm::vec3(p)) > 0 ? glm::normalize(glm::vec3(p))
-                                                              : glm::vec3(0, 0, 1);
             glBegin(GL_LINES);
-            line(d * 3.0f, glm::vec3(0));
+            line(pos, glm::vec3(0));
             glEnd();
             glPointSize(6);
             glBegin(GL_POINTS);
-            glVertex3fv(glm::value_ptr(d * 3.0f));
+            glVertex3fv(glm::value_ptr(pos));
             glEnd();
             glPointSize(1);
             continue;
         }
-        const glm::vec3 pos = glm::vec3(p) / p.w;
         // A drop line to the floor (y = 0) helps place the light in depth; the marker on top.
         glBegin(GL_LINES);
         glColor3f(0.6f, 0.6f, 0.3f);
