@@ -15,6 +15,8 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -129,9 +131,20 @@ void toggle_fullscreen(GLFWwindow* w, WindowState& ws) {
     glfwSetWindowMonitor(w, mon, 0, 0, mode->width, mode->height, mode->refreshRate);
 }
 
+// Software GL (llvmpipe) allocates its per-frame scene and vertex memory afresh every frame.
+// With glibc's defaults that memory goes back to the kernel when freed and is faulted in again
+// on the next frame: a third of the window's CPU per drag event here. Keeping the freed memory
+// in the heap (a fixed mmap threshold, no trimming) removes those page faults.
+void keep_freed_memory() {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_TOP_PAD, 32 << 20);
+}
+
 }  // namespace
 
 int run_window(const WindowOptions& opt) {
+    keep_freed_memory();
     glfwSetErrorCallback([](int, const char*) {});
     if (!glfwInit()) {
         std::cerr << "gltutor: error: no display (is DISPLAY set?); use `gltutor render --out FILE.png` "
