@@ -12,6 +12,8 @@
 #include <GL/gl.h>
 #include <imgui.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -110,6 +112,10 @@ Result run(int w, int h, int frames, bool lecture) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // As the window does (app/window.cpp): software GL's per-frame memory stays in the heap.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_TOP_PAD, 32 << 20);
     int frames = 300;
     bool lecture = false;
     for (int i = 1; i < argc; ++i) {
