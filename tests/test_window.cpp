@@ -416,8 +416,9 @@ TEST(Window, CtrlSSavesTheSessionAndCtrlCCopiesTheCode) {
     t.mouse(100, 100);
     ASSERT_TRUE(t.press_until("ctrl+s", [&] { return t.layout()["dialog"] == "Save session"; }))
         << t.layout().dump();
-    // The dialog's field takes the keyboard on the frame after the one that opened it; typed
-    // characters queue until a frame reads them.
+    // The dialog's field takes the keyboard on the frame after the one that opened it: type
+    // once it has (characters that arrive before are not the field's).
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["text_input"] == true; }, 60)) << t.layout().dump();
     t.xdo("type --delay 5 '" + path + "'");
     ASSERT_TRUE(t.hold_key_until("Return", [&] { return std::filesystem::exists(path); }))
         << t.layout()["status"];

@@ -904,6 +904,7 @@ std::string TutorApp::layout_json() const {
         menus.push_back({{"label", m.label}, {"rect", rect_json(m.rect)}, {"folded", m.folded}, {"open", m.open}});
     j["menus"] = menus;
     j["builds"] = build_count_;
+    j["text_input"] = io.WantTextInput;  // a text field has the keyboard
     return j.dump();
 }
 
