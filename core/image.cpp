@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace gt {
@@ -85,16 +87,28 @@ void write_png(const std::string& path, const Image& img) {
     write_file_atomic(path, bytes);
 }
 
-Image read_png(const std::string& path) {
+Image decode_png(const std::string& bytes) {
     int w = 0, h = 0, n = 0;
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
-    if (!data) throw std::runtime_error(path + ": cannot read PNG: " + stbi_failure_reason());
+    unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                static_cast<int>(bytes.size()), &w, &h, &n, 4);
+    if (!data) throw std::runtime_error(std::string("cannot read PNG: ") + stbi_failure_reason());
     Image img;
     img.width = w;
     img.height = h;
     img.rgba.assign(data, data + static_cast<size_t>(w) * h * 4);
     stbi_image_free(data);
     return img;
+}
+
+Image read_png(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(path + ": cannot read PNG: cannot open the file");
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    try {
+        return decode_png(bytes);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(path + ": " + e.what());
+    }
 }
 
 }  // namespace gt

@@ -27,6 +27,7 @@ void write_png(const std::string& path, const Image& img);
 // Throws std::runtime_error.
 std::string encode_png(const Image& img);
 Image read_png(const std::string& path);  // throws std::runtime_error
+Image decode_png(const std::string& bytes);  // a PNG file's bytes; throws std::runtime_error
 
 // Writes `data` to `path` atomically (temporary file, fsync, rename). Throws on failure.
 void write_file_atomic(const std::string& path, const std::string& data);

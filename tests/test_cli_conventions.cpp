@@ -5,7 +5,6 @@
 // subcommand that draws takes the same scene options (--tutor, --state, --model, --view).
 #include <gtest/gtest.h>
 
-#include <stb_image.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -54,19 +53,13 @@ bool same_pixels(const Image& a, const Image& b) {
     return a.width == b.width && a.height == b.height && a.rgba == b.rgba;
 }
 
-Image decode_png(const std::string& bytes) {
-    int w = 0, h = 0, n = 0;
-    unsigned char* data =
-        stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
-                              static_cast<int>(bytes.size()), &w, &h, &n, 4);
-    Image img;
-    if (!data)
-        return img;
-    img.width = w;
-    img.height = h;
-    img.rgba.assign(data, data + static_cast<size_t>(w) * h * 4);
-    stbi_image_free(data);
-    return img;
+// The PNG in `bytes`, or an empty image when they are not one.
+Image png_or_empty(const std::string& bytes) {
+    try {
+        return decode_png(bytes);
+    } catch (const std::runtime_error&) {
+        return {};
+    }
 }
 
 const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
@@ -199,11 +192,11 @@ TEST(CliConventions, OutDashIsStandardOutputForRenderAndSweep) {
         EXPECT_EQ(piped.out.substr(0, 8), kPngSignature) << cmd;
         EXPECT_TRUE(piped.out == slurp(dir + "/file.png"))
             << cmd << "standard output differs from the file";
-        const Image decoded = decode_png(piped.out), from_file = read_png(dir + "/file.png");
+        const Image decoded = png_or_empty(piped.out), from_file = read_png(dir + "/file.png");
         EXPECT_GT(decoded.width, 0) << cmd;
         EXPECT_TRUE(same_pixels(decoded, from_file)) << cmd;
     }
-    EXPECT_EQ(decode_png(run(in_dir + commands[0] + "-").out).width, 200);
+    EXPECT_EQ(png_or_empty(run(in_dir + commands[0] + "-").out).width, 200);
 }
 
 // ---- --version ------------------------------------------------------------------------------
@@ -372,7 +365,7 @@ TEST(SceneOptions, EverySubcommandThatDrawsTakesModelAndView) {
         const std::string sheet = must_run(exe + " sweep --model sphere --view " + view +
                                            " --param material.front.shininess --from " + shininess +
                                            " --to 128 --steps 2 --size 128x128 --out -");
-        const Image cells = decode_png(sheet), one = decode_png(png);
+        const Image cells = png_or_empty(sheet), one = png_or_empty(png);
         ASSERT_EQ(cells.width, 256) << view;
         ASSERT_EQ(one.width, 128);
         int differ = 0;
