@@ -331,8 +331,8 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     // Nothing to draw when the frame would be the one on screen: the same draw data over the
     // same views, and nothing to read back from the framebuffer.
     const size_t ui = ui_signature(fb_width, fb_height);
-    const bool views_held = view_cache_[0].holds(view_key(false, fb_width, fb_height)) &&
-                            view_cache_[1].holds(view_key(true, fb_width, fb_height));
+    const std::array<ViewKey, 2> keys = {view_key(false, fb_width, fb_height), view_key(true, fb_width, fb_height)};
+    const bool views_held = view_cache_[0].holds(keys[0]) && view_cache_[1].holds(keys[1]);
     if (skip_unchanged_ && !force_draw_ && views_held && ui == last_ui_signature_ && !pending_png_ &&
         !inspector_.readback_due())
         return false;
@@ -349,7 +349,7 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     glClearColor(bg.x, bg.y, bg.z, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     clear_rect(layout_.menu, style.Colors[ImGuiCol_MenuBarBg], fb_width, fb_height);
-    draw_views_cached(fb_width, fb_height);
+    draw_views_cached(keys);
     {
         PanelContext pc = panel_context();
         inspector_.after_draw(pc, screen_viewport_);  // the pixel read back before ImGui draws over it
@@ -426,11 +426,11 @@ ViewKey TutorApp::view_key(bool world, int fb_w, int fb_h) {
 // shows, else rendered. A picture is kept once the view renders the same twice running: while
 // a drag or an orbit changes it every frame, a copy would only cost (on software GL a copy of
 // the pixels costs about half a render).
-void TutorApp::draw_views_cached(int fb_width, int fb_height) {
+void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys) {
     for (bool world : {false, true}) {
         const int v = world ? 1 : 0;
         ViewCache& cache = view_cache_[v];
-        const ViewKey key = view_key(world, fb_width, fb_height);
+        const ViewKey& key = keys[static_cast<size_t>(v)];
         if (cache.holds(key)) {
             cache.draw();
             continue;

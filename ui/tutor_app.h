@@ -199,7 +199,7 @@ private:
     void apply_fonts_if_needed();
     Viewport to_gl(const Rect& r, int fb_w, int fb_h) const;
     ViewKey view_key(bool world, int fb_w, int fb_h);
-    void draw_views_cached(int fb_width, int fb_height);
+    void draw_views_cached(const std::array<ViewKey, 2>& keys);  // screen, world
     size_t ui_signature(int fb_w, int fb_h) const;
     void clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const;
     CodeStyle code_style(float scale) const;
