@@ -137,7 +137,6 @@ public:
     }
     const ViewCache& view_cache(bool world) const { return view_cache_[world ? 1 : 0]; }
     int frames_drawn() const { return frame_count_; }
-    int frames_built() const { return build_count_; }
 
     Tutor tutor() const { return active_; }
     void set_tutor(Tutor t);
