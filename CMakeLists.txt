@@ -89,6 +89,7 @@ add_library(gltutor_core STATIC
   core/export.cpp
   core/render.cpp
   core/phong.cpp
+  core/gl33.cpp
   core/inspector.cpp
   core/editor.cpp
   core/sweep.cpp

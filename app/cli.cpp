@@ -200,6 +200,11 @@ int run_cli(int argc, char** argv) {
     add_scene_options(*render, r_scene, true);
     render->add_option("--size", r_size, "WIDTHxHEIGHT")->capture_default_str();
     render->add_option("--out", r_out, "The PNG file to write (- for standard output)")->required();
+    std::string r_pipeline = "fixed";
+    render->add_option("--pipeline", r_pipeline,
+                       "fixed: fixed-function OpenGL; gl33: the same picture from the GLSL 3.30 shaders "
+                       "of the Shader version page (an OpenGL 3.3 core context; screen view only)")
+        ->capture_default_str();
 
     // state
     auto* state = app.add_subcommand("state", "Print the default state (or --state FILE, checked) as JSON");
@@ -346,6 +351,11 @@ int run_cli(int argc, char** argv) {
             RenderRequest rq;
             rq.scene = r_scene.scene();
             rq.world = r_scene.world_view();
+            if (r_pipeline != "fixed" && r_pipeline != "gl33")
+                throw BadInput("--pipeline " + r_pipeline + ": legal: fixed, gl33");
+            rq.gl33 = r_pipeline == "gl33";
+            if (rq.gl33 && rq.world)
+                throw BadInput("--pipeline gl33 draws the screen view only (not --view world)");
             parse_size(r_size, rq.width, rq.height);
             rq.out = r_out;
             return headless_render(rq);

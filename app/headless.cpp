@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/cli.h"
+#include "core/gl33.h"
 #include "core/image.h"
 #include "core/mesh.h"
 #include "core/offscreen.h"
@@ -16,7 +17,31 @@
 
 namespace gt {
 
+namespace {
+
+int render_gl33(const RenderRequest& rq) {
+    OffscreenContext ctx(rq.width, rq.height, GlProfile::Core33);
+    Gl33Renderer renderer;
+    if (!renderer.ready()) {
+        std::cerr << "gltutor: error: the GLSL 3.30 emulator does not build here:\n" << renderer.log();
+        return 1;
+    }
+    try {
+        renderer.draw_screen_view(rq.scene, {0, 0, rq.width, rq.height});
+    } catch (const ModelError& e) {
+        std::cerr << "gltutor: error: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    const Image img = ctx.read_pixels();
+    renderer.clear_cache();
+    write_output(rq.out, encode_png(img));
+    return 0;
+}
+
+}  // namespace
+
 int headless_render(const RenderRequest& rq) {
+    if (rq.gl33) return render_gl33(rq);
     OffscreenContext ctx(rq.width, rq.height);
     Renderer renderer;
     try {

@@ -10,6 +10,9 @@ namespace gt {
 struct RenderRequest {
     Scene scene;
     bool world = false;  // the world-space view instead of the screen-space view
+    // The screen view drawn by the GLSL 3.30 emulator of fixed function (core/gl33.h) in an
+    // OpenGL 3.3 core context, instead of by fixed function.
+    bool gl33 = false;
     int width = 512, height = 512;
     std::string out;
 };

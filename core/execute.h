@@ -39,10 +39,33 @@ struct TracedGlState {
     LightModel light_model{};
     ShadeModel shade_model = ShadeModel::Smooth;
     bool normalize = false;
+    bool lighting = false;          // glEnable(GL_LIGHTING)
+    glm::vec4 color{1, 1, 1, 1};    // glColor3f: what an unlit vertex has
+    bool per_pixel = false;         // the Phong program is in use (glUseProgram)
     // The matrices in effect at the first draw_model() (identity when nothing is drawn).
     glm::mat4 projection{1.0f}, modelview{1.0f};
     bool draws_model = false;
 };
 TracedGlState trace_gl_state(const std::vector<GlCall>& calls);
+
+// Fixed function's state, one call at a time: the matrix stacks and everything the lighting
+// equation reads. trace_gl_state runs a whole list through it; the GLSL 3.30 emulator
+// (core/gl33.h) runs a list through it and uploads what it holds at each draw_model().
+// Matrices are built as GL builds them (glmath.h), in float.
+class GlStateTracker {
+public:
+    GlStateTracker();
+    void apply(const GlCall& c);
+    // The state now; its projection and modelview are the current tops of the stacks.
+    const TracedGlState& state() const { return st_; }
+    // Changes the current material as glMaterialfv(face, ...) would (an OBJ group's material).
+    void set_material(uint32_t face, const Material& m);
+
+private:
+    TracedGlState st_;
+    std::vector<glm::mat4> modelview_{glm::mat4(1.0f)}, projection_{glm::mat4(1.0f)};
+    uint32_t matrix_mode_;
+    glm::mat4& top();
+};
 
 }  // namespace gt

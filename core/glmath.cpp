@@ -82,4 +82,26 @@ glm::dmat4 glu_look_at(double ex, double ey, double ez, double cx, double cy, do
     return m;
 }
 
+glm::mat4 gl_rotate(float angle_deg, float x, float y, float z) {
+    glm::mat4 m(1.0f);
+    const float len = std::sqrt(x * x + y * y + z * z);
+    if (len == 0.0f) return m;
+    if (len != 1.0f) {
+        x /= len;
+        y /= len;
+        z /= len;
+    }
+    const float radians = static_cast<float>(angle_deg * M_PI / 180.0);
+    const float s = std::sin(radians), c = std::cos(radians);
+    const float u[3] = {x, y, z};
+    // S, the cross-product matrix of u: S v = u x v.
+    const float skew[3][3] = {{0, -z, y}, {z, 0, -x}, {-y, x, 0}};
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) {
+            const float uu = u[row] * u[col];
+            m[col][row] = uu + c * ((row == col ? 1.0f : 0.0f) - uu) + s * skew[row][col];
+        }
+    return m;
+}
+
 }  // namespace gt

@@ -18,4 +18,10 @@ glm::dmat4 glu_look_at(double ex, double ey, double ez, double cx, double cy, do
 glm::mat4 glu_look_at_rotation(double ex, double ey, double ez, double cx, double cy, double cz,
                                double ux, double uy, double uz);
 
+// glRotatef's matrix as the GL specification writes it, R = u u^T + cos(a) (I - u u^T) + sin(a) S
+// with u the unit axis, in float, the angle turned to radians in double (as Mesa does): a
+// rotation about a coordinate axis has exact 0s and 1s, as in GL. An axis of length 0 gives the
+// identity.
+glm::mat4 gl_rotate(float angle_deg, float x, float y, float z);
+
 }  // namespace gt

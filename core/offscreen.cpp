@@ -13,14 +13,25 @@ struct OffscreenContext::Impl {
     std::vector<uint8_t> buffer;
 };
 
-OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_unique<Impl>()) {
-    // A compatibility profile: the fixed-function pipeline is what the tutor teaches.
-    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                           OSMESA_STENCIL_BITS, 8,           OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE,
-                           0};
-    impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (!impl_->ctx) impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-    if (!impl_->ctx) throw std::runtime_error("cannot create an OSMesa context");
+OffscreenContext::OffscreenContext(int width, int height, GlProfile profile)
+    : impl_(std::make_unique<Impl>()) {
+    if (profile == GlProfile::Core33) {
+        const int attribs[] = {OSMESA_FORMAT,         OSMESA_RGBA,          OSMESA_DEPTH_BITS,
+                               24,                    OSMESA_STENCIL_BITS,  8,
+                               OSMESA_PROFILE,        OSMESA_CORE_PROFILE,  OSMESA_CONTEXT_MAJOR_VERSION,
+                               3,                     OSMESA_CONTEXT_MINOR_VERSION, 3,
+                               0};
+        impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (!impl_->ctx) throw std::runtime_error("cannot create an OpenGL 3.3 core OSMesa context");
+    } else {
+        // A compatibility profile: the fixed-function pipeline is what the tutor teaches.
+        const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
+                               OSMESA_STENCIL_BITS, 8,           OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE,
+                               0};
+        impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (!impl_->ctx) impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+        if (!impl_->ctx) throw std::runtime_error("cannot create an OSMesa context");
+    }
     resize(width, height);
 }
 

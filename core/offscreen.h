@@ -12,11 +12,15 @@
 
 namespace gt {
 
+// Compatibility: fixed function and GLSL (the tutor's renderer). Core33: an OpenGL 3.3 core
+// profile, where only shaders draw (the GLSL 3.30 emulator of core/gl33.h).
+enum class GlProfile { Compatibility, Core33 };
+
 class OffscreenContext {
 public:
-    // Creates a compatibility-profile OSMesa context of the given size, with a 24-bit depth
-    // buffer, and makes it current. Throws std::runtime_error on failure.
-    OffscreenContext(int width, int height);
+    // Creates an OSMesa context of the given size and profile, with a 24-bit depth buffer, and
+    // makes it current. Throws std::runtime_error on failure.
+    OffscreenContext(int width, int height, GlProfile profile = GlProfile::Compatibility);
     ~OffscreenContext();
     OffscreenContext(const OffscreenContext&) = delete;
     OffscreenContext& operator=(const OffscreenContext&) = delete;

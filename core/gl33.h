@@ -1,0 +1,73 @@
+// gl33.h: the fixed-function pipeline emulated in GLSL 3.30 core: the bridge from the
+// glLightfv / glMaterialfv code the tutor teaches to the shaders students write next.
+//
+// It is driven by the same lowered command list as the fixed-function executor (gl_calls.h):
+// GlStateTracker follows the calls as GL does (matrix stacks; each light's position and spot
+// direction multiplied by the modelview in effect when its glLightfv ran; front and back
+// materials; the light model; shade model; GL_NORMALIZE; glColor), and at each draw_model() the
+// state is uploaded as uniforms and the model is drawn from a vertex buffer. One program does
+// it all, from one GLSL source: a lighting function shared by
+//   - the vertex shader, which evaluates it per vertex (Gouraud; GL_FLAT through `flat`
+//     outputs, which take the provoking, last, vertex of each triangle, as GL_FLAT does), and
+//   - the fragment shader, which evaluates it per pixel (Phong) when `per_pixel` is set.
+// Raster state (clear, depth test, polygon mode and offset, scissor) goes to GL as it is.
+//
+// The uniforms are named after the C arrays of the fixed-function program (light_pos,
+// material_Kd, ...): index i of a light_ uniform is GL_LIGHTi, index 0 of a material_ uniform
+// GL_FRONT and 1 GL_BACK. The code exporter (export.h, format gl33) and the window's Shader
+// version page print the same names.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl_calls.h"
+#include "mesh.h"
+#include "render.h"
+#include "scene.h"
+
+namespace gt {
+
+// The two stages' GLSL, starting with `version_line` (desktop: "#version 330 core"); the lighting
+// function and the uniforms it reads come first in both.
+std::string gl33_vertex_source(const std::string& version_line = "#version 330 core");
+std::string gl33_fragment_source(const std::string& version_line = "#version 330 core");
+// The shared part alone (uniforms and lit_color), as the Shader version page shows it first.
+const char* gl33_lighting_source();
+
+// Draws with the emulator in the current context, which must offer GLSL 3.30 (a 3.3 core
+// context, or a compatibility context of 3.0 or later with GLSL 3.30).
+class Gl33Renderer {
+public:
+    Gl33Renderer();
+    ~Gl33Renderer();
+    Gl33Renderer(const Gl33Renderer&) = delete;
+    Gl33Renderer& operator=(const Gl33Renderer&) = delete;
+
+    // What Renderer::draw_screen_view draws, drawn by the emulator: the viewport cleared with
+    // the scene's clear colour and the model lit by its command list. Throws ModelError for a
+    // model that does not load, std::runtime_error when the program does not build (log()).
+    void draw_screen_view(const Scene& s, const Viewport& vp);
+
+    // The compiler's and linker's messages of the last build; empty when it built cleanly.
+    const std::string& log() const { return log_; }
+    // Builds the program if it is not built yet; false (and log()) when it fails.
+    bool ready();
+
+    // Replaces the shader sources (tests: a deliberately wrong emulator must fail the truth test).
+    void set_sources(std::string vertex, std::string fragment);
+
+    // Drops buffers and the program (call with the owning context current).
+    void clear_cache();
+
+private:
+    struct Gpu;  // the program, its uniform locations, one vertex array per mesh
+    std::unique_ptr<Gpu> gpu_;
+    std::string log_;
+    std::string vs_, fs_;
+    bool tried_ = false;
+};
+
+}  // namespace gt

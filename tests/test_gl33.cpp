@@ -1,0 +1,237 @@
+// test_gl33.cpp: the GLSL 3.30 emulator of fixed function (core/gl33.h) against Mesa's fixed
+// function, pixel for pixel: the same scenes drawn by the tutor's renderer in a compatibility
+// context and by the emulator in an OpenGL 3.3 core context, both under OSMesa.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+
+#include "core/gl33.h"
+#include "core/offscreen.h"
+#include "core/render.h"
+#include "core/state_json.h"
+#include "export_test_util.h"
+
+using namespace gt;
+using namespace gt::test;
+
+namespace {
+
+// The features a scene exercises, for the table.
+std::vector<std::string> features(const Scene& s) {
+    std::vector<std::string> f;
+    int lights = 0;
+    bool spot = false, attenuated = false, positional = false, directional = false;
+    for (const Light& l : s.lights) {
+        if (!l.enabled) continue;
+        ++lights;
+        spot |= l.is_spot();
+        (l.position[3] != 0 ? positional : directional) = true;
+        attenuated |= l.position[3] != 0 && (l.constant_attenuation != 1 || l.linear_attenuation != 0 ||
+                                             l.quadratic_attenuation != 0);
+    }
+    if (lights == kMaxLights) f.push_back("8 lights");
+    if (spot) f.push_back("spotlight");
+    if (attenuated) f.push_back("attenuation");
+    if (positional) f.push_back("positional light");
+    if (directional) f.push_back("directional light");
+    if (s.light_model.local_viewer) f.push_back("local viewer");
+    if (s.light_model.two_side) f.push_back("two-sided");
+    f.push_back(s.shade_model == ShadeModel::Flat ? "flat" : "smooth");
+    static const char* spaces[] = {"world light space", "eye light space", "object light space"};
+    f.push_back(spaces[static_cast<int>(s.light_space)]);
+    if (s.model_scale != Vec3{1, 1, 1}) f.push_back(s.normalize ? "scale, GL_NORMALIZE" : "scale without normalize");
+    if (s.front.shininess == 0 || (s.light_model.two_side && s.back.shininess == 0)) f.push_back("shininess 0");
+    if (s.polygon_mode == PolygonMode::Line) f.push_back("wireframe");
+    if (s.polygon_mode == PolygonMode::FillAndLine) f.push_back("wireframe overlay");
+    if (s.shading == Shading::Phong) f.push_back("Phong (per pixel)");
+    if (s.shading == Shading::Split) f.push_back("split Gouraud | Phong");
+    if (s.tutor == Tutor::LightPosition) f.push_back("lightposition");
+    return f;
+}
+
+std::vector<Scene> truth_scenes(int count) {
+    std::mt19937 rng(33);
+    std::vector<Scene> out;
+    for (int i = 0; i < count; ++i) {
+        Scene s = random_scene(rng, true);
+        if (i % 7 == 0)  // all eight lights
+            for (Light& l : s.lights) l.enabled = true;
+        if (i % 5 == 1) {
+            s.normalize = false;
+            s.model_scale = {0.7f, 1.2f, 0.9f};
+        }
+        if (i % 9 == 2) s.front.shininess = 0;
+        out.push_back(s);
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(Gl33Emulator, TheProgramBuildsInACoreContext) {
+    OffscreenContext core(8, 8, GlProfile::Core33);
+    Gl33Renderer r;
+    EXPECT_TRUE(r.ready()) << r.log();
+}
+
+namespace {
+
+constexpr int kW = 120, kH = 96;
+
+struct Comparison {
+    int worst = 0;      // the largest difference of one channel, in 1/255
+    long differ = 0;    // pixels that differ at all
+    long over_one = 0;  // pixels that differ by more than 1/255
+};
+
+Comparison compare_rgb(const Image& a, const Image& b) {
+    Comparison c;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            int d = 0;
+            for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.at(x, y)[k]) - int(b.at(x, y)[k])));
+            c.worst = std::max(c.worst, d);
+            c.differ += d > 0;
+            c.over_one += d > 1;
+        }
+    return c;
+}
+
+// Draws each scene by fixed function (a compatibility context) and by the emulator (a 3.3 core
+// context) and compares them.
+class BothWays {
+public:
+    BothWays() : fixed_(kW, kH), core_(kW, kH, GlProfile::Core33) {}
+    Gl33Renderer& emulator() { return emu_; }
+    Comparison run(const Scene& s, Image* fixed_out = nullptr, Image* emu_out = nullptr) {
+        fixed_.make_current();
+        ff_.draw_screen_view(s, {0, 0, kW, kH});
+        const Image a = fixed_.read_pixels();
+        core_.make_current();
+        emu_.draw_screen_view(s, {0, 0, kW, kH});
+        const Image b = core_.read_pixels();
+        if (fixed_out) *fixed_out = a;
+        if (emu_out) *emu_out = b;
+        return compare_rgb(a, b);
+    }
+
+private:
+    OffscreenContext fixed_, core_;
+    Renderer ff_;
+    Gl33Renderer emu_;
+};
+
+}  // namespace
+
+// The proof: >= 200 random scenes with every feature, worst <= 1/255 everywhere, no
+// pixel excluded (not even at edges: both draw the same triangles with the same matrices on the
+// same rasteriser). Phong and the split view's right half are compared against the tutor's
+// GLSL 1.20 program (fixed function has no per-pixel lighting). GLTUTOR_GL33_DUMP=DIR writes
+// both pictures and the state of any scene that fails.
+TEST(Gl33Emulator, RandomScenesMatchMesasFixedFunction) {
+    struct Row {
+        int scenes = 0;
+        long pixels = 0, differ = 0;
+        int worst = 0;
+    };
+    std::map<std::string, Row> table;
+    Row all;
+    BothWays both;
+    const std::vector<Scene> scenes = truth_scenes(240);
+    const char* dump = std::getenv("GLTUTOR_GL33_DUMP");
+    for (size_t i = 0; i < scenes.size(); ++i) {
+        const Scene& s = scenes[i];
+        Image a, b;
+        const Comparison c = both.run(s, &a, &b);
+        std::vector<std::string> fs = features(s);
+        fs.push_back("all");
+        for (const std::string& f : fs) {
+            Row& r = table[f];
+            ++r.scenes;
+            r.pixels += kW * kH;
+            r.differ += c.differ;
+            r.worst = std::max(r.worst, c.worst);
+        }
+        if (c.worst > 1 && dump) {
+            const std::string base = std::string(dump) + "/scene" + std::to_string(i);
+            write_png(base + "-fixed.png", a);
+            write_png(base + "-gl33.png", b);
+            write_text(base + ".json", scene_to_json(s));
+        }
+        EXPECT_LE(c.worst, 1) << "scene " << i << ": " << c.over_one << " pixels differ by more than 1/255, up to "
+                              << c.worst << "/255\n" << scene_to_json(s);
+    }
+    all = table["all"];
+    table.erase("all");
+    auto line = [](const std::string& name, const Row& r) {
+        std::cout << "[gl33] " << std::left << std::setw(26) << name << std::right << std::setw(7) << r.scenes
+                  << std::setw(10) << r.pixels << std::setw(9) << r.differ << std::setw(7) << r.worst << "\n";
+    };
+    std::cout << "[gl33] GLSL 3.30 emulator (3.3 core) vs Mesa's fixed function, " << kW << "x" << kH << " each\n"
+              << "[gl33] " << std::left << std::setw(26) << "feature" << std::right << std::setw(7) << "scenes"
+              << std::setw(10) << "pixels" << std::setw(9) << "differ" << std::setw(7) << "worst" << "\n";
+    for (const auto& [name, r] : table) line(name, r);
+    line("all", all);
+    EXPECT_GE(all.scenes, 200);
+    EXPECT_GE(table["8 lights"].scenes, 20);
+    EXPECT_GE(table["flat"].scenes, 20);
+    EXPECT_GE(table["shininess 0"].scenes, 10);
+    EXPECT_GE(table["scale without normalize"].scenes, 20);
+    EXPECT_GE(table["object light space"].scenes, 20);
+}
+
+// The comparison sees what it claims to: a deliberately wrong emulator fails it.
+TEST(Gl33Emulator, AWrongEmulatorFailsTheComparison) {
+    BothWays both;
+    const std::vector<Scene> scenes = truth_scenes(40);
+    struct Mutant {
+        const char* what;
+        std::string from, to;
+    };
+    const Mutant mutants[] = {
+        {"the highlight's exponent 10% off", "pow(n_dot_H, shininess)", "pow(n_dot_H, shininess * 0.9)"},
+        {"GL_FLAT shaded smooth", "} else if (flat_shading) {", "} else if (false) {"},
+        {"attenuation ignored", "attenuation = 1.0 / (", "attenuation = 1.0 + 0.0 * ("},
+        {"no two-sided lighting", "bool back = two_side && !gl_FrontFacing;", "bool back = false;"},
+    };
+    for (const Mutant& m : mutants) {
+        std::string vs = gl33_vertex_source(), fs = gl33_fragment_source();
+        // The lighting function is in both stages: change it wherever it is.
+        int changed = 0;
+        for (std::string* stage : {&vs, &fs})
+            if (const size_t at = stage->find(m.from); at != std::string::npos) {
+                stage->replace(at, m.from.size(), m.to);
+                ++changed;
+            }
+        ASSERT_GT(changed, 0) << m.what;
+        both.emulator().set_sources(vs, fs);
+        ASSERT_TRUE(both.emulator().ready()) << m.what << ": " << both.emulator().log();
+        int failing = 0;
+        for (const Scene& s : scenes) failing += both.run(s).worst > 1;
+        std::cout << "[gl33] mutant \"" << m.what << "\": " << failing << " of " << scenes.size()
+                  << " scenes fail\n";
+        EXPECT_GT(failing, 0) << m.what;
+    }
+}
+
+TEST(Gl33Emulator, RenderPipelineGl33DrawsWhatFixedFunctionDraws) {
+    const std::string dir = temp_dir() + "/gl33_cli";
+    std::filesystem::create_directories(dir);
+    const RunResult a = run("env -u DISPLAY " + gltutor() + " render --tutor lightposition --size 200x150 --out " +
+                            dir + "/fixed.png");
+    const RunResult b = run("env -u DISPLAY " + gltutor() + " render --tutor lightposition --size 200x150 " +
+                            "--pipeline gl33 --out " + dir + "/gl33.png");
+    ASSERT_EQ(a.status, 0) << a.err;
+    ASSERT_EQ(b.status, 0) << b.err;
+    const Comparison c = compare_rgb(read_png(dir + "/fixed.png"), read_png(dir + "/gl33.png"));
+    EXPECT_LE(c.worst, 1);
+    const RunResult bad = run(gltutor() + " render --pipeline gl21 --out " + dir + "/x.png");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--pipeline gl21: legal: fixed, gl33"), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+}
