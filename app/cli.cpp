@@ -220,7 +220,7 @@ int run_cli(int argc, char** argv) {
     SceneOptions e_scene;
     std::string e_format = "snippet", e_size = "512x512", e_out = "-";
     add_scene_options(*exp, e_scene, false);
-    exp->add_option("--format", e_format, "snippet (code for a function body) or glut (a whole program)")
+    exp->add_option("--format", e_format, "snippet (code for a function body), glut (a whole GLUT program) or gl33 (a whole OpenGL 3.3 core program: the same picture from shaders)")
         ->capture_default_str();
     exp->add_option("--size", e_size, "The view's WIDTHxHEIGHT (aspect ratio; the glut window)")
         ->capture_default_str();
@@ -292,14 +292,15 @@ int run_cli(int argc, char** argv) {
         if (*exp) {
             ExportOptions eo;
             if (!parse_export_format(e_format, eo.format))
-                throw BadInput("--format " + e_format + ": legal: snippet, glut");
+                throw BadInput("--format " + e_format + ": legal: snippet, glut, gl33");
             parse_size(e_size, eo.width, eo.height);
             const Scene s = e_scene.scene();
             std::string code;
-            if (eo.format == ExportFormat::Glut) {
+            if (eo.format != ExportFormat::Snippet) {
                 const Mesh mesh = load_model(s.model);  // CPU only; throws ModelError (one line)
                 for (const auto& w : mesh.warnings) std::cerr << "gltutor: " << w << "\n";
-                code = export_glut_program(s, mesh, eo);
+                code = eo.format == ExportFormat::Glut ? export_glut_program(s, mesh, eo)
+                                                       : export_gl33_program(s, mesh, eo);
             } else {
                 code = export_snippet(s, eo);
             }

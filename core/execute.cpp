@@ -161,7 +161,7 @@ void GlStateTracker::apply(const GlCall& c) {
             case GL_SPECULAR: l->params.specular = vec4_of(c); break;
             case GL_POSITION:
                 l->params.position = vec4_of(c);
-                l->position = mv * glm::vec4(c.v[0], c.v[1], c.v[2], c.v[3]);
+                l->position = gl_transform_point(mv, glm::vec4(c.v[0], c.v[1], c.v[2], c.v[3]));
                 break;
             case GL_SPOT_DIRECTION:
                 // A direction: the upper 3x3 of the modelview, not renormalised.

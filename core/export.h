@@ -8,6 +8,10 @@
 //            same picture: the same projection, camera, clear colour, lighting code and the
 //            same triangles (the model's data at the bottom of the file). It builds with
 //            `cc -std=c99 -Wall -Wextra -Werror prog.c -lglut -lGLU -lGL -lm`.
+//   gl33     a complete OpenGL 3.3 core program (GLFW) drawing the same picture without fixed
+//            function: the lighting code as uniforms of the GLSL 3.30 emulator (core/gl33.h),
+//            each fixed-function call in a comment above its replacement, the matrices in C.
+//            It builds with `cc -std=c99 -Wall -Wextra -Werror prog.c -lglfw -lGL -lm`.
 //
 // Nothing here needs GL: exporting runs in either executable and in the window's menu.
 #pragma once
@@ -21,9 +25,9 @@
 
 namespace gt {
 
-enum class ExportFormat { Snippet, Glut };
+enum class ExportFormat { Snippet, Glut, Gl33 };
 
-// "snippet" / "glut"; false for anything else.
+// "snippet" / "glut" / "gl33"; false for anything else.
 bool parse_export_format(const std::string& s, ExportFormat& out);
 const char* export_format_name(ExportFormat f);
 
@@ -45,6 +49,9 @@ std::string export_snippet(const Scene& s, const ExportOptions& opt = {});
 // The complete GLUT program drawing `mesh` (the scene's model, as load_model gives it).
 std::string export_glut_program(const Scene& s, const Mesh& mesh, const ExportOptions& opt);
 std::string export_glut_program(const Scene& s, const Mesh& mesh, int width, int height);
+
+// The OpenGL 3.3 core program drawing `mesh`.
+std::string export_gl33_program(const Scene& s, const Mesh& mesh, const ExportOptions& opt);
 
 // Whichever opt.format asks for; glut loads the scene's model (throws ModelError).
 std::string export_code(const Scene& s, const ExportOptions& opt);

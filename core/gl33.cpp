@@ -12,6 +12,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "execute.h"
+#include "glmath.h"
 #include "export.h"
 #include "phong.h"
 
@@ -254,7 +255,7 @@ void upload(const Locations& u, const TracedGlState& st) {
     // GL's own products: the vertex goes through projection * modelview (one matrix, as
     // fixed function multiplies it), the normal through the inverse transpose.
     const glm::mat4 mvp = st.projection * st.modelview;
-    const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(st.modelview)));
+    const glm::mat3 nm = gl_normal_matrix(st.modelview);
     glUniformMatrix4fv(u.modelview, 1, GL_FALSE, glm::value_ptr(st.modelview));
     glUniformMatrix4fv(u.modelview_projection, 1, GL_FALSE, glm::value_ptr(mvp));
     glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));

@@ -104,4 +104,24 @@ glm::mat4 gl_rotate(float angle_deg, float x, float y, float z) {
     return m;
 }
 
+glm::mat3 gl_normal_matrix(const glm::mat4& m) {
+    auto a = [&](int r, int c) { return m[c % 3][r % 3]; };
+    float cof[3][3];
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            cof[r][c] = a(r + 1, c + 1) * a(r + 2, c + 2) - a(r + 1, c + 2) * a(r + 2, c + 1);
+    const float det = a(0, 0) * cof[0][0] + a(0, 1) * cof[0][1] + a(0, 2) * cof[0][2];
+    glm::mat3 n(1.0f);
+    if (det == 0.0f) return n;  // a degenerate modelview (a scale of 0): no inverse to take
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) n[c][r] = cof[r][c] / det;
+    return n;
+}
+
+glm::vec4 gl_transform_point(const glm::mat4& m, const glm::vec4& p) {
+    glm::vec4 out;
+    for (int r = 0; r < 4; ++r) out[r] = m[0][r] * p.x + m[1][r] * p.y + m[2][r] * p.z + m[3][r] * p.w;
+    return out;
+}
+
 }  // namespace gt

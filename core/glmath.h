@@ -24,4 +24,12 @@ glm::mat4 glu_look_at_rotation(double ex, double ey, double ez, double cx, doubl
 // identity.
 glm::mat4 gl_rotate(float angle_deg, float x, float y, float z);
 
+// The normal matrix, the inverse transpose of the modelview's upper 3x3, as cofactors over the
+// determinant: N(r, c) = cofactor(r, c) / det. (The gl33 export computes it with the same
+// expressions in C, so the uniforms it sends are these.)
+glm::mat3 gl_normal_matrix(const glm::mat4& modelview);
+
+// The modelview times a point, summed in GL's order (m0 x + m4 y + m8 z + m12 w, left to right).
+glm::vec4 gl_transform_point(const glm::mat4& m, const glm::vec4& p);
+
 }  // namespace gt

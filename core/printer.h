@@ -28,6 +28,11 @@ struct PrintOptions {
     // When set, printed in place of gluPerspective's aspect number: a C expression such as
     // "(GLfloat) width / (GLfloat) height" for an exported program's reshape function.
     std::string perspective_aspect;
+    // The Shader version: each call printed as the OpenGL 3.3 core code that replaces it (the
+    // uniforms of core/gl33.h, the matrices kept in C arrays), the fixed-function call above it
+    // as a comment. The declarations and every number stay where they were, and editable.
+    // The helpers it calls (mat4_rotate, eye_point, draw_model, ...) are the gl33 export's.
+    bool gl33 = false;
 };
 
 struct CodeText {

@@ -219,6 +219,31 @@ inline Image image_from_gl_rows(const std::string& bytes, int width, int height)
 
 inline std::string c_compiler() { return GLTUTOR_C_COMPILER; }
 
+// Shell lines (for a script run with DISPLAY set) that start ./PROGRAM, wait for its window
+// titled `title`, and grab it into PROGRAM-grab.png once two grabs in a row agree and show more
+// than one colour (the first frame has been drawn and swapped). A program that could not
+// connect (the server busy under load) is started again, up to three times.
+inline std::string run_and_grab_script(const std::string& p, const std::string& title) {
+    return "wid=''; attempt=0\n"
+           "while [ -z \"$wid\" ] && [ $attempt -lt 3 ]; do\n"
+           "  attempt=$((attempt + 1))\n"
+           "  ./" + p + " & pid=$!\n"
+           "  wid=$(timeout 60 xdotool search --sync --onlyvisible --name '^" + title + "$' | head -1)\n"
+           "  if [ -z \"$wid\" ]; then kill $pid 2>/dev/null; wait $pid 2>/dev/null; sleep 1; fi\n"
+           "done\n"
+           "if [ -n \"$wid\" ]; then\n"
+           "  sleep 0.2; tries=0\n"
+           "  while [ $tries -lt 150 ]; do\n"
+           "    import -window \"$wid\" " + p + "-a.png 2>/dev/null\n"
+           "    sleep 0.1\n"
+           "    import -window \"$wid\" " + p + "-grab.png 2>/dev/null\n"
+           "    if cmp -s " + p + "-a.png " + p + "-grab.png && [ \"$(identify -format %k " + p + "-grab.png)\" -gt 1 ]; then break; fi\n"
+           "    tries=$((tries + 1))\n"
+           "  done\n"
+           "else echo '" + p + ": no window' >&2; fi\n"
+           "kill $pid 2>/dev/null; wait $pid 2>/dev/null || true\n";
+}
+
 // The compile command the issue promises, for a student's GLUT program.
 inline std::string student_compile(const std::string& src, const std::string& exe) {
     return c_compiler() + " -std=c99 -Wall -Wextra -Werror " + src + " -lglut -lGLU -lGL -lm -o " + exe;

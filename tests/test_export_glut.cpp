@@ -102,28 +102,7 @@ TEST(ExportGlut, ProgramsCompileRunAndShowTheTutorsPixels) {
         const RunResult ref = run("env -u DISPLAY " + gltutor() + " render --state " + base + ".json --size " +
                                   std::to_string(n.width) + "x" + std::to_string(n.height) + " --out " + base + "-ref.png");
         ASSERT_EQ(ref.status, 0) << ref.err;
-        // Run it, wait for its window, and grab the window once two grabs in a row agree and
-        // show more than one colour (the first frame has been drawn and swapped).
-        const std::string p = "prog" + std::to_string(i);
-        // A program that could not connect (the server busy under load) is started again.
-        script += "wid=''; attempt=0\n"
-                  "while [ -z \"$wid\" ] && [ $attempt -lt 3 ]; do\n"
-                  "  attempt=$((attempt + 1))\n"
-                  "  ./" + p + " & pid=$!\n"
-                  "  wid=$(timeout 60 xdotool search --sync --onlyvisible --name '^" + eo.window_title + "$' | head -1)\n"
-                  "  if [ -z \"$wid\" ]; then kill $pid 2>/dev/null; wait $pid 2>/dev/null; sleep 1; fi\n"
-                  "done\n"
-                  "if [ -n \"$wid\" ]; then\n"
-                  "  sleep 0.2; tries=0\n"
-                  "  while [ $tries -lt 150 ]; do\n"
-                  "    import -window \"$wid\" " + p + "-a.png 2>/dev/null\n"
-                  "    sleep 0.1\n"
-                  "    import -window \"$wid\" " + p + "-grab.png 2>/dev/null\n"
-                  "    if cmp -s " + p + "-a.png " + p + "-grab.png && [ \"$(identify -format %k " + p + "-grab.png)\" -gt 1 ]; then break; fi\n"
-                  "    tries=$((tries + 1))\n"
-                  "  done\n"
-                  "else echo '" + p + ": no window' >&2; fi\n"
-                  "kill $pid 2>/dev/null; wait $pid 2>/dev/null\n";
+        script += run_and_grab_script("prog" + std::to_string(i), eo.window_title);
     }
     // glu_exact.c against the real libGLU, in the same server.
     const std::string harness = std::string(GLTUTOR_SOURCE_DIR) + "/tests/harness";
