@@ -72,6 +72,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_R: ws.app->key(ui::Key::R); break;
     case GLFW_KEY_T: ws.app->key(ui::Key::T); break;
     case GLFW_KEY_C: ws.app->key(ui::Key::C); break;
+    case GLFW_KEY_V: ws.app->key(ui::Key::V); break;
     case GLFW_KEY_ESCAPE: ws.app->key(ui::Key::Escape); break;
     case GLFW_KEY_F5: ws.app->key(ui::Key::Lecture); break;
     case GLFW_KEY_F11: ws.app->key(ui::Key::Fullscreen); break;

@@ -97,9 +97,8 @@ vec4 lit_color(vec3 P, vec3 n, int side) {
 )";
 }
 
-std::string gl33_vertex_source(const std::string& version_line) {
-    return version_line + "\n" + gl33_lighting_source() + R"(
-// The vertex stage: what fixed function does per vertex.
+const char* gl33_vertex_main() {
+    return R"(// The vertex stage: what fixed function does per vertex.
 layout(location = 0) in vec3 position;  // the model's vertices
 layout(location = 1) in vec3 normal;    // and normals (glNormalPointer)
 uniform mat4 modelview;                 // the modelview matrix in effect at the draw
@@ -134,9 +133,8 @@ void main() {
 )";
 }
 
-std::string gl33_fragment_source(const std::string& version_line) {
-    return version_line + "\n" + gl33_lighting_source() + R"(
-// The fragment stage: the vertices' colours, or the equation again per pixel.
+const char* gl33_fragment_main() {
+    return R"(// The fragment stage: the vertices' colours, or the equation again per pixel.
 uniform bool flat_shading;              // glShadeModel(GL_FLAT)
 in vec3 eye_position;
 in vec3 eye_normal;
@@ -158,6 +156,14 @@ void main() {
     }
 }
 )";
+}
+
+std::string gl33_vertex_source(const std::string& version_line) {
+    return version_line + "\n" + gl33_lighting_source() + "\n" + gl33_vertex_main();
+}
+
+std::string gl33_fragment_source(const std::string& version_line) {
+    return version_line + "\n" + gl33_lighting_source() + "\n" + gl33_fragment_main();
 }
 
 // ---- the executor ---------------------------------------------------------------------------

@@ -34,8 +34,11 @@ namespace gt {
 // function and the uniforms it reads come first in both.
 std::string gl33_vertex_source(const std::string& version_line = "#version 330 core");
 std::string gl33_fragment_source(const std::string& version_line = "#version 330 core");
-// The shared part alone (uniforms and lit_color), as the Shader version page shows it first.
+// The shared part alone (uniforms and lit_color), as the Shader version page shows it first,
+// and each stage's own part (what follows it in that stage).
 const char* gl33_lighting_source();
+const char* gl33_vertex_main();
+const char* gl33_fragment_main();
 
 // Draws with the emulator in the current context, which must offer GLSL 3.30 (a 3.3 core
 // context, or a compatibility context of 3.0 or later with GLSL 3.30).

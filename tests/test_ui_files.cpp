@@ -17,6 +17,7 @@
 #include "core/state_json.h"
 #include "export_test_util.h"
 #include "ui/pages.h"
+#include "ui/theme.h"
 #include "ui_harness.h"
 
 using namespace gt;
@@ -140,6 +141,88 @@ TEST(UiAllCode, ShowsTheWholeProgramInOrderAndItsNumbersDrag) {
     ui.app().key(ui::Key::C);
     ui.frames();
     EXPECT_EQ(ui.app().active().page, ui::Page::Position);
+}
+
+// ---- the "Shader version" page -----------------------------------------------------------
+
+TEST(UiShaderVersion, ShowsEachCallAboveItsUniformAndTheShadersAndItsNumbersDrag) {
+    UiHarness ui(1920, 1200);  // the whole lighting code in view, glShadeModel included
+    ui.app().key(ui::Key::V);
+    ui.frames(2);
+    EXPECT_EQ(ui.app().active().page, ui::Page::ShaderVersion);
+    const std::string code = layout(ui)["code"];
+    // Line by line: the fixed-function call, then its replacement; then the GLSL it feeds.
+    size_t last = 0;
+    for (const char* line :
+         {"/* glLightfv(GL_LIGHT0, GL_DIFFUSE, light_Kd); */\nglUniform4fv(u_light_Kd[0], 1, light_Kd);\n",
+          "/* glMaterialf(GL_FRONT, GL_SHININESS, material_Se); */\nglUniform1f(u_material_Se[0], material_Se);\n",
+          "/* glShadeModel(GL_SMOOTH); */\nglUniform1i(u_flat_shading, GL_FALSE);\n",
+          "/* gluLookAt(eye, center, up); */\nmat4_look_at(modelview, ",
+          "/* glLightfv(GL_LIGHT0, GL_POSITION, light_pos): GL keeps the point in eye space, modelview * "
+          "light_pos */\nglUniform4fv(u_light_pos[0], 1, eye_point(modelview, light_pos));\n",
+          "draw_model(projection, modelview);\n", "uniform vec4  light_pos[8];", "vec4 lit_color(vec3 P, vec3 n, int side)",
+          "// The vertex stage", "// The fragment stage"}) {
+        const size_t at = code.find(line);
+        ASSERT_NE(at, std::string::npos) << line << "\n" << code;
+        EXPECT_GE(at, last) << line << " out of order";
+        last = std::max(last, at);
+    }
+    // The numbers are the same handles as on the other pages.
+    const float se = ui.scene().front.shininess;
+    ui.drag(UiHarness::centre(ui.span("material.front.shininess", 0).rect), 0, -20);
+    EXPECT_NEAR(ui.scene().front.shininess, se + 20 * 0.25f, 1e-3f);
+    ui.frames(2);
+    EXPECT_NE(std::string(layout(ui)["code"]).find(format_float(ui.scene().front.shininess, false)), std::string::npos);
+    // GL_FALSE of u_flat_shading is glShadeModel's switch: a click makes it GL_FLAT.
+    ui.click(UiHarness::centre(ui.span("shade_model", 0).rect));
+    ui.frames(2);
+    EXPECT_EQ(ui.scene().shade_model, ShadeModel::Flat);
+    EXPECT_NE(std::string(layout(ui)["code"]).find("/* glShadeModel(GL_FLAT); */\nglUniform1i(u_flat_shading, GL_TRUE);"),
+              std::string::npos);
+    // v again: back to the page it came from; c and v go between the two whole programs.
+    ui.app().key(ui::Key::V);
+    ui.frames();
+    EXPECT_EQ(ui.app().active().page, ui::Page::Material);
+    ui.app().key(ui::Key::C);
+    ui.app().key(ui::Key::V);
+    ui.frames();
+    EXPECT_EQ(ui.app().active().page, ui::Page::ShaderVersion);
+    ui.app().key(ui::Key::V);
+    ui.frames();
+    EXPECT_EQ(ui.app().active().page, ui::Page::Material);
+    // lightposition has the page too.
+    ui.app().set_tutor(Tutor::LightPosition);
+    ui.app().key(ui::Key::V);
+    ui.frames(2);
+    EXPECT_EQ(ui.app().active().page, ui::Page::ShaderVersion);
+    EXPECT_NE(std::string(layout(ui)["code"]).find("mat4_look_at(modelview"), std::string::npos);
+}
+
+// The page in normal and lecture mode (written to GLTUTOR_SCREENSHOT_DIR when set, to look at):
+// the fixed-function calls are comments, drawn in the comment colour.
+TEST(UiShaderVersion, CommentsAreDrawnInTheirOwnColourInBothModes) {
+    const char* env = std::getenv("GLTUTOR_SCREENSHOT_DIR");
+    const std::string dir = env ? env : test_dir("shader_version_shots");
+    for (bool lecture : {false, true}) {
+        UiHarness shot(1600, 1000);
+        shot.app().set_lecture(lecture);
+        shot.app().key(ui::Key::V);
+        shot.frames(4);
+        const Image img = shot.pixels();
+        write_png(dir + (lecture ? "/shader-version-lecture.png" : "/shader-version.png"), img);
+        // The comment colour is the only green one in the code (text, numbers, words and help
+        // are not): count the pixels of glyphs drawn in it, antialiased edges included.
+        const ImU32 c = ui::code_palette(lecture).comment;
+        ASSERT_GT(int((c >> 8) & 0xff), int(c & 0xff) + 20);
+        const ui::Rect r = shot.app().layout().command;
+        int comment_pixels = 0;
+        for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.h); ++y)
+            for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.w); ++x) {
+                const uint8_t* p = img.at(x, y);
+                comment_pixels += p[1] > p[0] + 20 && p[1] > p[2] + 20;
+            }
+        EXPECT_GT(comment_pixels, 500) << (lecture ? "lecture" : "normal") << " mode";
+    }
 }
 
 TEST(UiAllCode, ChangedLinesAreHighlightedAndFadeWithinASecond) {

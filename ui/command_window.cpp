@@ -311,7 +311,20 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
     }
     // Backgrounds, then the text in segments: plain text, numbers, GL words.
     for (const Deco& d : backgrounds) dl->AddRectFilled(d.a, d.b, d.col, st.lecture ? 4.0f : 2.0f);
-    size_t si = 0;
+    // Comments (/* ... */, // to the end of the line) in their own, quieter colour.
+    std::vector<std::pair<size_t, size_t>> comments;
+    for (size_t at = 0; at + 1 < t.size();) {
+        if (t[at] == '/' && (t[at + 1] == '*' || t[at + 1] == '/')) {
+            const bool block = t[at + 1] == '*';
+            size_t end = block ? t.find("*/", at + 2) : t.find('\n', at);
+            end = end == std::string::npos ? t.size() : end + (block ? 2 : 0);
+            comments.emplace_back(at, end);
+            at = end;
+        } else {
+            ++at;
+        }
+    }
+    size_t si = 0, ci = 0;
     for (size_t l = 0; l < lines.size(); ++l) {
         const Line& ln = lines[l];
         const float y = origin.y + static_cast<float>(l) * st.line_height + text_dy;
@@ -322,14 +335,27 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
             dl->AddText(st.font, st.font_px, ImVec2(x, y), col, t.data() + from, t.data() + to);
             x += text_width(st, t.data() + from, t.data() + to);
         };
+        auto put_plain = [&](size_t from, size_t to) {
+            while (from < to) {
+                while (ci < comments.size() && comments[ci].second <= from) ++ci;
+                if (ci == comments.size() || comments[ci].first >= to) {
+                    put(from, to, pal.text);
+                    return;
+                }
+                const size_t cb = std::max(from, comments[ci].first), ce = std::min(to, comments[ci].second);
+                put(from, cb, pal.text);
+                put(cb, ce, pal.comment);
+                from = ce;
+            }
+        };
         while (si < code.spans.size() && code.spans[si].begin < ln.end) {
             const NumberSpan& sp = code.spans[si];
-            put(pos, sp.begin, pal.text);
+            put_plain(pos, sp.begin);
             put(sp.begin, sp.end, sp.is_bool ? pal.bool_word : pal.number);
             pos = sp.end;
             ++si;
         }
-        put(pos, ln.end, pal.text);
+        put_plain(pos, ln.end);
     }
 
     draw_colour_picker(ed);

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "core/gl33.h"
+
 namespace gt::ui {
 
 const char* page_title(Page p) {
@@ -14,9 +16,12 @@ const char* page_title(Page p) {
     case Page::Spotlight: return "Spotlight and attenuation";
     case Page::Position: return "Light position";
     case Page::AllCode: return "All code";
+    case Page::ShaderVersion: return "Shader version";
     }
     return "";
 }
+
+bool is_whole_program(Page p) { return p == Page::AllCode || p == Page::ShaderVersion; }
 
 const char* page_key(Page p) {
     switch (p) {
@@ -25,12 +30,14 @@ const char* page_key(Page p) {
     case Page::Spotlight: return "spotlight";
     case Page::Position: return "position";
     case Page::AllCode: return "all_code";
+    case Page::ShaderVersion: return "shader_version";
     }
     return "";
 }
 
 bool parse_page_key(const std::string& key, Page& out) {
-    for (Page p : {Page::Material, Page::LightModel, Page::Spotlight, Page::Position, Page::AllCode})
+    for (Page p : {Page::Material, Page::LightModel, Page::Spotlight, Page::Position, Page::AllCode,
+                   Page::ShaderVersion})
         if (key == page_key(p)) {
             out = p;
             return true;
@@ -39,8 +46,9 @@ bool parse_page_key(const std::string& key, Page& out) {
 }
 
 std::vector<Page> tutor_pages(Tutor t) {
-    if (t == Tutor::LightMaterial) return {Page::Material, Page::LightModel, Page::Spotlight, Page::AllCode};
-    return {Page::Position, Page::AllCode};
+    if (t == Tutor::LightMaterial)
+        return {Page::Material, Page::LightModel, Page::Spotlight, Page::AllCode, Page::ShaderVersion};
+    return {Page::Position, Page::AllCode, Page::ShaderVersion};
 }
 
 void append_code(CodeText& dst, const CodeText& src, const char* separator) {
@@ -126,6 +134,25 @@ CodeText lecture_code(const std::vector<GlCall>& all, int light) {
     return code;
 }
 
+// The Shader version: the program as OpenGL 3.3 core code (each fixed-function call in a
+// comment above what replaces it, every number still editable), then the GLSL it feeds.
+CodeText shader_version_code(const std::vector<GlCall>& all) {
+    CodeText code;
+    code.text = "/* The same picture from OpenGL 3.3 core and GLSL 3.30: each fixed-function\n"
+                "   call, in a comment, above the code that replaces it. */\n";
+    code.line_call.assign(2, -1);
+    PrintOptions po;
+    po.gl33 = true;
+    append_code(code, print_code(all, po), "");
+    CodeText glsl;
+    glsl.text = std::string("\n/* ---- The shaders: both stages begin with this ---- */\n") + gl33_lighting_source() +
+                "\n/* ---- vertex shader ---- */\n" + gl33_vertex_main() + "\n/* ---- fragment shader ---- */\n" +
+                gl33_fragment_main();
+    glsl.line_call.assign(static_cast<size_t>(std::count(glsl.text.begin(), glsl.text.end(), '\n')), -1);
+    append_code(code, glsl, "");
+    return code;
+}
+
 }  // namespace
 
 bool uses_lecture_features(const Scene& s) {
@@ -161,6 +188,7 @@ CodeText page_code(const Scene& s, Page page, const Viewport& screen_view, const
     // Everything the screen view runs, in the order it runs, as export_snippet prints it but
     // with two decimals.
     if (page == Page::AllCode) return print_code(all);
+    if (page == Page::ShaderVersion) return shader_version_code(all);
     const PrintOptions po = page_print_options();
     if (page == Page::Position) {
         // The viewing transform and the light position, in the order they execute: the lesson
@@ -188,7 +216,8 @@ CodeText page_code(const Scene& s, Page page, const Viewport& screen_view, const
                            GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION});
         break;
     case Page::Position:
-    case Page::AllCode: break;
+    case Page::AllCode:
+    case Page::ShaderVersion: break;
     }
     append_code(code, print_code(own, po));
     if (opt.lecture_lines) append_code(code, lecture_code(all, opt.light));

@@ -21,7 +21,10 @@ enum class Page {
     Spotlight,   // lightmaterial: spot direction, exponent, cutoff, attenuation
     Position,    // lightposition: light position and gluLookAt, in the order they run
     AllCode,     // both tutors: the whole program the screen view runs, as the snippet export
+    ShaderVersion,  // both tutors: the same program in OpenGL 3.3 core and GLSL 3.30 (core/gl33.h)
 };
+// The pages that show the whole program (scaled to fit rather than measured for the layout).
+bool is_whole_program(Page p);
 
 const char* page_title(Page p);
 // The pages of a tutor, in menu order.

@@ -36,6 +36,7 @@ void apply_style(bool lecture, float content_scale);
 // Colours the command window draws with, per mode.
 struct CodePalette {
     unsigned text, number, number_hover_bg, number_active_bg, bool_word, help, error, background;
+    unsigned comment;  // /* ... */ and // ...: the Shader version's fixed-function calls, GLSL notes
 };
 CodePalette code_palette(bool lecture);
 

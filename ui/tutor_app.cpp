@@ -176,13 +176,14 @@ void TutorApp::key(Key k) {
     case Key::Undo: undo(false); break;
     case Key::Redo: undo(true); break;
     case Key::C:
-        if (ts.page == Page::AllCode) {
-            set_page(ts.page_before_all_code);
-        } else {
-            ts.page_before_all_code = ts.page;
-            set_page(Page::AllCode);
-        }
+    case Key::V: {
+        const Page whole = k == Key::C ? Page::AllCode : Page::ShaderVersion;
+        if (ts.page == whole)
+            set_page(is_whole_program(ts.page_before_all_code) ? tutor_pages(active_).front() : ts.page_before_all_code);
+        else
+            set_page(whole);
         break;
+    }
     case Key::ResetAll: reset(); break;
     case Key::Help: show_shortcuts_ = !show_shortcuts_; break;
     case Key::SaveSession:
@@ -207,7 +208,7 @@ void TutorApp::key(Key k) {
 void TutorApp::set_page(Page p) {
     TutorState& ts = active();
     if (ts.page == p) return;
-    if (p == Page::AllCode) ts.page_before_all_code = ts.page;
+    if (is_whole_program(p) && !is_whole_program(ts.page)) ts.page_before_all_code = ts.page;
     command_.cancel(ts.editor);  // the number being dragged is not on the new page
     ts.page = p;
 }
@@ -492,7 +493,7 @@ void TutorApp::build_ui() {
     }
     for (const Scene& variant : layout_variants(ts.scene(), ts.lecture_lines))
         for (Page p : tutor_pages(active_)) {
-            if (p == Page::AllCode) continue;  // it scales to fit instead (see command_panel)
+            if (is_whole_program(p)) continue;  // it scales to fit instead (see command_panel)
             const CodeSize s = measure_code(page_code(variant, p, Viewport{}, {ts.light, ts.lecture_lines}).text, unit);
             ts.code_extent.width = std::max(ts.code_extent.width, s.width);
             ts.code_extent.height = std::max(ts.code_extent.height, s.height);
@@ -511,10 +512,10 @@ void TutorApp::build_ui() {
     li.chrome_width = 2 * style.WindowPadding.x + style.ScrollbarSize;
     li.chrome_height = chrome_h;
     layout_ = compute_layout(li);
-    if (ts.page == Page::AllCode && layout_.command_below) {
+    if (is_whole_program(ts.page) && layout_.command_below) {
         // The whole program is several times taller than a page: below the views it would be a
         // strip of tiny text, so this page lays the window out for its own code (beside them).
-        const CodeSize all = measure_code(page_code(ts.scene(), Page::AllCode, Viewport{}).text, unit);
+        const CodeSize all = measure_code(page_code(ts.scene(), ts.page, Viewport{}).text, unit);
         li.code_width = std::max(li.code_width, all.width);
         li.code_height = std::max(li.code_height, all.height);
         layout_ = compute_layout(li);
@@ -593,7 +594,8 @@ void TutorApp::menu_bar() {
         {"Page", [&] {
              for (Page p : tutor_pages(active_)) {
                  const char* shortcut = p == Page::Material ? "m" : p == Page::LightModel ? "l"
-                                      : p == Page::Spotlight ? "s" : p == Page::AllCode ? "c" : nullptr;
+                                      : p == Page::Spotlight ? "s" : p == Page::AllCode ? "c"
+                                      : p == Page::ShaderVersion ? "v" : nullptr;
                  if (ImGui::MenuItem(page_title(p), shortcut, ts.page == p)) set_page(p);
              }
          }},
@@ -710,12 +712,17 @@ void TutorApp::command_panel() {
         if (ImGui::Selectable(label.c_str(), ts.page == p, 0, ImVec2(ImGui::CalcTextSize(label.c_str()).x, 0)))
             set_page(p);
     };
-    if (active_ == Tutor::LightMaterial || ts.page == Page::AllCode) {
-        const char* keys[] = {" (m)", " (l)", " (s)"};
+    auto tab_key = [&](Page p, int i) {
+        static const char* keys[] = {" (m)", " (l)", " (s)"};
+        if (p == Page::AllCode) return " (c)";
+        if (p == Page::ShaderVersion) return " (v)";
+        return active_ == Tutor::LightMaterial && i < 3 ? keys[i] : "";
+    };
+    if (active_ == Tutor::LightMaterial || is_whole_program(ts.page)) {
         int i = 0;
         for (Page p : tutor_pages(active_)) {
             if (i) ImGui::SameLine();
-            page_tab(p, p == Page::AllCode ? " (c)" : active_ == Tutor::LightMaterial ? keys[i] : "");
+            page_tab(p, tab_key(p, i));
             ++i;
         }
     } else {
@@ -730,12 +737,14 @@ void TutorApp::command_panel() {
         ImGui::TextDisabled("|");
         ImGui::SameLine();
         page_tab(Page::AllCode, " (c)");
+        ImGui::SameLine();
+        page_tab(Page::ShaderVersion, " (v)");
     }
     const float help_h = 2 * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
     ImGui::BeginChild("##code", ImVec2(0, -help_h), false, ImGuiWindowFlags_HorizontalScrollbar);
     shown_code_ = page_code(ts.scene(), ts.page, screen_viewport_, {ts.light, ts.lecture_lines});
     float scale = layout_.code_scale;
-    if (ts.page == Page::AllCode) {
+    if (is_whole_program(ts.page)) {
         // The whole program is taller than any page the layout was measured for: shrink it to
         // fit, but not below a readable size (then the child scrolls).
         const CodeSize full = measure_code(shown_code_.text, code_style(1.0f));
@@ -767,9 +776,9 @@ void TutorApp::command_panel() {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[lecture_ ? ImGuiCol_Text : ImGuiCol_TextDisabled]);
         ImGui::TextUnformatted(active_ == Tutor::LightMaterial
                                    ? "Drag a number (Shift: fine), double-click: type it, right-click a colour: "
-                                     "picker. m l s c: pages, r: reset page, Ctrl+Z: undo, F1: all keys."
+                                     "picker. m l s c v: pages, r: reset page, Ctrl+Z: undo, F1: all keys."
                                    : "Drag a number (Shift: fine), double-click: type it. s: swap the order, "
-                                     "m: model in world view, c: all code, r: reset page, F1: all keys.");
+                                     "m: model in world view, c: all code, v: shader version, r: reset page, F1: all keys.");
         ImGui::PopStyleColor();
     }
     ImGui::PopTextWrapPos();
@@ -922,6 +931,7 @@ void TutorApp::shortcuts_window() {
         {"drag in the screen view", "rotate the model; a click inspects the pixel"},
         {"drag / wheel in the world view", "orbit / zoom"},
         {"m  l  s  c", "lightmaterial pages: material, light model, spotlight, all code"},
+        {"v", "the shader version: the same code in OpenGL 3.3 core and GLSL, line by line"},
         {"s  (lightposition)", "swap gluLookAt and glLightfv: the light moves with the eye"},
         {"m  (lightposition)", "the model in the world view on or off"},
         {"t", "the other tutor"},

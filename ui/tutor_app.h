@@ -38,6 +38,7 @@ namespace gt::ui {
 enum class Key {
     M, L, S, R, T, Escape, Lecture /* F5 */, Fullscreen /* F11 */, Undo, Redo,
     C,              // the "All code" page, and back
+    V,              // the "Shader version" page, and back
     ResetAll,       // Shift+R: the whole tutor, not just the page
     SaveSession,    // Ctrl+S
     OpenFile,       // Ctrl+O: a session, or one tutor's state file
@@ -88,7 +89,7 @@ struct TutorState {
     Scene initial;  // what r resets to: the defaults, or the state file it started from
     Editor editor;  // owns the scene: the only way it changes, with undo
     Page page = Page::Material;
-    Page page_before_all_code = Page::Material;  // where c goes back to
+    Page page_before_all_code = Page::Material;  // where c and v go back to
     WorldCamera world_camera{};
     bool show_model_in_world = true;
     int light = 0;                // the light the pages show and edit (GL_LIGHT0 + light)

@@ -248,7 +248,7 @@ void TutorApp::reset_page() {
     for (const auto& [path, k] : shown)
         if (const ParamDesc* p = find_param(path)) ts.editor.set(*p, k, param_value(ts.initial, *p, k));
     // lightposition's page shows the order too: where the light is given is on the page.
-    if (ts.page == Page::Position || ts.page == Page::AllCode)
+    if (ts.page == Page::Position || is_whole_program(ts.page))
         if (const ParamDesc* p = find_param("light_space"))
             ts.editor.set(*p, 0, param_value(ts.initial, *p, 0));
     ts.editor.end();
