@@ -36,6 +36,11 @@ std::vector<std::string> features(const Scene& s) {
     }
     if (lights == kMaxLights) f.push_back("8 lights");
     if (spot) f.push_back("spotlight");
+    for (const Light& l : s.lights)
+        if (l.enabled && l.is_spot() && l.spot_exponent == 0) {
+            f.push_back("spot exponent 0");
+            break;
+        }
     if (attenuated) f.push_back("attenuation");
     if (positional) f.push_back("positional light");
     if (directional) f.push_back("directional light");
@@ -66,6 +71,9 @@ std::vector<Scene> truth_scenes(int count) {
             s.model_scale = {0.7f, 1.2f, 0.9f};
         }
         if (i % 9 == 2) s.front.shininess = 0;
+        if (i % 11 == 3)  // spotlights of exponent 0: all or nothing at the cone's edge
+            for (Light& l : s.lights)
+                if (l.is_spot()) l.spot_exponent = 0;
         out.push_back(s);
     }
     return out;
@@ -183,6 +191,7 @@ TEST(Gl33Emulator, RandomScenesMatchMesasFixedFunction) {
     EXPECT_GE(table["shininess 0"].scenes, 10);
     EXPECT_GE(table["scale without normalize"].scenes, 20);
     EXPECT_GE(table["object light space"].scenes, 20);
+    EXPECT_GE(table["spot exponent 0"].scenes, 10);
 }
 
 // The comparison sees what it claims to: a deliberately wrong emulator fails it.

@@ -347,6 +347,17 @@ TEST(UiExport, TheDialogWritesACFileThatCompiles) {
     const RunResult glut = run(student_compile(prog, dir + "/prog"));
     EXPECT_EQ(glut.status, 0) << glut.err;
     EXPECT_NE(ui.app().status().find("a GLUT program, 320x240"), std::string::npos) << ui.app().status();
+    // And the OpenGL 3.3 core program, with the command its comment gives.
+    const std::string gl33 = dir + "/prog-gl33.c";
+    ASSERT_TRUE(ui.app().export_file(gl33, ExportFormat::Gl33, 320, 240)) << ui.app().status();
+    ExportOptions go;
+    go.format = ExportFormat::Gl33;
+    go.width = 320;
+    go.height = 240;
+    EXPECT_EQ(slurp(gl33), export_code(ui.scene(), go));
+    const RunResult core = run(c_compiler() + " -std=c99 -Wall -Wextra -Werror " + gl33 + " -lglfw -lGL -lm -o " + dir + "/prog-gl33");
+    EXPECT_EQ(core.status, 0) << core.err;
+    EXPECT_NE(ui.app().status().find("an OpenGL 3.3 core program, 320x240"), std::string::npos) << ui.app().status();
 }
 
 TEST(UiExport, APathThatCannotBeWrittenShowsAnErrorAndWritesNothing) {

@@ -230,7 +230,7 @@ private:
     FileDialog dialog_kind_ = FileDialog::None, dialog_request_ = FileDialog::None;
     char dialog_path_[1024] = {};
     std::string dialog_error_, dialog_default_;
-    int export_format_ = 0, export_size_[2] = {512, 512};
+    int export_format_ = 0, export_size_[2] = {512, 512};  // export_format_: an ExportFormat
     std::string session_path_;      // the file Ctrl+S writes (opened from or last saved to)
     struct PendingPng {
         std::string path;

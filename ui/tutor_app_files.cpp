@@ -181,9 +181,10 @@ bool TutorApp::export_file(const std::string& path, ExportFormat format, int wid
         const std::string code = export_code(active().scene(), eo);
         write_export_file(path, code);
         set_note("Wrote " + path + ": " +
-                 (format == ExportFormat::Glut
-                      ? "a GLUT program, " + std::to_string(width) + "x" + std::to_string(height)
-                      : std::string("the snippet")) +
+                 (format == ExportFormat::Glut   ? "a GLUT program, " + std::to_string(width) + "x" + std::to_string(height)
+                  : format == ExportFormat::Gl33 ? "an OpenGL 3.3 core program, " + std::to_string(width) + "x" +
+                                                       std::to_string(height)
+                                                 : std::string("the snippet")) +
                  ", " + std::to_string(count_lines(code)) + " lines");
         return true;
     } catch (const std::exception& e) {
@@ -270,8 +271,7 @@ void TutorApp::open_dialog(FileDialog kind) {
     case FileDialog::Export:
         export_size_[0] = std::max(1, screen_viewport_.width);
         export_size_[1] = std::max(1, screen_viewport_.height);
-        dialog_default_ = suggested_export_filename(active().scene(), export_format_ ? ExportFormat::Glut
-                                                                                     : ExportFormat::Snippet);
+        dialog_default_ = suggested_export_filename(active().scene(), static_cast<ExportFormat>(export_format_));
         break;
     case FileDialog::ScreenPng: dialog_default_ = next_png_name(false); break;
     case FileDialog::WindowPng: dialog_default_ = next_png_name(true); break;
@@ -317,15 +317,13 @@ void TutorApp::file_dialog() {
         ImGui::RadioButton("Snippet (inside a function body)", &export_format_, 0);
         ImGui::SameLine();
         ImGui::RadioButton("Complete GLUT program", &export_format_, 1);
+        ImGui::RadioButton("Complete OpenGL 3.3 core program: the same picture from shaders (GLFW)", &export_format_, 2);
         if (export_format_ != before) {
             // Follow the format with the suggested name unless the student typed one.
-            const std::string old_name = suggested_export_filename(
-                active().scene(), before ? ExportFormat::Glut : ExportFormat::Snippet);
+            const std::string old_name = suggested_export_filename(active().scene(), static_cast<ExportFormat>(before));
             if (dialog_path_ == old_name)
                 std::snprintf(dialog_path_, sizeof dialog_path_, "%s",
-                              suggested_export_filename(active().scene(), export_format_
-                                                                              ? ExportFormat::Glut
-                                                                              : ExportFormat::Snippet)
+                              suggested_export_filename(active().scene(), static_cast<ExportFormat>(export_format_))
                                   .c_str());
         }
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
@@ -361,7 +359,7 @@ void TutorApp::file_dialog() {
         case FileDialog::SaveSession: ok = save_session(path); break;
         case FileDialog::OpenFile: ok = open_file(path); break;
         case FileDialog::Export:
-            ok = export_file(path, export_format_ ? ExportFormat::Glut : ExportFormat::Snippet,
+            ok = export_file(path, static_cast<ExportFormat>(export_format_),
                              export_size_[0], export_size_[1]);
             break;
         case FileDialog::ScreenPng:
