@@ -345,9 +345,11 @@ void draw_lights(const Scene& s) {
 void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam,
                                float screen_aspect, bool show_model) {
     Entry& e = entry(s.model);
+    // Saved before the viewport's scissor is switched on, so that the pop leaves it off (as the
+    // screen view does): a scissor left on would confine the caller's next full clear.
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
     begin_viewport(vp);
     const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
-    glPushAttrib(GL_ALL_ATTRIB_BITS);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(glm::value_ptr(cam.projection(aspect)));
     // The scene's own lighting code, run under the world camera. The split view is a screen

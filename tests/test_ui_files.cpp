@@ -145,6 +145,34 @@ TEST(UiAllCode, ShowsTheWholeProgramInOrderAndItsNumbersDrag) {
 
 // ---- the "Shader version" page -----------------------------------------------------------
 
+// On the page the screen view is drawn by the page's own shaders: the same picture.
+TEST(UiShaderVersion, TheScreenViewIsDrawnByTheShadersAndLooksTheSame) {
+    UiHarness ui(1280, 800);
+    ui.app().apply_preset("Brass");
+    ui.frames(3);
+    EXPECT_EQ(layout(ui)["screen_pipeline"], "fixed");
+    const Image fixed = ui.pixels();
+    ui.app().key(ui::Key::V);
+    ui.frames(3);
+    EXPECT_EQ(layout(ui)["screen_pipeline"], "gl33") << ui.app().status();
+    const Image shaders = ui.pixels();
+    const ui::Rect r = ui.app().layout().screen;
+    // Below the view's label, which says who draws it.
+    int worst = 0, lit = 0;
+    for (int y = static_cast<int>(r.y) + 30; y < static_cast<int>(r.y + r.h); ++y)
+        for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.w); ++x)
+            for (int c = 0; c < 3; ++c) {
+                worst = std::max(worst, std::abs(int(fixed.at(x, y)[c]) - int(shaders.at(x, y)[c])));
+                lit += c == 0 && fixed.at(x, y)[0] > 80;
+            }
+    EXPECT_LE(worst, 1);
+    EXPECT_GT(lit, 1000) << "the model is in view";
+    // Any other page: fixed function again.
+    ui.app().key(ui::Key::V);
+    ui.frames(2);
+    EXPECT_EQ(layout(ui)["screen_pipeline"], "fixed");
+}
+
 TEST(UiShaderVersion, ShowsEachCallAboveItsUniformAndTheShadersAndItsNumbersDrag) {
     UiHarness ui(1920, 1200);  // the whole lighting code in view, glShadeModel included
     ui.app().key(ui::Key::V);

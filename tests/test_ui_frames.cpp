@@ -5,6 +5,8 @@
 // turns the model, the world view or a number by the pointer's jump to it.
 #include <gtest/gtest.h>
 
+#include "core/state_json.h"
+
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -218,4 +220,34 @@ TEST(UiMenus, EveryMenuIsReachableInASmallWindow) {
             EXPECT_TRUE(find(menus(), label)["open"].get<bool>()) << where << ": hovering " << label << " opens it";
         }
     }
+}
+
+// A frame leaves nothing of the frame before it: after a page change moves the command
+// window, the window's pixels are those of a tutor that opened on that page. (The world view
+// once left the scissor test on, and the next frame's full clear then cleared only its box:
+// the old views and text showed through the new command window.)
+TEST(UiFrames, APageChangeLeavesNoTraceOfTheLayoutBefore) {
+    Image switched, direct;
+    ui::AppOptions opt;
+    opt.skip_unchanged_frames = true;  // as the window: the last frame drawn stays on screen
+    {
+        UiHarness ui(1280, 800, opt);
+        ui.frames(4);
+        ui.app().key(ui::Key::C);
+        ui.frames(6);
+        switched = ui.pixels();
+    }
+    {
+        ui::AppOptions on_all_code = opt;
+        on_all_code.session = Session{};
+        on_all_code.session->pages[0] = "all_code";
+        UiHarness ui(1280, 800, on_all_code);
+        ASSERT_EQ(ui.app().active().page, ui::Page::AllCode);
+        ui.frames(6);
+        direct = ui.pixels();
+    }
+    ASSERT_EQ(switched.rgba.size(), direct.rgba.size());
+    long differ = 0;
+    for (size_t i = 0; i < switched.rgba.size(); ++i) differ += switched.rgba[i] != direct.rgba[i];
+    EXPECT_EQ(differ, 0) << "bytes that differ between switching to All code and opening on it";
 }

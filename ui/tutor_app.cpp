@@ -348,6 +348,7 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     const ImGuiStyle& style = ImGui::GetStyle();
     const ImVec4& bg = style.Colors[ImGuiCol_WindowBg];
     glClearColor(bg.x, bg.y, bg.z, 1);
+    glDisable(GL_SCISSOR_TEST);  // the whole buffer, whatever the last frame left on
     glClear(GL_COLOR_BUFFER_BIT);
     clear_rect(layout_.menu, style.Colors[ImGuiCol_MenuBarBg], fb_width, fb_height);
     draw_views_cached(keys);
@@ -414,6 +415,7 @@ ViewKey TutorApp::view_key(bool world, int fb_w, int fb_h) {
     k.viewport = to_gl(world ? layout_.world : layout_.screen, fb_w, fb_h);
     k.line_width = lecture_ ? 2.5f * content_scale_ : content_scale_;
     k.renderer_generation = renderer_.generation();
+    k.gl33 = !world && screen_by_gl33();
     if (world) {
         const Viewport screen = to_gl(layout_.screen, fb_w, fb_h);
         k.camera = ts.world_camera;
@@ -437,13 +439,26 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys) {
             continue;
         }
         glLineWidth(key.line_width);
+        bool drawn_by_gl33 = false;
+        if (key.gl33) {
+            try {
+                gl33_.draw_screen_view(key.scene, key.viewport);
+                drawn_by_gl33 = true;
+            } catch (const ModelError&) {
+                throw;
+            } catch (const std::exception& e) {
+                gl33_failed_ = true;  // no GLSL 3.30 here: fixed function draws from now on
+                set_status(std::string("The shader version's screen view is drawn by fixed function: ") + e.what());
+            }
+        }
         if (world)
             renderer_.draw_world_view(key.scene, key.viewport, key.camera, key.screen_aspect, key.show_model);
-        else
+        else if (!drawn_by_gl33)
             renderer_.draw_screen_view(key.scene, key.viewport);
         // The render may have built a program or geometry: key it by what it was drawn with.
         ViewKey drawn = key;
         drawn.renderer_generation = renderer_.generation();
+        drawn.gl33 = drawn_by_gl33;
         if (last_rendered_[v] && *last_rendered_[v] == drawn) {
             cache.store(drawn);
             last_rendered_[v].reset();
@@ -451,6 +466,10 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys) {
             last_rendered_[v] = drawn;
         }
     }
+}
+
+bool TutorApp::screen_by_gl33() const {
+    return !gl33_failed_ && tutors_[static_cast<size_t>(active_)]->page == Page::ShaderVersion;
 }
 
 void TutorApp::clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const {
@@ -832,7 +851,8 @@ void TutorApp::view_panel(const char* id, const Rect& r, bool screen) {
     // The view's name in its corner, with a shadow so it reads on any clear colour.
     const char* label = !screen            ? "World-space view (drag: orbit, wheel: zoom)"
                         : inspector_.mode ? "Screen-space view (inspector: click or drag to read a pixel; i: off)"
-                                          : "Screen-space view (drag: rotate the model, click: inspect)";
+                        : screen_by_gl33() ? "Screen-space view, drawn by the shaders of the Shader version"
+                                           : "Screen-space view (drag: rotate the model, click: inspect)";
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 at(r.x + 8, r.y + 6);
     dl->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), label);
@@ -877,6 +897,7 @@ std::string TutorApp::layout_json() const {
     j["tutor"] = tutor_name(active_);
     const TutorState& ts = *tutors_[static_cast<int>(active_)];
     j["page"] = page_title(ts.page);
+    j["screen_pipeline"] = screen_by_gl33() ? "gl33" : "fixed";
     j["lecture"] = lecture_;
     j["content_scale"] = content_scale_;
     j["window"] = {io.DisplaySize.x, io.DisplaySize.y};

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/gl33.h"
 #include "core/render.h"
 #include "core/scene.h"
 #include "core/state_json.h"
@@ -212,6 +213,11 @@ private:
     std::string font_path_;
     Fonts fonts_;
     Renderer renderer_;
+    // The Shader version page's screen view: the same picture from its own shaders. Off for
+    // good (fixed function draws, and the status line says why) if they do not build here.
+    Gl33Renderer gl33_;
+    bool gl33_failed_ = false;
+    bool screen_by_gl33() const;
     CommandWindow command_;
     LecturePanel lecture_panel_;
     InspectorPanel inspector_;

@@ -21,6 +21,7 @@ struct ViewKey {
     Viewport viewport;
     float line_width = 1;
     unsigned renderer_generation = 0;  // Renderer::generation(): its programs and geometry
+    bool gl33 = false;                 // the screen view drawn by the GLSL 3.30 emulator
     // The world view only.
     WorldCamera camera{};
     float screen_aspect = 1;
