@@ -123,6 +123,36 @@ const char* fn_name(GlFn f) {
     }
 }
 
+// gluPerspective's arguments and the closing ");\n".
+void perspective_arguments(Out& o, const GlCall& c) {
+    o.number(c.v[0], "camera.fovy", 0);
+    o.put(", ");
+    if (o.opt.perspective_aspect.empty())
+        o.number(c.v[1], "", 0);  // the viewport's aspect ratio, not a parameter
+    else
+        o.put(o.opt.perspective_aspect);
+    o.put(", ");
+    o.number(c.v[2], "camera.near", 0);
+    o.put(", ");
+    o.number(c.v[3], "camera.far", 0);
+    o.put(");\n");
+}
+
+// gluLookAt's nine numbers, a row each for eye, center and up, after `head`.
+void look_at_rows(Out& o, const GlCall& c, const std::string& head) {
+    static const char* parts[3] = {"camera.eye", "camera.center", "camera.up"};
+    static const char* notes[3] = {"  /* eye */", "  /* center */", "  /* up */"};
+    for (int r = 0; r < 3; ++r) {
+        o.put(r == 0 ? head : std::string(head.size(), ' '));
+        for (int k = 0; k < 3; ++k) {
+            if (k) o.put(", ");
+            o.number(c.v[r * 3 + k], parts[r], k);
+        }
+        o.put(r < 2 ? "," : ");");
+        o.put(std::string(notes[r]) + "\n");
+    }
+}
+
 void print_call(Out& o, const std::vector<GlCall>& calls, size_t i) {
     const GlCall& c = calls[i];
     o.current_call = static_cast<int>(i);
@@ -140,32 +170,9 @@ void print_call(Out& o, const std::vector<GlCall>& calls, size_t i) {
     case GlFn::LoadIdentity: o.put("glLoadIdentity();\n"); break;
     case GlFn::Perspective:
         o.put("gluPerspective(");
-        o.number(c.v[0], "camera.fovy", 0);
-        o.put(", ");
-        if (o.opt.perspective_aspect.empty())
-            o.number(c.v[1], "", 0);  // the viewport's aspect ratio, not a parameter
-        else
-            o.put(o.opt.perspective_aspect);
-        o.put(", ");
-        o.number(c.v[2], "camera.near", 0);
-        o.put(", ");
-        o.number(c.v[3], "camera.far", 0);
-        o.put(");\n");
+        perspective_arguments(o, c);
         break;
-    case GlFn::LookAt: {
-        static const char* parts[3] = {"camera.eye", "camera.center", "camera.up"};
-        static const char* notes[3] = {"  /* eye */", "  /* center */", "  /* up */"};
-        for (int r = 0; r < 3; ++r) {
-            o.put(r == 0 ? "gluLookAt(" : "          ");
-            for (int k = 0; k < 3; ++k) {
-                if (k) o.put(", ");
-                o.number(c.v[r * 3 + k], parts[r], k);
-            }
-            o.put(r < 2 ? "," : ");");
-            o.put(std::string(notes[r]) + "\n");
-        }
-        break;
-    }
+    case GlFn::LookAt: look_at_rows(o, c, "gluLookAt("); break;
     case GlFn::PushMatrix: o.put("glPushMatrix();\n"); break;
     case GlFn::PopMatrix: o.put("glPopMatrix();\n"); break;
     case GlFn::Rotatef: {
@@ -322,34 +329,12 @@ void print_call_gl33(Out& o, const std::vector<GlCall>& calls, size_t i) {
     case GlFn::Perspective:
         was("gluPerspective(fovy, aspect, near, far);");
         o.put("mat4_perspective(" + m + ", ");
-        o.number(c.v[0], "camera.fovy", 0);
-        o.put(", ");
-        if (o.opt.perspective_aspect.empty())
-            o.number(c.v[1], "", 0);
-        else
-            o.put(o.opt.perspective_aspect);
-        o.put(", ");
-        o.number(c.v[2], "camera.near", 0);
-        o.put(", ");
-        o.number(c.v[3], "camera.far", 0);
-        o.put(");\n");
+        perspective_arguments(o, c);
         break;
-    case GlFn::LookAt: {
+    case GlFn::LookAt:
         was("gluLookAt(eye, center, up);");
-        static const char* parts[3] = {"camera.eye", "camera.center", "camera.up"};
-        static const char* notes[3] = {"  /* eye */", "  /* center */", "  /* up */"};
-        const std::string head = "mat4_look_at(" + m + ", ";
-        for (int r = 0; r < 3; ++r) {
-            o.put(r == 0 ? head : std::string(head.size(), ' '));
-            for (int k = 0; k < 3; ++k) {
-                if (k) o.put(", ");
-                o.number(c.v[r * 3 + k], parts[r], k);
-            }
-            o.put(r < 2 ? "," : ");");
-            o.put(std::string(notes[r]) + "\n");
-        }
+        look_at_rows(o, c, "mat4_look_at(" + m + ", ");
         break;
-    }
     case GlFn::PushMatrix:
         was("glPushMatrix();");
         o.put("mat4_copy(saved_" + m + ", " + m + ");\n");
