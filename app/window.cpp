@@ -94,6 +94,17 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     }
 }
 
+// A button ImGui last saw down that is up now: a click whose press and release were both taken
+// before the frame that saw the press (ImGui's GLFW backend keeps a press for one frame). The
+// release was consumed with it, so no event is left to wake the loop: one more frame must be
+// built for ImGui to see the release (and so the click, which opens the inspector).
+bool imgui_has_a_release_to_see(GLFWwindow* w) {
+    const ImGuiIO& io = ImGui::GetIO();
+    for (int b = 0; b < 3; ++b)
+        if (io.MouseDown[b] && glfwGetMouseButton(w, b) != GLFW_PRESS) return true;
+    return false;
+}
+
 void on_drop(GLFWwindow* w, int count, const char** paths) {
     WindowState& ws = state_of(w);
     if (ws.app && count > 0) ws.app->drop_file(paths[0]);
@@ -215,7 +226,8 @@ int run_window(const WindowOptions& opt) {
         double last_build = -1e9;
         try {
             while (!glfwWindowShouldClose(win)) {
-                const bool busy = opt.screenshot || quiet < 2 || app.settling() || app.animating();
+                const bool busy = opt.screenshot || quiet < 2 || app.settling() || app.animating() ||
+                                  imgui_has_a_release_to_see(win);
                 if (!busy) {
                     glfwWaitEvents();  // idle: sleep until input
                     quiet = 0;
