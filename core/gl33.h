@@ -30,10 +30,15 @@
 
 namespace gt {
 
+// The version line (and precision statements) per target: desktop GLSL 3.30 core, and GLSL ES
+// 3.00 for WebGL 2, which takes the same source.
+inline constexpr const char* kGlsl330Header = "#version 330 core";
+inline constexpr const char* kGlslEs300Header = "#version 300 es\nprecision highp float;\nprecision highp int;";
+
 // The two stages' GLSL, starting with `version_line` (desktop: "#version 330 core"); the lighting
 // function and the uniforms it reads come first in both.
-std::string gl33_vertex_source(const std::string& version_line = "#version 330 core");
-std::string gl33_fragment_source(const std::string& version_line = "#version 330 core");
+std::string gl33_vertex_source(const std::string& version_line = kGlsl330Header);
+std::string gl33_fragment_source(const std::string& version_line = kGlsl330Header);
 // The shared part alone (uniforms and lit_color), as the Shader version page shows it first,
 // and each stage's own part (what follows it in that stage).
 const char* gl33_lighting_source();

@@ -228,6 +228,22 @@ TEST(Gl33Emulator, AWrongEmulatorFailsTheComparison) {
     }
 }
 
+// The same source as GLSL ES 3.00 (WebGL 2's language; Mesa takes it through
+// ARB_ES3_compatibility) builds and draws the same picture, bit for bit.
+TEST(Gl33Emulator, TheSameSourceAsGlslEs300DrawsTheSamePicture) {
+    OffscreenContext core(kW, kH, GlProfile::Core33);
+    Gl33Renderer desktop, es;
+    es.set_sources(gl33_vertex_source(kGlslEs300Header), gl33_fragment_source(kGlslEs300Header));
+    ASSERT_TRUE(es.ready()) << es.log();
+    for (const Scene& s : truth_scenes(12)) {
+        desktop.draw_screen_view(s, {0, 0, kW, kH});
+        const Image a = core.read_pixels();
+        es.draw_screen_view(s, {0, 0, kW, kH});
+        const Image b = core.read_pixels();
+        EXPECT_EQ(compare_rgb(a, b).worst, 0);
+    }
+}
+
 TEST(Gl33Emulator, RenderPipelineGl33DrawsWhatFixedFunctionDraws) {
     const std::string dir = temp_dir() + "/gl33_cli";
     std::filesystem::create_directories(dir);
