@@ -851,7 +851,7 @@ void TutorApp::view_panel(const char* id, const Rect& r, bool screen) {
     // The view's name in its corner, with a shadow so it reads on any clear colour.
     const char* label = !screen            ? "World-space view (drag: orbit, wheel: zoom)"
                         : inspector_.mode ? "Screen-space view (inspector: click or drag to read a pixel; i: off)"
-                        : screen_by_gl33() ? "Screen-space view, drawn by the shaders of the Shader version"
+                        : screen_by_gl33() ? "Screen-space view (drawn by these shaders)"
                                            : "Screen-space view (drag: rotate the model, click: inspect)";
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 at(r.x + 8, r.y + 6);
