@@ -267,10 +267,6 @@ void upload(const Locations& u, const TracedGlState& st) {
     glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
 }
 
-std::string cache_key(const ModelChoice& m) {
-    return is_builtin_model(m.name) ? m.name + "#" + std::to_string(m.tessellation) : m.name;
-}
-
 }  // namespace
 
 struct Gl33Renderer::Gpu {
@@ -318,7 +314,7 @@ bool Gl33Renderer::ready() {
 
 void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
     if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
-    const std::string key = cache_key(s.model);
+    const std::string key = model_cache_key(s.model);
     auto it = gpu_->meshes.find(key);
     if (it == gpu_->meshes.end()) {
         MeshBuffers b;

@@ -61,6 +61,9 @@ Mesh make_builtin_model(const std::string& name, int tessellation);
 // Loads a Wavefront OBJ (and its MTL) and unitizes it. Throws ModelError.
 Mesh load_obj_model(const std::string& path);
 
+// What identifies the mesh a ModelChoice loads, for caches: the name, and a built-in's tessellation.
+std::string model_cache_key(const ModelChoice& m);
+
 // The model a ModelChoice names: a built-in, a classic model, or an OBJ path. Throws ModelError.
 Mesh load_model(const ModelChoice& choice);
 

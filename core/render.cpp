@@ -128,10 +128,6 @@ std::vector<GlCall> Renderer::screen_calls(const Scene& s, const Viewport& vp) {
 
 namespace {
 
-std::string cache_key(const ModelChoice& m) {
-    return is_builtin_model(m.name) ? m.name + "#" + std::to_string(m.tessellation) : m.name;
-}
-
 void apply_group_material(const Material& m) {
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, m.ambient.data());
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m.diffuse.data());
@@ -169,7 +165,7 @@ void end_viewport() { glDisable(GL_SCISSOR_TEST); }
 }  // namespace
 
 Renderer::Entry& Renderer::entry(const ModelChoice& m) {
-    const std::string key = cache_key(m);
+    const std::string key = model_cache_key(m);
     auto it = cache_.find(key);
     if (it != cache_.end()) return *it->second;
     auto e = std::make_unique<Entry>();

@@ -386,6 +386,10 @@ Mesh make_builtin_model(const std::string& name, int tessellation) {
     return m;
 }
 
+std::string model_cache_key(const ModelChoice& m) {
+    return is_builtin_model(m.name) ? m.name + "#" + std::to_string(m.tessellation) : m.name;
+}
+
 Mesh load_model(const ModelChoice& choice) {
     if (is_builtin_model(choice.name)) return make_builtin_model(choice.name, choice.tessellation);
     if (is_classic_model(choice.name)) return load_obj_model(classic_model_path(choice.name));
