@@ -85,8 +85,10 @@ add_library(gltutor_core STATIC
   core/gl_calls.cpp
   core/glmath.cpp
   core/execute.cpp
+  core/execute_gl.cpp
   core/printer.cpp
   core/export.cpp
+  core/views.cpp
   core/render.cpp
   core/phong.cpp
   core/gl33.cpp

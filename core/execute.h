@@ -54,8 +54,11 @@ TracedGlState trace_gl_state(const std::vector<GlCall>& calls);
 // Matrices are built as GL builds them (glmath.h), in float.
 class GlStateTracker {
 public:
-    GlStateTracker();
+    // modelview_base: what a modelview glLoadIdentity loads, as ExecuteOptions::modelview_base.
+    explicit GlStateTracker(std::optional<glm::mat4> modelview_base = std::nullopt);
     void apply(const GlCall& c);
+    // glLoadMatrixf on the projection stack (the world view's own projection).
+    void load_projection(const glm::mat4& m);
     // The state now; its projection and modelview are the current tops of the stacks.
     const TracedGlState& state() const { return st_; }
     // Changes the current material as glMaterialfv(face, ...) would (an OBJ group's material).
@@ -64,6 +67,7 @@ public:
 private:
     TracedGlState st_;
     std::vector<glm::mat4> modelview_{glm::mat4(1.0f)}, projection_{glm::mat4(1.0f)};
+    std::optional<glm::mat4> modelview_base_;
     uint32_t matrix_mode_;
     glm::mat4& top();
 };

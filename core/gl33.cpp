@@ -170,11 +170,6 @@ std::string gl33_fragment_source(const std::string& version_line) {
 
 namespace {
 
-struct MeshBuffers {
-    GLuint vao = 0, positions = 0, normals = 0, indices = 0;
-    Mesh mesh;
-};
-
 // Uniform locations, looked up once.
 struct Locations {
     GLint lighting, color, normalize_normals, per_pixel, flat_shading, local_viewer, two_side, lmodel_Ka;
@@ -267,38 +262,85 @@ void upload(const Locations& u, const TracedGlState& st) {
     glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
 }
 
+
+// The world view's overlay: unlit lines and points of one colour per batch.
+const char* overlay_vertex_main() {
+    return R"(uniform mat4 view_projection;
+uniform float point_size;
+layout(location = 0) in vec3 position;
+void main() {
+    gl_Position = view_projection * vec4(position, 1.0);
+    gl_PointSize = point_size;
+}
+)";
+}
+
+const char* overlay_fragment_main() {
+    return R"(uniform vec4 color;
+out vec4 frag_color;
+void main() { frag_color = color; }
+)";
+}
+
 }  // namespace
+
+struct Gl33Renderer::MeshBuffers {
+    GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+    GLuint edges = 0;  // each triangle's three edges as GL_LINES (no glPolygonMode), made on first use
+    Mesh mesh;
+};
 
 struct Gl33Renderer::Gpu {
     GLuint program = 0;
     std::unique_ptr<Locations> u;
     std::map<std::string, MeshBuffers> meshes;
+    // The overlay's program and its one streamed buffer; built with the main program.
+    GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
+    GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
 };
 
-Gl33Renderer::Gl33Renderer()
-    : gpu_(std::make_unique<Gpu>()), vs_(gl33_vertex_source()), fs_(gl33_fragment_source()) {}
+Gl33Renderer::Gl33Renderer(bool polygon_mode)
+    : gpu_(std::make_unique<Gpu>()), vs_(gl33_vertex_source()), fs_(gl33_fragment_source()),
+      polygon_mode_(polygon_mode) {
+    if (!polygon_mode) {  // OpenGL ES: WebGL 2's language
+        vs_ = gl33_vertex_source(kGlslEs300Header);
+        fs_ = gl33_fragment_source(kGlslEs300Header);
+    }
+}
+
+Gl33Renderer::~Gl33Renderer() = default;  // GL objects die with their context
+
+namespace {
+void delete_programs(GLuint& program, GLuint& overlay) {
+    if (program) glDeleteProgram(program);
+    if (overlay) glDeleteProgram(overlay);
+    program = overlay = 0;
+}
+}  // namespace
 
 void Gl33Renderer::set_sources(std::string vertex, std::string fragment) {
-    if (gpu_->program) glDeleteProgram(gpu_->program);
-    gpu_->program = 0;
+    delete_programs(gpu_->program, gpu_->overlay);
     gpu_->u.reset();
     tried_ = false;
     vs_ = std::move(vertex);
     fs_ = std::move(fragment);
+    ++generation_;
 }
-Gl33Renderer::~Gl33Renderer() = default;  // GL objects die with their context
 
 void Gl33Renderer::clear_cache() {
     for (auto& [key, b] : gpu_->meshes) {
         glDeleteVertexArrays(1, &b.vao);
-        const GLuint buffers[3] = {b.positions, b.normals, b.indices};
-        glDeleteBuffers(3, buffers);
+        const GLuint buffers[4] = {b.positions, b.normals, b.indices, b.edges};
+        glDeleteBuffers(b.edges ? 4 : 3, buffers);
     }
     gpu_->meshes.clear();
-    if (gpu_->program) glDeleteProgram(gpu_->program);
-    gpu_->program = 0;
+    delete_programs(gpu_->program, gpu_->overlay);
+    if (gpu_->overlay_vao) glDeleteVertexArrays(1, &gpu_->overlay_vao);
+    if (gpu_->overlay_vbo) glDeleteBuffers(1, &gpu_->overlay_vbo);
+    gpu_->overlay_vao = gpu_->overlay_vbo = 0;
     gpu_->u.reset();
     tried_ = false;
+    ++generation_;
 }
 
 bool Gl33Renderer::ready() {
@@ -308,59 +350,65 @@ bool Gl33Renderer::ready() {
         log_ = b.log;
         gpu_->program = b.program;
         if (b.program) gpu_->u = std::make_unique<Locations>(b.program);
+        // The overlay takes the main program's version line (and precision statements).
+        const std::string header = vs_.substr(0, vs_.find(gl33_lighting_source()));
+        const ShaderBuild o = build_program(header + overlay_vertex_main(), header + overlay_fragment_main());
+        if (!o.program) log_ += o.log;
+        gpu_->overlay = o.program;
+        if (o.program) {
+            gpu_->overlay_view_projection = glGetUniformLocation(o.program, "view_projection");
+            gpu_->overlay_point_size = glGetUniformLocation(o.program, "point_size");
+            gpu_->overlay_color = glGetUniformLocation(o.program, "color");
+        }
     }
     return gpu_->program != 0;
 }
 
-void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
-    if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
-    const std::string key = model_cache_key(s.model);
-    auto it = gpu_->meshes.find(key);
-    if (it == gpu_->meshes.end()) {
-        MeshBuffers b;
-        b.mesh = load_model(s.model);  // throws ModelError; nothing is cached then
-        glGenVertexArrays(1, &b.vao);
-        glBindVertexArray(b.vao);
-        GLuint buffers[3];
-        glGenBuffers(3, buffers);
-        b.positions = buffers[0];
-        b.normals = buffers[1];
-        b.indices = buffers[2];
-        auto array = [](GLuint buffer, GLuint location, const std::vector<float>& data) {
-            glBindBuffer(GL_ARRAY_BUFFER, buffer);
-            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
-                         GL_STATIC_DRAW);
-            glEnableVertexAttribArray(location);
-            glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        };
-        array(b.positions, 0, b.mesh.positions);
-        array(b.normals, 1, b.mesh.normals);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.indices);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.mesh.indices.size() * sizeof(uint32_t)),
-                     b.mesh.indices.data(), GL_STATIC_DRAW);
-        glBindVertexArray(0);
-        glBindBuffer(GL_ARRAY_BUFFER, 0);
-        it = gpu_->meshes.emplace(key, std::move(b)).first;
-    }
-    const MeshBuffers& mb = it->second;
-    const bool obj_materials = draws_obj_materials(s);
+unsigned Gl33Renderer::program() { return ready() ? gpu_->program : 0; }
 
-    // A fresh context's raster state, as the fixed-function view starts from.
-    glViewport(vp.x, vp.y, vp.width, vp.height);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(vp.x, vp.y, vp.width, vp.height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glPolygonOffset(0, 0);
-    glDisable(GL_POLYGON_OFFSET_FILL);
+Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
+    const std::string key = model_cache_key(m);
+    auto it = gpu_->meshes.find(key);
+    if (it != gpu_->meshes.end()) return it->second;
+    MeshBuffers b;
+    b.mesh = load_model(m);  // throws ModelError; nothing is cached then
+    glGenVertexArrays(1, &b.vao);
+    glBindVertexArray(b.vao);
+    GLuint buffers[3];
+    glGenBuffers(3, buffers);
+    b.positions = buffers[0];
+    b.normals = buffers[1];
+    b.indices = buffers[2];
+    auto array = [](GLuint buffer, GLuint location, const std::vector<float>& data) {
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                     GL_STATIC_DRAW);
+        glEnableVertexAttribArray(location);
+        glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    };
+    array(b.positions, 0, b.mesh.positions);
+    array(b.normals, 1, b.mesh.normals);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.mesh.indices.size() * sizeof(uint32_t)),
+                 b.mesh.indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    return gpu_->meshes.emplace(key, std::move(b)).first->second;
+}
+
+const Mesh& Gl33Renderer::mesh(const ModelChoice& m) { return buffers(m).mesh; }
+
+void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuffers& mb,
+                       std::optional<glm::mat4> modelview_base, const glm::mat4* projection, bool draw_model) {
+    const bool obj_materials = draws_obj_materials(s);
     glUseProgram(gpu_->program);
     glBindVertexArray(mb.vao);
     const Locations& u = *gpu_->u;
-
-    GlStateTracker t;
-    for (const GlCall& c : Renderer::screen_calls(s, vp)) {
+    GLenum polygon_mode = GL_FILL;
+    GlStateTracker t(modelview_base);
+    if (projection) t.load_projection(*projection);
+    for (const GlCall& c : calls) {
+        if (projection && c.section == GlSection::Projection) continue;
         t.apply(c);
         switch (c.fn) {
         case GlFn::ClearColor: glClearColor(c.v[0], c.v[1], c.v[2], c.v[3]); break;
@@ -370,33 +418,153 @@ void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
             if (c.target == GL_DEPTH_TEST || c.target == GL_SCISSOR_TEST || c.target == GL_POLYGON_OFFSET_FILL)
                 (c.fn == GlFn::Enable ? glEnable : glDisable)(c.target);
             break;  // lighting, lights and GL_NORMALIZE are uniforms now (the tracker has them)
-        case GlFn::PolygonMode: glPolygonMode(GL_FRONT_AND_BACK, c.target); break;
+        case GlFn::PolygonMode:
+            polygon_mode = c.target;
+#ifndef __EMSCRIPTEN__
+            if (polygon_mode_) glPolygonMode(GL_FRONT_AND_BACK, c.target);
+#endif
+            break;
         case GlFn::PolygonOffset: glPolygonOffset(c.v[0], c.v[1]); break;
         case GlFn::Scissor:
             glScissor(static_cast<GLint>(c.v[0]), static_cast<GLint>(c.v[1]), static_cast<GLsizei>(c.v[2]),
                       static_cast<GLsizei>(c.v[3]));
             break;
-        case GlFn::DrawModel:
+        case GlFn::DrawModel: {
+            if (!draw_model) break;
             upload(u, t.state());
+            const bool edges = !polygon_mode_ && polygon_mode == GL_LINE;
+            if (edges && !mb.edges) {
+                std::vector<uint32_t> e;
+                e.reserve(mb.mesh.indices.size() * 2);
+                for (size_t i = 0; i + 2 < mb.mesh.indices.size(); i += 3)
+                    for (int k = 0; k < 3; ++k) {
+                        e.push_back(mb.mesh.indices[i + static_cast<size_t>(k)]);
+                        e.push_back(mb.mesh.indices[i + static_cast<size_t>((k + 1) % 3)]);
+                    }
+                glGenBuffers(1, &mb.edges);
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mb.edges);
+                glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(e.size() * sizeof(uint32_t)), e.data(),
+                             GL_STATIC_DRAW);
+            }
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : mb.indices);
             for (const MeshGroup& g : mb.mesh.groups) {
                 // An OBJ group's material changes the current material, as glMaterialfv would.
                 if (obj_materials && g.material) {
                     t.set_material(GL_FRONT_AND_BACK, *g.material);
                     upload_materials(u, t.state());
                 }
-                glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.index_count), GL_UNSIGNED_INT,
-                               reinterpret_cast<const void*>(static_cast<uintptr_t>(g.first_index) * sizeof(uint32_t)));
+                const size_t first = edges ? 2 * size_t{g.first_index} : g.first_index;
+                const GLsizei count = static_cast<GLsizei>(edges ? 2 * g.index_count : g.index_count);
+                glDrawElements(edges ? GL_LINES : GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(first * sizeof(uint32_t)));
             }
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mb.indices);  // the vertex array's own
             break;
+        }
         default: break;  // matrices, lights, materials: the tracker's
         }
     }
     glBindVertexArray(0);
     glUseProgram(0);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+namespace {
+
+// A fresh context's raster state, as the fixed-function views start from.
+void begin_view(const Viewport& vp) {
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(vp.x, vp.y, vp.width, vp.height);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glPolygonOffset(0, 0);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void end_view(bool polygon_mode) {
+#ifndef __EMSCRIPTEN__
+    if (polygon_mode) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+#endif
+    (void)polygon_mode;
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace
+
+void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
+    if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
+    MeshBuffers& mb = buffers(s.model);
+    begin_view(vp);
+#ifndef __EMSCRIPTEN__
+    if (polygon_mode_) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+#endif
+    run(s, screen_calls(s, vp), mb, std::nullopt, nullptr, true);
+    end_view(polygon_mode_);
+}
+
+void Gl33Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam, float screen_aspect,
+                                   bool show_model) {
+    if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
+    MeshBuffers& mb = buffers(s.model);
+    begin_view(vp);
+#ifndef __EMSCRIPTEN__
+    if (polygon_mode_) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+#endif
+    const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
+    const glm::mat4 projection = cam.projection(aspect);
+    // As Renderer::draw_world_view: the scene's own lighting code under the world camera, the
+    // fixed-function half of a split.
+    Scene ws = s;
+    if (ws.shading == Shading::Split) ws.shading = Shading::FixedFunction;
+    run(ws, screen_calls(ws, vp), mb, cam.view() * glm::inverse(view_matrix(s.camera)), &projection, show_model);
+#ifndef __EMSCRIPTEN__
+    if (polygon_mode_) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+#endif
+    draw_overlay(world_overlay(s, screen_aspect), projection * cam.view());
+    end_view(polygon_mode_);
+}
+
+void Gl33Renderer::draw_overlay(const std::vector<OverlayBatch>& batches, const glm::mat4& view_projection) {
+    if (!gpu_->overlay) return;
+    if (!gpu_->overlay_vao) {
+        glGenVertexArrays(1, &gpu_->overlay_vao);
+        glGenBuffers(1, &gpu_->overlay_vbo);
+        glBindVertexArray(gpu_->overlay_vao);
+        glBindBuffer(GL_ARRAY_BUFFER, gpu_->overlay_vbo);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    std::vector<glm::vec3> all;
+    for (const OverlayBatch& b : batches) all.insert(all.end(), b.vertices.begin(), b.vertices.end());
+    glBindVertexArray(gpu_->overlay_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu_->overlay_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(all.size() * sizeof(glm::vec3)), all.data(), GL_STREAM_DRAW);
+    glUseProgram(gpu_->overlay);
+    glUniformMatrix4fv(gpu_->overlay_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+#ifndef __EMSCRIPTEN__
+    glEnable(GL_PROGRAM_POINT_SIZE);  // OpenGL ES always takes gl_PointSize
+#endif
+    GLint first = 0;
+    for (const OverlayBatch& b : batches) {
+        glUniform4f(gpu_->overlay_color, b.colour.r, b.colour.g, b.colour.b, 1.0f);
+        glUniform1f(gpu_->overlay_point_size, b.point_size);
+        if (!b.depth_write) glDepthMask(GL_FALSE);
+        const GLenum mode = b.kind == OverlayBatch::Kind::Points     ? GL_POINTS
+                            : b.kind == OverlayBatch::Kind::LineLoop ? GL_LINE_LOOP
+                                                                     : GL_LINES;
+        glDrawArrays(mode, first, static_cast<GLsizei>(b.vertices.size()));
+        if (!b.depth_write) glDepthMask(GL_TRUE);
+        first += static_cast<GLint>(b.vertices.size());
+    }
+#ifndef __EMSCRIPTEN__
+    glDisable(GL_PROGRAM_POINT_SIZE);
+#endif
+    glBindVertexArray(0);
+    glUseProgram(0);
 }
 
 }  // namespace gt

@@ -20,12 +20,13 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gl_calls.h"
 #include "mesh.h"
-#include "render.h"
+#include "views.h"
 #include "scene.h"
 
 namespace gt {
@@ -49,15 +50,25 @@ const char* gl33_fragment_main();
 // context, or a compatibility context of 3.0 or later with GLSL 3.30).
 class Gl33Renderer {
 public:
-    Gl33Renderer();
+    // polygon_mode: whether glPolygonMode exists (desktop GL). Without it (OpenGL ES, WebGL)
+    // GL_LINE is drawn as each triangle's three edges with GL_LINES, which is what polygon
+    // mode GL_LINE rasterises.
+    explicit Gl33Renderer(bool polygon_mode = true);
     ~Gl33Renderer();
     Gl33Renderer(const Gl33Renderer&) = delete;
     Gl33Renderer& operator=(const Gl33Renderer&) = delete;
+
+    // The mesh for a model choice, loaded once and cached. Throws ModelError.
+    const Mesh& mesh(const ModelChoice& m);
 
     // What Renderer::draw_screen_view draws, drawn by the emulator: the viewport cleared with
     // the scene's clear colour and the model lit by its command list. Throws ModelError for a
     // model that does not load, std::runtime_error when the program does not build (log()).
     void draw_screen_view(const Scene& s, const Viewport& vp);
+    // What Renderer::draw_world_view draws: the scene's lighting under the orbiting camera,
+    // then the overlay of views.h (axes, eye, frustum, lights), unlit.
+    void draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam, float screen_aspect = 1.0f,
+                         bool show_model = true);
 
     // The compiler's and linker's messages of the last build; empty when it built cleanly.
     const std::string& log() const { return log_; }
@@ -66,16 +77,30 @@ public:
 
     // Replaces the shader sources (tests: a deliberately wrong emulator must fail the truth test).
     void set_sources(std::string vertex, std::string fragment);
+    const std::string& vertex_source() const { return vs_; }
+    const std::string& fragment_source() const { return fs_; }
+    // The program (0 when it does not build), as Renderer::phong_program: the emulator is the
+    // per-pixel program too (its per_pixel uniform).
+    unsigned program();
+    // Changes whenever the program or cached geometry change, as Renderer::generation().
+    unsigned generation() const { return generation_; }
 
     // Drops buffers and the program (call with the owning context current).
     void clear_cache();
 
 private:
-    struct Gpu;  // the program, its uniform locations, one vertex array per mesh
+    struct Gpu;  // the programs, their uniform locations, one vertex array per mesh
     std::unique_ptr<Gpu> gpu_;
     std::string log_;
     std::string vs_, fs_;
     bool tried_ = false;
+    bool polygon_mode_ = true;
+    unsigned generation_ = 0;
+    struct MeshBuffers;
+    MeshBuffers& buffers(const ModelChoice& m);
+    void run(const Scene& s, const std::vector<GlCall>& calls, MeshBuffers& mb, std::optional<glm::mat4> modelview_base,
+             const glm::mat4* projection, bool draw_model);
+    void draw_overlay(const std::vector<OverlayBatch>& batches, const glm::mat4& view_projection);
 };
 
 }  // namespace gt

@@ -28,60 +28,6 @@ struct Renderer::Entry {
     GLuint list_plain = 0;           // the scene's material for the whole model
 };
 
-glm::mat4 WorldCamera::view() const {
-    const float y = glm::radians(yaw), p = glm::radians(pitch);
-    const glm::vec3 eye(distance * std::cos(p) * std::sin(y), distance * std::sin(p),
-                        distance * std::cos(p) * std::cos(y));
-    return glm::lookAt(eye, glm::vec3(0), glm::vec3(0, 1, 0));
-}
-
-glm::mat4 WorldCamera::projection(float aspect) const {
-    return glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f);
-}
-
-glm::mat4 view_matrix(const Camera& c) {
-    return glm::mat4(glu_look_at(c.eye[0], c.eye[1], c.eye[2], c.center[0], c.center[1],
-                                 c.center[2], c.up[0], c.up[1], c.up[2]));
-}
-
-glm::mat4 model_rotation_matrix(const Scene& s) {
-    // glRotatef about x, then y, then z: M = Rx * Ry * Rz.
-    glm::mat4 m(1.0f);
-    m = glm::rotate(m, glm::radians(s.rotation[0]), glm::vec3(1, 0, 0));
-    m = glm::rotate(m, glm::radians(s.rotation[1]), glm::vec3(0, 1, 0));
-    m = glm::rotate(m, glm::radians(s.rotation[2]), glm::vec3(0, 0, 1));
-    return m;
-}
-
-glm::mat4 model_matrix(const Scene& s) {
-    return model_rotation_matrix(s) *
-           glm::scale(glm::mat4(1.0f), glm::vec3(s.model_scale[0], s.model_scale[1], s.model_scale[2]));
-}
-
-namespace {
-glm::vec3 marker_position(const glm::vec4& world) {
-    if (world.w != 0) return glm::vec3(world) / world.w;
-    const glm::vec3 d(world);
-    return (glm::length(d) > 0 ? glm::normalize(d) : glm::vec3(0, 0, 1)) * 3.0f;
-}
-}  // namespace
-
-glm::vec3 light_marker_position(const Scene& s, int light) {
-    const glm::vec4 eye = eye_lights(s)[static_cast<size_t>(light)].position;
-    return marker_position(glm::inverse(view_matrix(s.camera)) * eye);
-}
-
-glm::vec3 light_marker_colour(const Light& l) {
-    const glm::vec3 d(l.diffuse[0], l.diffuse[1], l.diffuse[2]);
-    const float m = std::max({d.r, d.g, d.b});
-    if (m <= 0.001f) return glm::vec3(0.6f);
-    return d * (std::max(m, 0.7f) / m);
-}
-
-glm::mat4 projection_matrix(const Camera& c, float aspect) {
-    return glm::mat4(glu_perspective(c.fovy, aspect, c.znear, c.zfar));
-}
-
 Renderer::Renderer() : phong_vs_(gt::phong_vertex_source()), phong_fs_(gt::phong_fragment_source()) {}
 Renderer::~Renderer() = default;  // display lists and programs die with their context
 
@@ -116,15 +62,7 @@ void Renderer::set_phong_sources(std::string vertex, std::string fragment) {
     ++generation_;
 }
 
-std::vector<GlCall> Renderer::screen_calls(const Scene& s, const Viewport& vp) {
-    LowerOptions lo;
-    lo.aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
-    lo.viewport_x = vp.x;
-    lo.viewport_y = vp.y;
-    lo.viewport_width = vp.width;
-    lo.viewport_height = vp.height;
-    return lower(s, lo);
-}
+std::vector<GlCall> Renderer::screen_calls(const Scene& s, const Viewport& vp) { return gt::screen_calls(s, vp); }
 
 namespace {
 
@@ -202,138 +140,20 @@ void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
 
 namespace {
 
-void line(const glm::vec3& a, const glm::vec3& b) {
-    glVertex3fv(glm::value_ptr(a));
-    glVertex3fv(glm::value_ptr(b));
-}
-
-void draw_axes() {
-    glBegin(GL_LINES);
-    glColor3f(0.9f, 0.3f, 0.3f);
-    line({0, 0, 0}, {1.5f, 0, 0});
-    glColor3f(0.3f, 0.9f, 0.3f);
-    line({0, 0, 0}, {0, 1.5f, 0});
-    glColor3f(0.3f, 0.5f, 1.0f);
-    line({0, 0, 0}, {0, 0, 1.5f});
-    glEnd();
-}
-
-// The eye as a small camera glyph, and the frustum as the NDC cube mapped back to the world.
-void draw_eye_and_frustum(const Scene& s, float aspect) {
-    const glm::mat4 view = view_matrix(s.camera);
-    const glm::mat4 eye_to_world = glm::inverse(view);
-    const Camera& cam = s.camera;
-    const glm::vec3 eye(cam.eye[0], cam.eye[1], cam.eye[2]);
-    const float focus = glm::length(glm::vec3(cam.center[0], cam.center[1], cam.center[2]) - eye);
-    const float t = std::tan(glm::radians(cam.fovy) * 0.5f);
-    // Corners of the frustum's cross-section at eye-space depth d, in world coordinates.
-    auto section = [&](float d, glm::vec3 out[4]) {
-        for (int i = 0; i < 4; ++i) {
-            const float sx = (i == 1 || i == 2) ? 1.0f : -1.0f, sy = i >= 2 ? 1.0f : -1.0f;
-            out[i] = glm::vec3(eye_to_world * glm::vec4(sx * d * t * aspect, sy * d * t, -d, 1));
-        }
-    };
-    auto loop = [](const glm::vec3 c[4]) {
-        glBegin(GL_LINE_LOOP);
-        for (int i = 0; i < 4; ++i) glVertex3fv(glm::value_ptr(c[i]));
+// The overlay's batches (views.h) as fixed function draws them: unlit, in immediate mode.
+void draw_overlay(const std::vector<OverlayBatch>& batches) {
+    for (const OverlayBatch& b : batches) {
+        glColor3fv(glm::value_ptr(b.colour));
+        glPointSize(b.point_size);
+        if (!b.depth_write) glDepthMask(GL_FALSE);
+        glBegin(b.kind == OverlayBatch::Kind::Points     ? GL_POINTS
+                : b.kind == OverlayBatch::Kind::LineLoop ? GL_LINE_LOOP
+                                                         : GL_LINES);
+        for (const glm::vec3& v : b.vertices) glVertex3fv(glm::value_ptr(v));
         glEnd();
-    };
-    glm::vec3 near_c[4], mid_c[4], far_c[4];
-    section(cam.znear, near_c);
-    const float mid = std::clamp(focus, cam.znear, cam.zfar);
-    section(mid, mid_c);
-    section(cam.zfar, far_c);
-    // Bright up to the point looked at; the rest of the way to the far plane dimmed, so the
-    // far plane (8 units away by default) does not swamp the picture.
-    glColor3f(1.0f, 0.85f, 0.3f);
-    loop(near_c);
-    loop(mid_c);
-    glBegin(GL_LINES);
-    for (int i = 0; i < 4; ++i) line(eye, mid_c[i]);
-    glEnd();
-    glColor3f(0.45f, 0.4f, 0.2f);
-    loop(far_c);
-    glBegin(GL_LINES);
-    for (int i = 0; i < 4; ++i) line(mid_c[i], far_c[i]);
-    // The viewing direction.
-    glColor3f(1.0f, 0.85f, 0.3f);
-    line(eye, eye + glm::vec3(eye_to_world * glm::vec4(0, 0, -mid, 0)));
-    glEnd();
-    glColor3f(1.0f, 1.0f, 1.0f);
-    glPointSize(9);
-    glBegin(GL_POINTS);
-    glVertex3fv(glm::value_ptr(eye));
-    glEnd();
-    glPointSize(1);
-}
-
-void draw_lights(const Scene& s) {
-    // Where the screen view's command list puts each light (in eye space), taken back to the
-    // world: the markers cannot disagree with the lighting, whatever the light space.
-    const glm::mat4 eye_to_world = glm::inverse(view_matrix(s.camera));
-    const auto eye = eye_lights(s);
-    for (int i = 0; i < kMaxLights; ++i) {
-        const Light& l = s.lights[i];
-        if (!l.enabled) continue;
-        const glm::vec4 p = eye_to_world * eye[static_cast<size_t>(i)].position;
-        const glm::vec3 dir = glm::mat3(eye_to_world) * eye[static_cast<size_t>(i)].spot_direction;
-        const glm::vec3 colour = light_marker_colour(l);
-        glColor3fv(glm::value_ptr(colour));
-        const glm::vec3 pos = marker_position(p);
-        if (p.w == 0) {
-            // A directional light: a line from far away toward the origin.
-            glBegin(GL_LINES);
-            line(pos, glm::vec3(0));
-            glEnd();
-            glPointSize(6);
-            glBegin(GL_POINTS);
-            glVertex3fv(glm::value_ptr(pos));
-            glEnd();
-            glPointSize(1);
-            continue;
-        }
-        // A drop line to the floor (y = 0) helps place the light in depth; the marker on top.
-        glBegin(GL_LINES);
-        glColor3f(0.6f, 0.6f, 0.3f);
-        line(pos, glm::vec3(pos.x, 0, pos.z));
-        glEnd();
-        // A dark rim under the marker so a pale light reads on the pale model.
-        glColor3f(0.05f, 0.05f, 0.05f);
-        glPointSize(13);
-        glDepthMask(GL_FALSE);  // the marker itself, at the same depth, must still pass
-        glBegin(GL_POINTS);
-        glVertex3fv(glm::value_ptr(pos));
-        glEnd();
-        glDepthMask(GL_TRUE);
-        glColor3fv(glm::value_ptr(colour));
-        glPointSize(10);
-        glBegin(GL_POINTS);
-        glVertex3fv(glm::value_ptr(pos));
-        glEnd();
-        glPointSize(1);
-        if (l.is_spot() && glm::length(dir) > 0) {
-            // The spot cone: a ring at distance 1.5 along the direction, at the cutoff angle.
-            const glm::vec3 d = glm::normalize(dir);
-            glm::vec3 a = glm::normalize(glm::cross(d, std::abs(d.y) < 0.9f ? glm::vec3(0, 1, 0)
-                                                                           : glm::vec3(1, 0, 0)));
-            glm::vec3 b = glm::cross(d, a);
-            const float len = 1.5f, r = len * std::tan(glm::radians(std::min(l.spot_cutoff, 89.0f)));
-            glColor3f(1.0f, 0.9f, 0.4f);
-            glBegin(GL_LINES);
-            for (int k = 0; k < 8; ++k) {
-                const float t = k * 0.785398f;
-                line(pos, pos + d * len + (a * std::cos(t) + b * std::sin(t)) * r);
-            }
-            glEnd();
-            glBegin(GL_LINE_LOOP);
-            for (int k = 0; k < 32; ++k) {
-                const float t = k * 0.19635f;
-                const glm::vec3 q = pos + d * len + (a * std::cos(t) + b * std::sin(t)) * r;
-                glVertex3fv(glm::value_ptr(q));
-            }
-            glEnd();
-        }
+        if (!b.depth_write) glDepthMask(GL_TRUE);
     }
+    glPointSize(1);
 }
 
 }  // namespace
@@ -365,9 +185,7 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixf(glm::value_ptr(cam.view()));
     glDisable(GL_LIGHTING);
-    draw_axes();
-    draw_eye_and_frustum(s, screen_aspect);
-    draw_lights(s);
+    draw_overlay(world_overlay(s, screen_aspect));
     end_viewport();
     glPopAttrib();
 }

@@ -8,28 +8,12 @@
 #include <string>
 #include <vector>
 
-#include <glm/mat4x4.hpp>
-
 #include "gl_calls.h"
 #include "mesh.h"
 #include "scene.h"
+#include "views.h"
 
 namespace gt {
-
-// An orbit camera for the world-space view.
-struct WorldCamera {
-    float yaw = 35;     // degrees about +y
-    float pitch = 25;   // degrees above the xz plane
-    float distance = 14;
-    bool operator==(const WorldCamera&) const = default;
-    glm::mat4 view() const;
-    glm::mat4 projection(float aspect) const;  // what draw_world_view loads
-};
-
-struct Viewport {
-    int x = 0, y = 0, width = 1, height = 1;  // GL window coordinates (origin bottom left)
-    bool operator==(const Viewport&) const = default;
-};
 
 // Builds and caches GPU-side geometry (display lists) per model; one per GL context.
 class Renderer {
@@ -77,19 +61,5 @@ private:
     std::map<std::string, std::unique_ptr<Entry>> cache_;
     Entry& entry(const ModelChoice& m);
 };
-
-// The scene camera's viewing matrix (gluLookAt) and projection (gluPerspective).
-glm::mat4 view_matrix(const Camera& c);
-glm::mat4 projection_matrix(const Camera& c, float aspect);
-// The model's rotation (glRotatef x, y, z), and with its glScalef: what the Model section does.
-glm::mat4 model_rotation_matrix(const Scene& s);
-glm::mat4 model_matrix(const Scene& s);
-// Where the world view draws light i's marker, in world coordinates: the eye-space position the
-// screen view's command list gives it, taken back through the viewing transform (a directional
-// light's marker sits 3 units out along its direction).
-glm::vec3 light_marker_position(const Scene& s, int light);
-// A light's marker colour in the world view (and in the UI's light buttons): its diffuse hue,
-// lifted so that a dim light still shows; grey for a black one (GL's default for lights 1..7).
-glm::vec3 light_marker_colour(const Light& l);
 
 }  // namespace gt

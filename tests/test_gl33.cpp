@@ -260,3 +260,92 @@ TEST(Gl33Emulator, RenderPipelineGl33DrawsWhatFixedFunctionDraws) {
     EXPECT_NE(bad.err.find("--pipeline gl21: legal: fixed, gl33"), std::string::npos) << bad.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
 }
+
+namespace {
+
+// The scenes of the world-view and no-polygon-mode tests: random states, a third of them
+// wireframe and a third with the lit surface under its wireframe.
+std::vector<Scene> world_scenes(int count) {
+    std::vector<Scene> out = truth_scenes(count);
+    for (size_t i = 0; i < out.size(); ++i)
+        out[i].polygon_mode = i % 3 == 0 ? PolygonMode::Line : i % 3 == 1 ? PolygonMode::FillAndLine : PolygonMode::Fill;
+    return out;
+}
+
+}  // namespace
+
+// The world view (the web page's, drawn by the emulator and its overlay program) against the
+// fixed-function renderer's: the model under the orbiting camera, the axes, the eye, the
+// frustum and each light's marker and spot cone, from the same batches (core/views.h).
+TEST(Gl33Emulator, TheWorldViewMatchesFixedFunction) {
+    constexpr int w = 160, h = 120;
+    OffscreenContext fixed(w, h), core(w, h, GlProfile::Core33);
+    Renderer ff;
+    Gl33Renderer emu;
+    const WorldCamera cams[3] = {{}, {120, 10, 11}, {-60, 50, 16}};
+    long differ = 0, over_one = 0, total = 0, overlay_pixels = 0;
+    int worst = 0, n = 0;
+    for (const Scene& s : world_scenes(36)) {
+        const WorldCamera& cam = cams[n++ % 3];
+        fixed.make_current();
+        ff.draw_world_view(s, {0, 0, w, h}, cam, 1.25f, n % 4 != 0);
+        const Image a = fixed.read_pixels();
+        core.make_current();
+        emu.draw_world_view(s, {0, 0, w, h}, cam, 1.25f, n % 4 != 0);
+        const Image b = core.read_pixels();
+        const Comparison c = compare_rgb(a, b);
+        worst = std::max(worst, c.worst);
+        differ += c.differ;
+        over_one += c.over_one;
+        total += w * h;
+        // The overlay is there: pixels of the frustum's bright yellow (1, 0.85, 0.3).
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (const Image* im : {&a, &b}) {
+                    const auto* p = im->at(x, y);
+                    overlay_pixels += p[0] == 255 && std::abs(p[1] - 217) <= 1 && std::abs(p[2] - 77) <= 1;
+                }
+        EXPECT_LE(c.worst, 1) << "scene " << n << ": " << scene_to_json(s);
+        if (const char* dump = std::getenv("GLTUTOR_GL33_DUMP"); dump && c.worst > 1) {
+            write_png(std::string(dump) + "/world" + std::to_string(n) + "_fixed.png", a);
+            write_png(std::string(dump) + "/world" + std::to_string(n) + "_gl33.png", b);
+        }
+    }
+    std::cout << "[gl33] world view: " << n << " scenes, " << total << " pixels, " << differ << " differ, " << over_one
+              << " by more than 1/255, worst " << worst << "/255; " << overlay_pixels << " frustum pixels in both\n";
+    EXPECT_GT(overlay_pixels, 100);
+}
+
+// Without glPolygonMode (OpenGL ES, WebGL) the emulator draws GL_LINE as each triangle's edges
+// with GL_LINES: the same pixels as polygon mode GL_LINE, for the wireframe and the overlay,
+// smooth and one-sided. Two things differ and are left out here: a line has no back face (a
+// two-sided wireframe is lit as front faces), and GL_FLAT takes a line's second vertex where a
+// triangle's edges all take its third.
+TEST(Gl33Emulator, WithoutPolygonModeTheWireframeIsTheSame) {
+    OffscreenContext core(kW, kH, GlProfile::Core33);
+    Gl33Renderer with_mode, edges(false);
+    long differ = 0, line_pixels = 0;
+    int worst = 0;
+    for (Scene s : world_scenes(24)) {
+        if (s.polygon_mode == PolygonMode::Fill) continue;
+        s.shade_model = ShadeModel::Smooth;
+        s.light_model.two_side = false;
+        with_mode.draw_screen_view(s, {0, 0, kW, kH});
+        const Image a = core.read_pixels();
+        edges.draw_screen_view(s, {0, 0, kW, kH});
+        const Image b = core.read_pixels();
+        const Comparison c = compare_rgb(a, b);
+        worst = std::max(worst, c.worst);
+        differ += c.differ;
+        if (const char* dump = std::getenv("GLTUTOR_GL33_DUMP"); dump && c.worst > 1) {
+            write_png(std::string(dump) + "/edges" + std::to_string(differ) + "_mode.png", a);
+            write_png(std::string(dump) + "/edges" + std::to_string(differ) + "_lines.png", b);
+        }
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x) line_pixels += a.at(x, y)[0] != a.at(0, 0)[0];
+    }
+    std::cout << "[gl33] GL_LINES for glPolygonMode(GL_LINE): " << differ << " pixels differ, worst " << worst
+              << "/255, " << line_pixels << " pixels drawn\n";
+    EXPECT_LE(worst, 1);
+    EXPECT_GT(line_pixels, 1000);
+}
