@@ -27,6 +27,12 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(GLTUTOR_WERROR)
   add_compile_options(-Werror)
 endif()
+
+# The web page (emcmake cmake, as scripts/web.sh runs it) is a build of its own.
+if(EMSCRIPTEN)
+  include(cmake/web.cmake)
+  return()
+endif()
 if(GLTUTOR_FUZZ)
   # Coverage instrumentation for everything the fuzzers reach, with ASan and UBSan watching.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
@@ -130,7 +136,7 @@ target_link_libraries(gltutor-headless PRIVATE gltutor_core PkgConfig::OSMESA CL
 target_compile_definitions(gltutor-headless PRIVATE GLTUTOR_HEADLESS=1)
 
 file(GLOB GLTUTOR_WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/window*.cpp)
-add_executable(gltutor app/main.cpp app/cli.cpp ${GLTUTOR_WINDOW_SOURCES})
+add_executable(gltutor app/main.cpp app/cli.cpp app/glfw_keys.cpp ${GLTUTOR_WINDOW_SOURCES})
 target_link_libraries(gltutor PRIVATE gltutor_core CLI11::CLI11 glfw OpenGL::GL)
 target_compile_definitions(gltutor PRIVATE GLTUTOR_HELPER_FROM_BINDIR="${GLTUTOR_HELPER_FROM_BINDIR}")
 if(GLTUTOR_HAVE_UI)

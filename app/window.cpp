@@ -24,6 +24,7 @@
 #include <memory>
 
 #include "app/cli.h"
+#include "app/glfw_keys.h"
 #include "core/image.h"
 #include "core/state_json.h"
 #include "ui/tutor_app.h"
@@ -42,56 +43,8 @@ WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGet
 
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     WindowState& ws = state_of(w);
-    if (!ws.app || (action != GLFW_PRESS && action != GLFW_REPEAT)) return;
-    if (mods & GLFW_MOD_CONTROL) {
-        // TutorApp ignores these while ImGui has a text field (a path being typed): there
-        // Ctrl+C copies the field's text, through ImGui, which also gets the key.
-        if (key == GLFW_KEY_Z) ws.app->key((mods & GLFW_MOD_SHIFT) ? ui::Key::Redo : ui::Key::Undo);
-        if (key == GLFW_KEY_Y) ws.app->key(ui::Key::Redo);
-        if (action == GLFW_PRESS) {
-            if (key == GLFW_KEY_S) ws.app->key(ui::Key::SaveSession);
-            if (key == GLFW_KEY_O) ws.app->key(ui::Key::OpenFile);
-            if (key == GLFW_KEY_C) ws.app->key(ui::Key::CopyCode);
-            if (key == GLFW_KEY_E) ws.app->key(ui::Key::ExportCode);
-        }
-        return;
-    }
-    if (key == GLFW_KEY_F12 && action == GLFW_PRESS) {
-        ws.app->key((mods & GLFW_MOD_SHIFT) ? ui::Key::SaveWindowPng : ui::Key::SaveScreenPng);
-        return;
-    }
-    if (key == GLFW_KEY_R && (mods & GLFW_MOD_SHIFT) && action == GLFW_PRESS) {
-        ws.app->key(ui::Key::ResetAll);
-        return;
-    }
-    if (action == GLFW_REPEAT || (mods & (GLFW_MOD_ALT | GLFW_MOD_SUPER))) return;
-    switch (key) {
-    case GLFW_KEY_M: ws.app->key(ui::Key::M); break;
-    case GLFW_KEY_L: ws.app->key(ui::Key::L); break;
-    case GLFW_KEY_S: ws.app->key(ui::Key::S); break;
-    case GLFW_KEY_R: ws.app->key(ui::Key::R); break;
-    case GLFW_KEY_T: ws.app->key(ui::Key::T); break;
-    case GLFW_KEY_C: ws.app->key(ui::Key::C); break;
-    case GLFW_KEY_V: ws.app->key(ui::Key::V); break;
-    case GLFW_KEY_ESCAPE: ws.app->key(ui::Key::Escape); break;
-    case GLFW_KEY_F5: ws.app->key(ui::Key::Lecture); break;
-    case GLFW_KEY_F11: ws.app->key(ui::Key::Fullscreen); break;
-    // The lecture's keys (ui/lecture_panel.h, ui/inspector_panel.h).
-    case GLFW_KEY_F: ws.app->key(ui::Key::Flat); break;
-    case GLFW_KEY_W: ws.app->key(ui::Key::Wireframe); break;
-    case GLFW_KEY_P: ws.app->key(ui::Key::Shading); break;
-    case GLFW_KEY_A: ws.app->key(ui::Key::Animate); break;
-    case GLFW_KEY_I: ws.app->key(ui::Key::Inspector); break;
-    case GLFW_KEY_G: ws.app->key(ui::Key::Shader); break;
-    case GLFW_KEY_F6: ws.app->key(ui::Key::LecturePanel); break;
-    case GLFW_KEY_F1: ws.app->key(ui::Key::Help); break;
-    default:
-        if (key >= GLFW_KEY_0 && key <= GLFW_KEY_7)
-            ws.app->key(static_cast<ui::Key>(static_cast<int>(ui::Key::Light0) + key - GLFW_KEY_0));
-        else if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_7)
-            ws.app->key(static_cast<ui::Key>(static_cast<int>(ui::Key::Light0) + key - GLFW_KEY_KP_0));
-        break;
-    }
+    if (!ws.app) return;
+    if (const std::optional<ui::Key> k = tutor_key(key, action, mods)) ws.app->key(*k);
 }
 
 // A button ImGui last saw down that is up now: a click whose press and release were both taken

@@ -6,6 +6,9 @@ namespace gt {
 namespace fs = std::filesystem;
 
 std::vector<fs::path> data_dir_candidates() {
+#ifdef __EMSCRIPTEN__
+    return {"/share/gltutor"};  // the web page's files, packed in at build time (cmake/web.cmake)
+#endif
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (ec || exe.empty()) return {};

@@ -55,7 +55,7 @@ const char* export_format_name(ExportFormat f) {
 bool draws_obj_materials(const Scene& s) { return s.tutor == Tutor::LightPosition; }
 
 std::vector<GlCall> export_calls(const Scene& s, int width, int height) {
-    return Renderer::screen_calls(s, Viewport{0, 0, width, height});
+    return screen_calls(s, Viewport{0, 0, width, height});
 }
 
 namespace {

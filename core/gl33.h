@@ -48,12 +48,19 @@ const char* gl33_fragment_main();
 
 // Draws with the emulator in the current context, which must offer GLSL 3.30 (a 3.3 core
 // context, or a compatibility context of 3.0 or later with GLSL 3.30).
+// Whether this build's GL has glPolygonMode: desktop GL does; OpenGL ES and WebGL 2 do not.
+#ifdef __EMSCRIPTEN__
+inline constexpr bool kHasPolygonMode = false;
+#else
+inline constexpr bool kHasPolygonMode = true;
+#endif
+
 class Gl33Renderer {
 public:
     // polygon_mode: whether glPolygonMode exists (desktop GL). Without it (OpenGL ES, WebGL)
     // GL_LINE is drawn as each triangle's three edges with GL_LINES, which is what polygon
-    // mode GL_LINE rasterises.
-    explicit Gl33Renderer(bool polygon_mode = true);
+    // mode GL_LINE rasterises. Without it the shaders are GLSL ES 3.00 (WebGL 2's).
+    explicit Gl33Renderer(bool polygon_mode = kHasPolygonMode);
     ~Gl33Renderer();
     Gl33Renderer(const Gl33Renderer&) = delete;
     Gl33Renderer& operator=(const Gl33Renderer&) = delete;
@@ -82,6 +89,11 @@ public:
     // The program (0 when it does not build), as Renderer::phong_program: the emulator is the
     // per-pixel program too (its per_pixel uniform).
     unsigned program();
+    // Renderer's names for the per-pixel program, so that the UI takes either renderer.
+    unsigned phong_program() { return program(); }
+    const std::string& phong_log() const { return log_; }
+    std::string phong_vertex_source() const { return vs_; }
+    std::string phong_fragment_source() const { return fs_; }
     // Changes whenever the program or cached geometry change, as Renderer::generation().
     unsigned generation() const { return generation_; }
 

@@ -3,9 +3,19 @@
 #include "image.h"
 
 #include <fcntl.h>
+#include <unistd.h>
+
+#ifdef __EMSCRIPTEN__
+// The web page has no libpng (nor Debian's compiled stb): stb's encoder and decoder, built here.
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#include <stb_image.h>
+#include <stb_image_write.h>
+#else
 #include <png.h>
 #include <stb_image.h>
-#include <unistd.h>
+#endif
 
 #include <cerrno>
 #include <cstdio>
@@ -45,6 +55,16 @@ void write_file_atomic(const std::string& path, const std::string& data) {
     }
 }
 
+#ifdef __EMSCRIPTEN__
+std::string encode_png(const Image& img) {
+    std::string bytes;
+    const int ok = stbi_write_png_to_func(
+        [](void* out, void* data, int size) { static_cast<std::string*>(out)->append(static_cast<const char*>(data), static_cast<size_t>(size)); },
+        &bytes, img.width, img.height, 4, img.rgba.data(), img.width * 4);
+    if (!ok) throw std::runtime_error("cannot encode PNG");
+    return bytes;
+}
+#else
 std::string encode_png(const Image& img) {
     // libpng at zlib's fastest level with the Up filter: a rendered view (large flat
     // background, smooth shading) compresses almost as well as at the default level, in a
@@ -76,6 +96,8 @@ std::string encode_png(const Image& img) {
     png_destroy_write_struct(&png, &info);
     return bytes;
 }
+
+#endif
 
 void write_png(const std::string& path, const Image& img) {
     std::string bytes;

@@ -49,7 +49,7 @@ std::optional<Inspection> inspect_pixel(const Scene& s, const Mesh& mesh, float 
                                         int width, int height) {
     // The very command list the screen view executes for this viewport, traced as GL runs it:
     // lights where each glLightfv put them, the materials, and the matrices at draw_model().
-    const TracedGlState gl = trace_gl_state(Renderer::screen_calls(s, {0, 0, width, height}));
+    const TracedGlState gl = trace_gl_state(screen_calls(s, {0, 0, width, height}));
     const glm::mat4& modelview = gl.modelview;
     const glm::mat4& proj = gl.projection;
     const glm::mat4 inv = glm::inverse(proj * modelview);

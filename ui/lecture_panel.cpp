@@ -696,9 +696,15 @@ void LecturePanel::shader_window(PanelContext& c) {
                              replace ? ImGuiCond_Always : ImGuiCond_Appearing);
     shader_placed_for_ = cw;
     ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the code behind must not show through
-    if (ImGui::Begin("Shader: GLSL 1.20 (g)", &shader_open,
+#ifdef __EMSCRIPTEN__
+    // The page draws everything with the emulator: its program is the per-pixel one too.
+    const char* shader_title = "Shader: GLSL ES 3.00 (g)###shader";
+#else
+    const char* shader_title = "Shader: GLSL 1.20 (g)###shader";
+#endif
+    if (ImGui::Begin(shader_title, &shader_open,
                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing)) {
-        Renderer& r = c.renderer;
+        ViewRenderer& r = c.renderer;
         const Shading sh = c.ts.scene().shading;
         const unsigned program = r.phong_program();
         const CodePalette pal = code_palette(c.lecture);
@@ -712,9 +718,15 @@ void LecturePanel::shader_window(PanelContext& c) {
         } else if (sh == Shading::FixedFunction) {
             ImGui::TextWrapped("Not in use: fixed function draws (p: Phong, then split).");
         } else {
+#ifdef __EMSCRIPTEN__
+            ImGui::TextWrapped("In use%s: the fixed-function emulator's program with per_pixel set, reading the "
+                               "uniforms the Shader version page names (light_pos[], material_Kd[], ...).",
+                               sh == Shading::Split ? " on the right half" : "");
+#else
             ImGui::TextWrapped("In use%s: glUseProgram(phong_program), reading gl_LightSource[], "
                                "gl_FrontMaterial and gl_LightModel.",
                                sh == Shading::Split ? " on the right half" : "");
+#endif
         }
         const char* tabs[3] = {"Vertex shader", "Fragment shader", "Compile log"};
         for (int i = 0; i < 3; ++i) {

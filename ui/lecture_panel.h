@@ -14,9 +14,9 @@
 
 #include "core/scene.h"
 #include "ui/layout.h"
+#include "ui/view_renderer.h"
 
 namespace gt {
-class Renderer;
 }
 
 namespace gt::ui {
@@ -29,7 +29,7 @@ enum class Key;
 // What a panel needs of the app for one frame.
 struct PanelContext {
     TutorState& ts;      // the active tutor
-    Renderer& renderer;  // meshes (tessellation), the Phong program and its log
+    ViewRenderer& renderer;  // meshes (tessellation), the Phong program and its log
     CommandWindow& command;
     const Fonts& fonts;
     bool lecture = false;  // projector mode

@@ -184,7 +184,7 @@ std::vector<Scene> layout_variants(const Scene& s, bool lecture_lines) {
 }
 
 CodeText page_code(const Scene& s, Page page, const Viewport& screen_view, const PageOptions& opt) {
-    const std::vector<GlCall> all = Renderer::screen_calls(s, screen_view);
+    const std::vector<GlCall> all = screen_calls(s, screen_view);
     // Everything the screen view runs, in the order it runs, as export_snippet prints it but
     // with two decimals.
     if (page == Page::AllCode) return print_code(all);

@@ -4,7 +4,11 @@
 #include <GL/gl.h>
 #include <imgui.h>
 #include <imgui_internal.h>
+#ifdef __EMSCRIPTEN__
+#include <backends/imgui_impl_opengl3.h>
+#else
 #include <backends/imgui_impl_opengl2.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +32,22 @@ const ParamDesc& param(const char* path) {
 
 nlohmann::json rect_json(const Rect& r) { return {r.x, r.y, r.w, r.h}; }
 
+// ImGui's renderer backend: OpenGL 2 on the desktop (fixed function draws the views there),
+// OpenGL 3 in its WebGL 2 dialect in the web page.
+#ifdef __EMSCRIPTEN__
+void imgui_gl_init() { ImGui_ImplOpenGL3_Init("#version 300 es"); }
+void imgui_gl_shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
+void imgui_gl_new_frame() { ImGui_ImplOpenGL3_NewFrame(); }
+void imgui_gl_render(ImDrawData* d) { ImGui_ImplOpenGL3_RenderDrawData(d); }
+void imgui_gl_destroy_fonts() { ImGui_ImplOpenGL3_DestroyFontsTexture(); }
+#else
+void imgui_gl_init() { ImGui_ImplOpenGL2_Init(); }
+void imgui_gl_shutdown() { ImGui_ImplOpenGL2_Shutdown(); }
+void imgui_gl_new_frame() { ImGui_ImplOpenGL2_NewFrame(); }
+void imgui_gl_render(ImDrawData* d) { ImGui_ImplOpenGL2_RenderDrawData(d); }
+void imgui_gl_destroy_fonts() { ImGui_ImplOpenGL2_DestroyFontsTexture(); }
+#endif
+
 // Wraps a rotation angle into the parameter's (-360, 360) so that the model can spin forever.
 float wrap_degrees(float a) { return std::fmod(a, 360.0f); }
 
@@ -35,13 +55,14 @@ float wrap_degrees(float a) { return std::fmod(a, 360.0f); }
 
 TutorApp::TutorApp(const AppOptions& opt)
     : lecture_(opt.lecture), content_scale_(opt.content_scale > 0 ? opt.content_scale : 1),
-      font_path_(opt.font_path), skip_unchanged_(opt.skip_unchanged_frames) {
+      font_path_(opt.font_path), skip_unchanged_(opt.skip_unchanged_frames), file_written_(opt.file_written),
+      copy_text_(opt.copy_text), open_file_picker_(opt.open_file_picker) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is computed, not remembered
     io.LogFilename = nullptr;
     // A steady text cursor: a blinking one would need frames forever while a field is open.
     io.ConfigInputTextCursorBlink = false;
-    ImGui_ImplOpenGL2_Init();
+    imgui_gl_init();
 
     // What the command line names wins; the last session restores the rest.
     active_ = opt.tutor ? *opt.tutor
@@ -82,7 +103,7 @@ TutorApp::TutorApp(const AppOptions& opt)
 TutorApp::~TutorApp() {
     for (ViewCache& c : view_cache_) c.release();
     renderer_.clear_cache();
-    ImGui_ImplOpenGL2_Shutdown();
+    imgui_gl_shutdown();
 }
 
 void TutorApp::set_content_scale(float s) {
@@ -118,7 +139,7 @@ void TutorApp::apply_fonts_if_needed() {
     if (!fonts_dirty_) return;
     if (!fonts_.ui || fonts_.scale != content_scale_ || fonts_.lecture != lecture_) {
         fonts_ = build_fonts(content_scale_, font_path_, lecture_);
-        ImGui_ImplOpenGL2_DestroyFontsTexture();  // NewFrame uploads the new atlas
+        imgui_gl_destroy_fonts();  // NewFrame uploads the new atlas
     }
     apply_style(lecture_, content_scale_);
     ImGui::GetIO().FontDefault = lecture_ ? fonts_.ui_lecture : fonts_.ui;
@@ -192,7 +213,7 @@ void TutorApp::key(Key k) {
         else
             save_session(session_path_);
         break;
-    case Key::OpenFile: open_dialog(FileDialog::OpenFile); break;
+    case Key::OpenFile: ask_for_file_to_open(); break;
     case Key::CopyCode: copy_code(); break;
     case Key::ExportCode: open_dialog(FileDialog::Export); break;
     case Key::SaveScreenPng: open_dialog(FileDialog::ScreenPng); break;
@@ -316,7 +337,7 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     fb_width_ = fb_width;
     fb_height_ = fb_height;
     apply_fonts_if_needed();
-    ImGui_ImplOpenGL2_NewFrame();
+    imgui_gl_new_frame();
     ImGui::NewFrame();
     if (pending_model_) {
         open_model(*pending_model_);
@@ -357,7 +378,7 @@ bool TutorApp::frame(int fb_width, int fb_height) {
         inspector_.after_draw(pc, screen_viewport_);  // the pixel read back before ImGui draws over it
     }
     capture_png_if_pending(false);  // the screen view, before ImGui draws its label over it
-    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    imgui_gl_render(ImGui::GetDrawData());
     capture_png_if_pending(true);
     ++frame_count_;
     return true;
@@ -587,11 +608,16 @@ void TutorApp::menu_bar() {
     };
     const std::vector<TopMenu> menus = {
         {"File", [&] {
-             if (ImGui::MenuItem("Open session or state...", "Ctrl+O")) open_dialog(FileDialog::OpenFile);
+             if (ImGui::MenuItem("Open session or state...", "Ctrl+O")) ask_for_file_to_open();
              if (ImGui::MenuItem("Save session", "Ctrl+S")) key(Key::SaveSession);
              if (ImGui::MenuItem("Save session as...")) open_dialog(FileDialog::SaveSession);
              ImGui::Separator();
-             if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
+             if (ImGui::MenuItem("Open OBJ...")) {
+                 if (open_file_picker_)
+                     open_file_picker_();  // the web page: the browser's chooser
+                 else
+                     open_dialog_ = true;
+             }
              ImGui::Separator();
              if (ImGui::MenuItem("Save screen view as PNG...", "F12")) open_dialog(FileDialog::ScreenPng);
              if (ImGui::MenuItem("Save window as PNG...", "Shift+F12")) open_dialog(FileDialog::WindowPng);
@@ -635,7 +661,12 @@ void TutorApp::menu_bar() {
              ImGui::Separator();
              if (!is_builtin_model(ts.scene().model.name) && !is_classic_model(ts.scene().model.name))
                  ImGui::MenuItem(ts.scene().model.name.c_str(), nullptr, true, false);
-             if (ImGui::MenuItem("Open OBJ...")) open_dialog_ = true;
+             if (ImGui::MenuItem("Open OBJ...")) {
+                 if (open_file_picker_)
+                     open_file_picker_();  // the web page: the browser's chooser
+                 else
+                     open_dialog_ = true;
+             }
          }},
         {"Lights", [&] {
              PanelContext pc = panel_context();

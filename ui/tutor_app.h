@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -30,6 +31,7 @@
 #include "ui/pages.h"
 #include "ui/theme.h"
 #include "ui/view_cache.h"
+#include "ui/view_renderer.h"
 
 struct ImVec4;
 
@@ -75,6 +77,14 @@ struct AppOptions {
     // (frame() returns false and the platform does not swap). Offscreen users (tests, the
     // benchmark) draw every frame unless they ask.
     bool skip_unchanged_frames = false;
+    // The web page's equivalents of what a desktop does with paths and the clipboard; unset on
+    // the desktop. file_written: a file the student saved (a session, an export, a PNG) was
+    // written, and the page offers it as a download. copy_text: text for the system clipboard.
+    // open_file_picker: Ctrl+O and Open... show the browser's file chooser instead of asking
+    // for a path (what is chosen arrives through drop_file).
+    std::function<void(const std::string& path)> file_written;
+    std::function<void(const std::string& text)> copy_text;
+    std::function<void()> open_file_picker;
 };
 
 // What the UI asks of the platform after a frame.
@@ -211,8 +221,9 @@ private:
     float content_scale_ = 1;
     bool fonts_dirty_ = true;
     std::string font_path_;
+    void ask_for_file_to_open();
     Fonts fonts_;
-    Renderer renderer_;
+    ViewRenderer renderer_;
     // The Shader version page's screen view: the same picture from its own shaders. Off for
     // good (fixed function draws, and the status line says why) if they do not build here.
     Gl33Renderer gl33_;
@@ -260,6 +271,8 @@ private:
     int frame_count_ = 0;  // frames drawn
     int build_count_ = 0;  // frames built (drawn or found unchanged)
     bool skip_unchanged_ = false;
+    std::function<void(const std::string&)> file_written_, copy_text_;  // AppOptions' web hooks
+    std::function<void()> open_file_picker_;
     bool force_draw_ = true;
     size_t last_ui_signature_ = 0;
     std::array<ViewCache, 2> view_cache_;  // screen, world

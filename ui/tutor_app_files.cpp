@@ -86,6 +86,7 @@ bool TutorApp::save_session(const std::string& path) {
     }
     session_path_ = path;
     set_note("Saved the session (both tutors) to " + path);
+    if (file_written_) file_written_(path);
     return true;
 }
 
@@ -160,6 +161,7 @@ std::string TutorApp::copy_code() {
     eo.height = std::max(1, screen_viewport_.height);
     const std::string code = export_snippet(active().scene(), eo);
     ImGui::SetClipboardText(code.c_str());
+    if (copy_text_) copy_text_(code);
     set_note("Copied " + std::to_string(count_lines(code)) +
              " lines to the clipboard (the exact code of this " + std::to_string(eo.width) + "x" +
              std::to_string(eo.height) + " view; it goes inside a function body)");
@@ -186,6 +188,7 @@ bool TutorApp::export_file(const std::string& path, ExportFormat format, int wid
                                                        std::to_string(height)
                                                  : std::string("the snippet")) +
                  ", " + std::to_string(count_lines(code)) + " lines");
+        if (file_written_) file_written_(path);
         return true;
     } catch (const std::exception& e) {
         set_status(std::string("Not exported: ") + e.what());
@@ -213,6 +216,7 @@ void TutorApp::capture_png_if_pending(bool after_ui) {
         write_png(job.path, read_rect(vp));
         set_note("Saved " + std::string(job.whole_window ? "the window" : "the screen view") + " (" +
                  std::to_string(vp.width) + "x" + std::to_string(vp.height) + ") to " + job.path);
+        if (file_written_) file_written_(job.path);
     } catch (const std::exception& e) {
         set_status(std::string("PNG not saved: ") + e.what());
         // Ask again, with the reason, rather than leave the student wondering.
@@ -261,6 +265,13 @@ void TutorApp::reset_all() {
 }
 
 // ---- the dialog ----------------------------------------------------------------------------
+
+void TutorApp::ask_for_file_to_open() {
+    if (open_file_picker_)
+        open_file_picker_();  // the web page: the browser's own chooser
+    else
+        open_dialog(FileDialog::OpenFile);
+}
 
 void TutorApp::open_dialog(FileDialog kind) {
     dialog_request_ = kind;

@@ -1,9 +1,49 @@
 // view_cache.cpp: see view_cache.h.
 #include "view_cache.h"
 
+#ifdef __EMSCRIPTEN__
+#include <GLES3/gl3.h>
+#else
 #include <GL/gl.h>
+#endif
 
 namespace gt::ui {
+
+#ifdef __EMSCRIPTEN__
+
+// WebGL 2: the picture is kept in a texture behind a framebuffer object and drawn back with
+// glBlitFramebuffer, texel for pixel (no fixed function to draw a textured quad with).
+void ViewCache::store(const ViewKey& key) {
+    const Viewport& vp = key.viewport;
+    if (!texture_) glGenTextures(1, &texture_);
+    if (!framebuffer_) glGenFramebuffers(1, &framebuffer_);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    if (vp.width != tex_width_ || vp.height != tex_height_) {
+        // RGB: the page's canvas has no alpha channel to copy from.
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, vp.width, vp.height, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        tex_width_ = vp.width;
+        tex_height_ = vp.height;
+    }
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, vp.x, vp.y, vp.width, vp.height);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    key_ = key;
+    valid_ = true;
+    ++renders;
+}
+
+void ViewCache::draw() {
+    const Viewport& vp = key_.viewport;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, vp.y, vp.x + vp.width, vp.y + vp.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    ++reuses;
+}
+
+#else
 
 void ViewCache::store(const ViewKey& key) {
     const Viewport& vp = key.viewport;
@@ -71,9 +111,15 @@ void ViewCache::draw() {
     glPopAttrib();
 }
 
+#endif
+
 void ViewCache::release() {
     if (texture_) glDeleteTextures(1, &texture_);
     texture_ = 0;
+#ifdef __EMSCRIPTEN__
+    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
+    framebuffer_ = 0;
+#endif
     tex_width_ = tex_height_ = 0;
     valid_ = false;
 }

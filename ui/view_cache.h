@@ -50,6 +50,7 @@ public:
 
 private:
     unsigned texture_ = 0;
+    unsigned framebuffer_ = 0;  // the web page's: the texture as a blit source
     int tex_width_ = 0, tex_height_ = 0;
     bool valid_ = false;
     ViewKey key_{};

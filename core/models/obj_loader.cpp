@@ -197,7 +197,17 @@ NumberResult parse_real(std::string_view tok, double& out) {
     const char* e = b + tok.size();
     if (b != e && *b == '+') ++b;  // from_chars takes no '+', tinyobjloader does
     if (b == e || *b == '+') return NumberResult::NotANumber;
-    // from_chars reads "nan" and "inf" as numbers; the finiteness test below rejects them.
+    // Both read "nan" and "inf" as numbers; the finiteness test below rejects them.
+#if defined(_LIBCPP_VERSION) && _LIBCPP_VERSION < 170000
+    // The web build's libc++ has no from_chars for floating point. strtod reads the same
+    // numbers (it also takes hexadecimal ones, which from_chars' general format does not), and
+    // gives HUGE_VAL or about zero on overflow and underflow as the branch below does.
+    const std::string token(b, e);
+    if (token.find_first_of("xX") != std::string::npos) return NumberResult::NotANumber;
+    char* end = nullptr;
+    out = std::strtod(token.c_str(), &end);
+    if (end != token.c_str() + token.size()) return NumberResult::NotANumber;
+#else
     auto [p, ec] = std::from_chars(b, e, out, std::chars_format::general);
     if (p != e) return NumberResult::NotANumber;
     if (ec == std::errc::result_out_of_range) {
@@ -206,6 +216,7 @@ NumberResult parse_real(std::string_view tok, double& out) {
     } else if (ec != std::errc()) {
         return NumberResult::NotANumber;
     }
+#endif
     if (!std::isfinite(out) || std::fabs(out) > double(FLT_MAX)) return NumberResult::NotFinite;
     return NumberResult::Ok;
 }

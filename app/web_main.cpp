@@ -1,0 +1,338 @@
+// web_main.cpp: gltutor as a web page: emscripten's GLFW (a canvas and WebGL 2) around the
+// same gt::ui::TutorApp the desktop window runs.
+//
+// The browser calls tick() once per display refresh (requestAnimationFrame). As on the desktop,
+// a frame is built only after input or while the UI settles or animates, and a build that
+// would draw what is on screen draws nothing (the canvas keeps its picture). What a desktop
+// does with paths and the clipboard, the page does the browser's way (AppOptions' hooks):
+// a saved session, an export or a PNG is written into the page's memory file system and
+// offered as a download; Copy code goes to the system clipboard; Open shows the browser's file
+// chooser. The session is kept in the browser's storage as it changes, and comes back on the
+// next visit.
+//
+// The page's script (app/web/gltutor.html) and the tests reach the app through the
+// gltutor_* functions below.
+#include <GLFW/glfw3.h>
+#include <emscripten.h>
+#include <emscripten/html5.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "app/glfw_keys.h"
+#include "core/state_json.h"
+#include "ui/tutor_app.h"
+
+// ---- the browser's side ----------------------------------------------------------------------
+
+// Offers a file of the page's memory file system as a download named after it.
+EM_JS(void, js_download, (const char* path), {
+    const p = UTF8ToString(path);
+    const data = FS.readFile(p);
+    const name = p.split('/').pop();
+    const type = name.endsWith('.png') ? 'image/png' : name.endsWith('.json') ? 'application/json' : 'text/plain';
+    const url = URL.createObjectURL(new Blob([data], {type : type}));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = name;
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+    if (Module.onDownload) Module.onDownload(name);
+});
+
+EM_JS(void, js_copy_text, (const char* text), {
+    const t = UTF8ToString(text);
+    Module.lastCopied = t;
+    if (navigator.clipboard)
+        navigator.clipboard.writeText(t).catch((e) => console.warn('gltutor: clipboard: ' + e));
+});
+
+EM_JS(void, js_open_picker, (), {
+    const input = document.getElementById('gltutor-open');
+    if (input) input.click();
+});
+
+EM_JS(void, js_toggle_fullscreen, (), {
+    if (document.fullscreenElement)
+        document.exitFullscreen();
+    else
+        document.documentElement.requestFullscreen().catch(() => {});
+});
+
+EM_JS(void, js_store_session, (const char* json), {
+    try {
+        localStorage.setItem('gltutor-session', UTF8ToString(json));
+    } catch (e) {
+        console.warn('gltutor: the session is not kept in this browser: ' + e);
+    }
+});
+
+// The stored session, or null; the caller frees it.
+EM_JS(char*, js_stored_session, (), {
+    let s = null;
+    try {
+        s = localStorage.getItem('gltutor-session');
+    } catch (e) {
+    }
+    if (!s) return 0;
+    const n = lengthBytesUTF8(s) + 1;
+    const p = _malloc(n);
+    stringToUTF8(s, p, n);
+    return p;
+});
+
+EM_JS(void, js_keep_broken_session, (), {
+    try {
+        localStorage.setItem('gltutor-session.broken', localStorage.getItem('gltutor-session'));
+        localStorage.removeItem('gltutor-session');
+    } catch (e) {
+    }
+});
+
+EM_JS(void, js_first_frame, (), {
+    const loading = document.getElementById('gltutor-loading');
+    if (loading) loading.remove();
+    Module.firstFrameTime = performance.now();
+    if (Module.onFirstFrame) Module.onFirstFrame();
+});
+
+namespace gt {
+namespace {
+
+struct Page {
+    GLFWwindow* win = nullptr;
+    std::unique_ptr<ui::TutorApp> app;
+    bool input = true;  // an event since the last build
+    int quiet = 0;      // builds in a row that drew nothing
+    int frames = 0;     // frames drawn
+    int builds_since_session_check = 0;
+    std::string stored_session;
+    std::string layout;     // gltutor_layout_json's answer
+    std::string clipboard;  // ImGui's clipboard: what was copied, or pasted into the page
+};
+
+Page& page() {
+    static Page p;
+    return p;
+}
+
+void note_input() { page().input = true; }
+
+void on_key(GLFWwindow*, int key, int, int action, int mods) {
+    note_input();
+    if (const std::optional<ui::Key> k = tutor_key(key, action, mods)) page().app->key(*k);
+}
+void on_char(GLFWwindow*, unsigned) { note_input(); }
+void on_cursor(GLFWwindow*, double, double) { note_input(); }
+void on_button(GLFWwindow*, int, int, int) { note_input(); }
+void on_scroll(GLFWwindow*, double, double) { note_input(); }
+
+void on_drop(GLFWwindow*, int count, const char** paths);
+
+// The canvas fills the page; its size in pixels follows the page's.
+void fit_canvas() {
+    double css_w = 0, css_h = 0;
+    emscripten_get_element_css_size("#canvas", &css_w, &css_h);
+    const int w = std::max(ui::kMinWindowWidth / 2, static_cast<int>(css_w));
+    const int h = std::max(ui::kMinWindowHeight / 2, static_cast<int>(css_h));
+    int cur_w = 0, cur_h = 0;
+    glfwGetWindowSize(page().win, &cur_w, &cur_h);
+    if (w != cur_w || h != cur_h) {
+        glfwSetWindowSize(page().win, w, h);
+        page().app->invalidate();
+        note_input();
+    }
+}
+
+// The session, into the browser's storage whenever it changed (checked every 30 builds and
+// when the page is hidden): nothing is lost when the tab closes.
+void keep_session(bool now) {
+    Page& p = page();
+    if (!now && ++p.builds_since_session_check < 30) return;
+    p.builds_since_session_check = 0;
+    std::string json = session_to_json(p.app->session());
+    if (json == p.stored_session) return;
+    js_store_session(json.c_str());
+    p.stored_session = std::move(json);
+}
+
+void tick() {
+    Page& p = page();
+    fit_canvas();
+    const bool busy = p.input || p.quiet < 2 || p.app->settling() || p.app->animating();
+    if (!busy) return;
+    p.input = false;
+    int fb_w = 1, fb_h = 1;
+    glfwGetFramebufferSize(p.win, &fb_w, &fb_h);
+    ImGui_ImplGlfw_NewFrame();
+    bool drew = false;
+    try {
+        drew = p.app->frame(fb_w, fb_h);
+    } catch (const std::exception& e) {
+        // What the desktop reports on its terminal and exits for: the page can only say so.
+        emscripten_log(EM_LOG_ERROR, "gltutor: error: %s", e.what());
+    }
+    p.quiet = drew ? 0 : p.quiet + 1;
+    if (drew && ++p.frames == 1) js_first_frame();
+    const ui::Requests rq = p.app->take_requests();
+    if (rq.toggle_fullscreen) js_toggle_fullscreen();
+    // rq.quit: a page cannot close its tab; Esc has done its other work (closing a dialog).
+    keep_session(false);
+}
+
+const char* clipboard_get(void*) { return page().clipboard.c_str(); }
+void clipboard_set(void*, const char* text) {
+    page().clipboard = text;
+    js_copy_text(text);
+}
+
+bool ends_with(const std::string& s, const char* suffix) {
+    const size_t n = std::strlen(suffix);
+    return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
+}
+
+// A file the student chose or dropped: a session or state file opens as on the desktop
+// (Ctrl+O), anything else as a model (an OBJ, with its MTL beside it).
+void open_path(const std::string& path) {
+    std::string lower = path;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ends_with(lower, ".json"))
+        page().app->open_file(path);
+    else
+        page().app->drop_file(path);
+    page().app->invalidate();
+    note_input();
+}
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+    // An OBJ dropped with its MTL: open the OBJ (or a session), whichever order they come in.
+    for (int i = 0; i < count; ++i) {
+        const std::string p = paths[i];
+        if (!ends_with(p, ".mtl") && !ends_with(p, ".MTL")) {
+            open_path(p);
+            return;
+        }
+    }
+}
+
+ui::AppOptions options_from_page(int argc, char** argv) {
+    ui::AppOptions ao;
+    bool fresh = false;
+    // The page's address gives these (?tutor=lightposition&lecture=1&fresh=1&model=al), as the
+    // command line gives the desktop's; the page script turns them into arguments.
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string k = argv[i], v = argv[i + 1];
+        if (k == "tutor") {
+            if (v == "lightmaterial") ao.tutor = Tutor::LightMaterial;
+            if (v == "lightposition") ao.tutor = Tutor::LightPosition;
+        } else if (k == "lecture") {
+            ao.lecture = v == "1";
+        } else if (k == "fresh") {
+            fresh = v == "1";
+        } else if (k == "model") {
+            ao.model = v;
+        }
+    }
+    if (!fresh) {
+        if (char* stored = js_stored_session()) {
+            try {
+                ao.session = session_from_json(stored, "the session kept in this browser");
+                page().stored_session = stored;
+            } catch (const std::exception& e) {
+                js_keep_broken_session();
+                ao.startup_note = std::string("The last session was not restored: ") + e.what() +
+                                  " (kept in this browser's storage as gltutor-session.broken)";
+            }
+            std::free(stored);
+        }
+    }
+    ao.skip_unchanged_frames = true;
+    ao.file_written = [](const std::string& path) { js_download(path.c_str()); };
+    ao.copy_text = [](const std::string& text) {
+        page().clipboard = text;
+        js_copy_text(text.c_str());
+    };
+    ao.open_file_picker = [] { js_open_picker(); };
+    return ao;
+}
+
+}  // namespace
+}  // namespace gt
+
+// ---- what the page's script and the tests call -----------------------------------------------
+
+extern "C" {
+
+// A file the page wrote into its memory file system (the file chooser's choice).
+EMSCRIPTEN_KEEPALIVE void gltutor_open(const char* path) { gt::open_path(path); }
+
+// Where things are, as the desktop's GLTUTOR_LAYOUT_FILE gives it (layout_json()).
+EMSCRIPTEN_KEEPALIVE const char* gltutor_layout_json() {
+    gt::page().layout = gt::page().app->layout_json();
+    return gt::page().layout.c_str();
+}
+
+EMSCRIPTEN_KEEPALIVE int gltutor_frames() { return gt::page().frames; }
+
+// Saves the screen view (or the whole canvas) as a PNG in the page's file system, then
+// offers it as a download: what F12's dialog does.
+EMSCRIPTEN_KEEPALIVE void gltutor_save_png(const char* path, int whole_window) {
+    gt::page().app->save_png(path, whole_window != 0);
+    gt::note_input();
+}
+
+// Text pasted into the page (the browser's paste event): what ImGui's Ctrl+V pastes.
+EMSCRIPTEN_KEEPALIVE void gltutor_paste(const char* text) { gt::page().clipboard = text; }
+
+// The page is being hidden or closed: keep the session now.
+EMSCRIPTEN_KEEPALIVE void gltutor_page_hidden() { gt::keep_session(true); }
+
+}  // extern "C"
+
+int main(int argc, char** argv) {
+    using namespace gt;
+    glfwSetErrorCallback([](int, const char* what) { emscripten_log(EM_LOG_ERROR, "gltutor: GLFW: %s", what); });
+    if (!glfwInit()) {
+        emscripten_log(EM_LOG_ERROR, "gltutor: error: GLFW did not start");
+        return 1;
+    }
+    Page& p = page();
+    ui::AppOptions ao = options_from_page(argc, argv);
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+    glfwWindowHint(GLFW_ALPHA_BITS, 0);  // an opaque canvas: ImGui's blending must not show the page
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
+    double css_w = 1280, css_h = 800;
+    emscripten_get_element_css_size("#canvas", &css_w, &css_h);
+    p.win = glfwCreateWindow(static_cast<int>(css_w), static_cast<int>(css_h), "gltutor", nullptr, nullptr);
+    if (!p.win) {
+        emscripten_log(EM_LOG_ERROR, "gltutor: error: this browser offers no WebGL 2");
+        return 1;
+    }
+    glfwMakeContextCurrent(p.win);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    // Ours first: the ImGui backend chains to callbacks installed before it.
+    glfwSetKeyCallback(p.win, on_key);
+    glfwSetCharCallback(p.win, on_char);
+    glfwSetCursorPosCallback(p.win, on_cursor);
+    glfwSetMouseButtonCallback(p.win, on_button);
+    glfwSetScrollCallback(p.win, on_scroll);
+    ImGui_ImplGlfw_InitForOpenGL(p.win, true);
+    glfwSetDropCallback(p.win, on_drop);
+    ImGuiIO& io = ImGui::GetIO();
+    io.GetClipboardTextFn = clipboard_get;  // emscripten's GLFW has no clipboard
+    io.SetClipboardTextFn = clipboard_set;
+
+    p.app = std::make_unique<ui::TutorApp>(ao);
+    emscripten_set_main_loop(tick, 0, false);
+    return 0;
+}
