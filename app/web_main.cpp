@@ -280,6 +280,12 @@ EMSCRIPTEN_KEEPALIVE const char* gltutor_layout_json() {
 
 EMSCRIPTEN_KEEPALIVE int gltutor_frames() { return gt::page().frames; }
 
+// The active tutor's state, as `gltutor state` prints it.
+EMSCRIPTEN_KEEPALIVE const char* gltutor_state_json() {
+    gt::page().layout = gt::scene_to_json(gt::page().app->active().scene());
+    return gt::page().layout.c_str();
+}
+
 // Saves the screen view (or the whole canvas) as a PNG in the page's file system, then
 // offers it as a download: what F12's dialog does.
 EMSCRIPTEN_KEEPALIVE void gltutor_save_png(const char* path, int whole_window) {

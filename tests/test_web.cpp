@@ -1,0 +1,290 @@
+// test_web.cpp: the web page (scripts/web.sh's build-web/) in Debian's headless Chromium,
+// driven by tests/web/page_test.mjs, against the desktop's own answers: its screen view beside
+// `gltutor render` of the same state, a drag on a number, and Ctrl+C beside `gltutor export`.
+//
+// Skipped, with the reason, where the page is not built or Chromium or the driver's puppeteer-core
+// is not installed; scripts/test.sh (CI) builds and installs all three.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "core/image.h"
+#include "core/params.h"
+#include "core/state_json.h"
+#include "export_test_util.h"
+
+using namespace gt;
+using namespace gt::test;
+using nlohmann::json;
+
+namespace {
+
+std::string web_dir() {
+    const char* d = std::getenv("GLTUTOR_WEB_DIR");
+    return d ? d : std::string(GLTUTOR_SOURCE_DIR) + "/build-web";
+}
+
+// Why the page cannot be tested here, or "".
+std::string missing() {
+    namespace fs = std::filesystem;
+    const std::string web = web_dir();
+    for (const char* f : {"gltutor.html", "gltutor.js", "gltutor.wasm", "gltutor.data"})
+        if (!fs::exists(web + "/" + f)) return web + "/" + f + " is not built (scripts/web.sh builds it)";
+    if (!fs::exists("/usr/bin/chromium")) return "no /usr/bin/chromium (Debian's chromium package)";
+    if (!fs::exists(std::string(GLTUTOR_SOURCE_DIR) + "/tests/web/node_modules/puppeteer-core"))
+        return "no tests/web/node_modules/puppeteer-core (npm ci in tests/web)";
+    if (run("node --version").status != 0) return "no node";
+    return "";
+}
+
+struct Named {
+    std::string name;
+    Scene scene;
+};
+
+// The states the page is held to: both tutors' defaults and the classic models, a spotlight,
+// two-sided lighting, flat shading, 8 lights, and the rest of what the lighting pages reach.
+std::vector<Named> web_scenes() {
+    std::vector<Named> out;
+    out.push_back({"lightmaterial_default", default_scene(Tutor::LightMaterial)});
+    out.push_back({"lightposition_default", default_scene(Tutor::LightPosition)});
+    {
+        Scene s = default_scene(Tutor::LightPosition);
+        s.lights[0].spot_cutoff = 12.5f;
+        s.lights[0].spot_exponent = 4;
+        s.lights[0].position = {0.3f, 1.2f, 1.6f, 1};
+        s.lights[0].spot_direction = {-0.2f, -0.6f, -1};
+        out.push_back({"spotlight", s});
+    }
+    Scene four = default_scene(Tutor::LightMaterial);
+    for (int i = 1; i < 4; ++i) {
+        Light& l = four.lights[static_cast<size_t>(i)];
+        l.enabled = true;
+        l.position = {i - 2.0f, 1.5f - i, 1.0f + i, i == 2 ? 0.0f : 1.0f};
+        l.diffuse = {0.3f * i, 0.2f, 1 - 0.25f * i, 1};
+        l.specular = {0.5f, 0.5f * i / 3, 0.25f, 1};
+        l.linear_attenuation = 0.1f * i;
+    }
+    {
+        Scene s = four;
+        s.light_model.two_side = true;
+        s.light_model.local_viewer = true;
+        s.back = *find_preset("Ruby");
+        s.model = {"teapot", 10};  // its open spout shows back faces
+        s.rotation = {35, -20, 10};
+        out.push_back({"two_sided_local_viewer", s});
+    }
+    {
+        Scene s = four;
+        s.shade_model = ShadeModel::Flat;
+        s.light_space = LightSpace::Eye;
+        out.push_back({"flat_eye_space", s});
+    }
+    {
+        Scene s = default_scene(Tutor::LightMaterial);
+        for (int i = 0; i < kMaxLights; ++i) {
+            Light& l = s.lights[static_cast<size_t>(i)];
+            l.enabled = true;
+            const float a = 0.785f * static_cast<float>(i);
+            l.position = {2 * std::cos(a), 2 * std::sin(a), 1.5f, 1};
+            l.diffuse = {0.15f + 0.1f * static_cast<float>(i % 3), 0.12f, 0.3f - 0.03f * static_cast<float>(i), 1};
+            l.specular = {0.2f, 0.2f, 0.2f, 1};
+        }
+        out.push_back({"eight_lights", s});
+    }
+    {
+        Scene s = default_scene(Tutor::LightPosition);
+        s.model.name = "soccerball";
+        out.push_back({"soccerball_own_materials", s});
+        s.model.name = "al";
+        out.push_back({"al", s});
+    }
+    {
+        Scene s = default_scene(Tutor::LightMaterial);
+        s.shading = Shading::Phong;
+        s.front = *find_preset("Gold");
+        out.push_back({"phong_gold", s});
+        s.shading = Shading::Split;
+        out.push_back({"split_gouraud_phong", s});
+    }
+    {
+        Scene s = default_scene(Tutor::LightMaterial);
+        s.light_space = LightSpace::Object;
+        s.rotation = {0, 60, 0};
+        s.front.shininess = 0;
+        s.lights[0].position = {1, 1, 2, 1};
+        s.lights[0].quadratic_attenuation = 0.2f;
+        out.push_back({"object_space_attenuation_shininess_0", s});
+    }
+    {
+        Scene s = default_scene(Tutor::LightMaterial);
+        s.polygon_mode = PolygonMode::FillAndLine;
+        s.shade_model = ShadeModel::Flat;
+        out.push_back({"flat_wireframe_overlay", s});
+    }
+    std::mt19937 rng(1414);
+    for (int i = 0; i < 2; ++i) {
+        Scene s = random_scene(rng, true);
+        if (s.polygon_mode == PolygonMode::Line) s.polygon_mode = PolygonMode::Fill;  // see below
+        out.push_back({"random_" + std::to_string(i), s});
+    }
+    return out;
+}
+
+// "03_spotlight": the page opens the states in this order.
+std::string file_name(size_t i, const Named& n) { return (i < 10 ? "0" : "") + std::to_string(i) + "_" + n.name; }
+
+struct Diff {
+    double mean = 0;    // over every channel of every pixel, in 1/255
+    int interior = 0;   // the largest channel difference away from edges
+    long edges = 0;     // pixels left out as edges
+    long model = 0;     // interior pixels of the model (not the background)
+};
+
+// Edge pixels, where two rasterisers may cover pixels differently: in either picture, within a
+// pixel of a discontinuity. A pixel is a discontinuity where its 3x3 neighbourhood holds both the
+// background (the clear colour) and the model, or where it breaks from the straight line through
+// its two neighbours (|2p - left - right| or |2p - up - down| above 4/255): a silhouette, a line,
+// a spotlight's rim, the border of two flat facets, however little they differ. Smooth shading
+// changes linearly from pixel to pixel and stays in (the table's last column counts it).
+std::vector<bool> edge_mask(const Image& im, const uint8_t bg[3]) {
+    const int w = im.width, h = im.height;
+    auto px = [&](int x, int y) { return im.at(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1)); };
+    auto is_bg = [&](const uint8_t* p) { return p[0] == bg[0] && p[1] == bg[1] && p[2] == bg[2]; };
+    std::vector<bool> raw(static_cast<size_t>(w) * h), out(raw.size());
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            bool some_bg = false, some_model = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) (is_bg(px(x + dx, y + dy)) ? some_bg : some_model) = true;
+            bool kink = false;
+            for (int k = 0; k < 3; ++k) {
+                const int c = 2 * px(x, y)[k];
+                kink = kink || std::abs(c - px(x - 1, y)[k] - px(x + 1, y)[k]) > 4 ||
+                       std::abs(c - px(x, y - 1)[k] - px(x, y + 1)[k]) > 4;
+            }
+            raw[static_cast<size_t>(y) * w + x] = (some_bg && some_model) || kink;
+        }
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int u = std::clamp(x + dx, 0, w - 1), v = std::clamp(y + dy, 0, h - 1);
+                    if (raw[static_cast<size_t>(v) * w + u]) out[static_cast<size_t>(y) * w + x] = true;
+                }
+    return out;
+}
+
+Diff compare(const Image& a, const Image& b, const Vec4& clear) {
+    Diff d;
+    double sum = 0;
+    uint8_t bg[3];
+    for (int k = 0; k < 3; ++k) bg[k] = static_cast<uint8_t>(std::lround(std::clamp(clear[k], 0.0f, 1.0f) * 255));
+    auto is_bg = [&](const uint8_t* p) { return p[0] == bg[0] && p[1] == bg[1] && p[2] == bg[2]; };
+    const std::vector<bool> ea = edge_mask(a, bg), eb = edge_mask(b, bg);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            int worst = 0;
+            for (int k = 0; k < 3; ++k) {
+                const int e = std::abs(int(a.at(x, y)[k]) - int(b.at(x, y)[k]));
+                sum += e;
+                worst = std::max(worst, e);
+            }
+            if (ea[static_cast<size_t>(y) * a.width + x] || eb[static_cast<size_t>(y) * a.width + x]) {
+                ++d.edges;
+            } else {
+                d.interior = std::max(d.interior, worst);
+                d.model += !is_bg(a.at(x, y));
+            }
+        }
+    d.mean = sum / (3.0 * a.width * a.height);
+    return d;
+}
+
+long changed_pixels(const Image& a, const Image& b) {
+    long n = 0;
+    for (int y = 0; y < std::min(a.height, b.height); ++y)
+        for (int x = 0; x < std::min(a.width, b.width); ++x)
+            for (int k = 0; k < 3; ++k)
+                if (std::abs(int(a.at(x, y)[k]) - int(b.at(x, y)[k])) > 8) {
+                    ++n;
+                    break;
+                }
+    return n;
+}
+
+}  // namespace
+
+// The proof of the page: >= 10 states' screen views beside `gltutor render` (mean <=
+// 0.5/255, interior <= 2/255), a drag on a number that changes the state and the picture, and
+// Ctrl+C that puts the exact `gltutor export` snippet on the system clipboard.
+// (A wireframe of GL_LINE alone is left to the emulator's own test, WithoutPolygonMode...: a
+// line has no back face, and GL_FLAT takes another vertex.)
+TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
+    const std::string why = missing();
+    if (!why.empty()) GTEST_SKIP() << why;
+    const std::string work = temp_dir() + "/web_page";
+    std::filesystem::remove_all(work);
+    std::filesystem::create_directories(work + "/states");
+    const std::vector<Named> scenes = web_scenes();
+    ASSERT_GE(scenes.size(), 10u);
+    for (size_t i = 0; i < scenes.size(); ++i) {
+        write_text(work + "/states/" + file_name(i, scenes[i]) + ".json", scene_to_json(scenes[i].scene));
+    }
+    const RunResult r = run("cd " + std::string(GLTUTOR_SOURCE_DIR) + "/tests/web && timeout 900 node page_test.mjs " +
+                            web_dir() + " " + work);
+    ASSERT_EQ(r.status, 0) << r.out << r.err << slurp(work + "/page/console.txt");
+
+    std::cout << "[web] state                                 size      mean/255  interior/255  edge px  interior model px\n";
+    for (size_t i = 0; i < scenes.size(); ++i) {
+        const std::string name = file_name(i, scenes[i]);
+        const Image page = read_png(work + "/page/" + name + ".png");
+        const json layout = json::parse(slurp(work + "/page/" + name + ".layout.json"));
+        const int w = layout["screen"][2], h = layout["screen"][3];
+        ASSERT_EQ(page.width, w);
+        ASSERT_EQ(page.height, h);
+        const std::string ref = work + "/" + name + ".render.png";
+        const RunResult rr = run("env -u DISPLAY " + gltutor() + " render --state " + work + "/states/" + name +
+                                 ".json --size " + std::to_string(w) + "x" + std::to_string(h) + " --out " + ref);
+        ASSERT_EQ(rr.status, 0) << rr.err;
+        const Diff d = compare(read_png(ref), page, scenes[i].scene.clear_color);
+        std::cout << "[web] " << std::left << std::setw(38) << scenes[i].name << std::setw(10)
+                  << (std::to_string(w) + "x" + std::to_string(h)) << std::fixed << std::setprecision(3)
+                  << std::setw(10) << d.mean << std::setw(14) << d.interior << std::setw(9) << d.edges << d.model << "\n";
+        if (scenes[i].scene.polygon_mode == PolygonMode::Fill)  // a dense wireframe is all edges
+            EXPECT_GT(d.model, 1000) << name << ": the model's interior is compared";
+        EXPECT_LE(d.mean, 0.5) << name;
+        EXPECT_LE(d.interior, 2) << name;
+    }
+
+    // The drag: 60 pixels to the right on the diffuse red, as on the desktop (Window.Dragging...).
+    const json drag = json::parse(slurp(work + "/page/drag.json"));
+    EXPECT_EQ(drag["before"], "0.43");
+    EXPECT_EQ(drag["after"], "0.73") << drag.dump();
+    EXPECT_EQ(drag["undo_depth"], 1) << "the release ends the drag: one undo step";
+    EXPECT_NEAR(drag["state"]["material"]["front"]["diffuse"][0].get<float>(), 0.727451f, 0.01f);
+    EXPECT_EQ(drag["state"]["material"]["front"]["diffuse"][1].get<float>(), 0.470588f) << "only the dragged number";
+    const long changed =
+        changed_pixels(read_png(work + "/page/drag_before.png"), read_png(work + "/page/drag_after.png"));
+    std::cout << "[web] the drag changed " << changed << " pixels of the screen view\n";
+    EXPECT_GT(changed, 2000);
+
+    // Ctrl+C: the system clipboard holds exactly what `gltutor export` writes for that view.
+    const json copied = json::parse(slurp(work + "/page/copied.json"));
+    write_text(work + "/copied_state.json", copied["state"].dump());
+    const std::string size =
+        std::to_string(copied["screen"][2].get<int>()) + "x" + std::to_string(copied["screen"][3].get<int>());
+    const RunResult ex = run(gltutor() + " export --format snippet --state " + work + "/copied_state.json --size " +
+                             size + " --out " + work + "/export.c");
+    ASSERT_EQ(ex.status, 0) << ex.err;
+    const std::string clip = slurp(work + "/page/copied.c"), expected = slurp(work + "/export.c");
+    EXPECT_GT(std::count(expected.begin(), expected.end(), '\n'), 20);
+    EXPECT_EQ(clip, expected);
+}

@@ -1,0 +1,214 @@
+// page_test.mjs: drives the gltutor web page in Debian's headless Chromium, as a student would,
+// and writes what it saw for the C++ test (tests/test_web.cpp) to check against `gltutor render`
+// and `gltutor export`.
+//
+//   node page_test.mjs BUILD_WEB_DIR WORK_DIR [--measure] [--screenshots]
+//
+// WORK_DIR/states/*.json: states to open in the page (as the file chooser does); for each, the
+// page's screen view is saved as a PNG (as F12 does) into WORK_DIR/page/NAME.png, with the
+// layout it was drawn in (NAME.layout.json). Then, on the default lightmaterial state: a drag on
+// a number (drag.json, drag_before.png, drag_after.png) and Ctrl+C (copied.c, what reached the
+// system clipboard). --measure: time to first frame and CPU per drag event (measure.json).
+// --screenshots: both tutors, normal and lecture mode (WORK_DIR/screenshots/).
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import puppeteer from 'puppeteer-core';
+
+const [buildDir, workDir, ...flags] = process.argv.slice(2);
+const measure = flags.includes('--measure');
+const screenshots = flags.includes('--screenshots');
+const deadline = 120000;  // generous: CI's machine is busy; every wait is for an event
+
+const types = {'.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm'};
+const server = http.createServer((req, res) => {
+  const file = path.join(buildDir, path.normalize(new URL(req.url, 'http://page').pathname));
+  fs.readFile(file, (err, data) => {
+    if (err) {
+      res.writeHead(404);
+      res.end();
+      return;
+    }
+    res.writeHead(200, {'Content-Type': types[path.extname(file)] || 'application/octet-stream'});
+    res.end(data);
+  });
+});
+await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const origin = `http://127.0.0.1:${server.address().port}`;
+
+const browser = await puppeteer.launch({
+  executablePath: process.env.GLTUTOR_CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--disable-quic', '--no-first-run',
+         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+const context = browser.defaultBrowserContext();
+await context.overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
+const page = await browser.newPage();
+await page.setViewport({width: 1280, height: 800});
+const log = [];
+page.on('console', (m) => log.push(m.text()));
+page.on('pageerror', (e) => log.push('page error: ' + e.message));
+
+const out = path.join(workDir, 'page');
+fs.mkdirSync(out, {recursive: true});
+const fail = (what) => {
+  fs.writeFileSync(path.join(out, 'console.txt'), log.join('\n'));
+  console.error('page_test: ' + what);
+  process.exit(1);
+};
+
+async function load(query) {
+  const t0 = Date.now();
+  await page.goto(`${origin}/gltutor.html?${query}`);
+  await page.waitForFunction(() => window.Module && Module.firstFrameTime, {timeout: deadline})
+      .catch(() => fail('no first frame'));
+  return {wall_ms: Date.now() - t0, page_ms: await page.evaluate(() => Module.firstFrameTime)};
+}
+const layout = async () => JSON.parse(await page.evaluate(() => Module.ccall('gltutor_layout_json', 'string', [], [])));
+const frames = () => page.evaluate(() => Module.ccall('gltutor_frames', 'number', [], []));
+const state = async () => JSON.parse(await page.evaluate(() => Module.ccall('gltutor_state_json', 'string', [], [])));
+// Waits until the page has drawn and stopped drawing (no frame in 300 ms): the UI settled.
+async function settled() {
+  let last = await frames();
+  const start = Date.now();
+  for (;;) {
+    await new Promise((r) => setTimeout(r, 300));
+    const now = await frames();
+    if (now === last) return;
+    last = now;
+    if (Date.now() - start > deadline) fail('the page never settles');
+  }
+}
+// The screen view as F12 saves it: a PNG in the page's file system, read out of it.
+async function save_screen(name) {
+  const file = `/test-${name}.png`;
+  await page.evaluate((f) => Module.ccall('gltutor_save_png', null, ['string', 'number'], [f, 0]), file);
+  await page.waitForFunction((f) => {
+    try { return Module.FS.stat(f).size > 0; } catch (e) { return false; }
+  }, {timeout: deadline}, file).catch(() => fail('no PNG of ' + name));
+  const bytes = await page.evaluate((f) => Array.from(Module.FS.readFile(f)), file);
+  fs.writeFileSync(path.join(out, name + '.png'), Buffer.from(bytes));
+  fs.writeFileSync(path.join(out, name + '.layout.json'), JSON.stringify(await layout()));
+}
+const span = (l, p, c) => l.spans.find((s) => s.path === p && s.component === c);
+const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+
+const first = await load('fresh=1');
+await settled();
+
+// ---- states opened as the file chooser opens them -------------------------------------------
+const statesDir = path.join(workDir, 'states');
+for (const f of fs.existsSync(statesDir) ? fs.readdirSync(statesDir).sort() : []) {
+  const name = path.basename(f, '.json');
+  const text = fs.readFileSync(path.join(statesDir, f), 'utf8');
+  await page.evaluate((n, t) => {
+    try { Module.FS.mkdir('/uploads'); } catch (e) {}
+    Module.FS.writeFile('/uploads/' + n + '.json', t);
+    Module.ccall('gltutor_open', null, ['string'], ['/uploads/' + n + '.json']);
+  }, name, text);
+  await settled();
+  const l = await layout();
+  if (l.status_is_error) fail(`${name}: ${l.status}`);
+  await save_screen(name);
+}
+
+// ---- a drag on a number, and Ctrl+C -------------------------------------------------------
+await load('fresh=1');
+await settled();
+let l = await layout();
+const kd = span(l, 'material.front.diffuse', 0);
+if (!kd) fail('no material.front.diffuse span: ' + JSON.stringify(l.spans.slice(0, 3)));
+await save_screen('drag_before');
+const [x, y] = centre(kd.rect);
+await page.mouse.move(x, y);
+await settled();
+await page.mouse.down();
+await settled();  // the frame that sees the press starts the drag
+for (let d = 10; d <= 60; d += 10) {
+  await page.mouse.move(x + d, y);
+  await settled();
+}
+await page.mouse.up();
+await settled();
+l = await layout();
+const after = span(l, 'material.front.diffuse', 0);
+await save_screen('drag_after');
+fs.writeFileSync(path.join(out, 'drag.json'), JSON.stringify({
+  before: kd.text, after: after.text, undo_depth: l.undo_depth, state: await state(),
+}));
+
+await page.keyboard.down('Control');
+await page.keyboard.press('c');
+await page.keyboard.up('Control');
+await page.waitForFunction(() => Module.lastCopied, {timeout: deadline}).catch(() => fail('Ctrl+C copied nothing'));
+const copied = await page.evaluate(() => navigator.clipboard.readText());
+fs.writeFileSync(path.join(out, 'copied.c'), copied);
+fs.writeFileSync(path.join(out, 'copied.json'), JSON.stringify({screen: (await layout()).screen, state: await state()}));
+
+// ---- measurements ---------------------------------------------------------------------------
+if (measure) {
+  // CPU per drag event, as the desktop's is measured: every Chromium process's CPU time
+  // (renderer, GPU and browser, from /proc) over a drag of many small moves, each followed by
+  // the frame it causes.
+  const pids = () => {
+    const root = browser.process().pid;
+    const all = fs.readdirSync('/proc').filter((p) => /^\d+$/.test(p));
+    const parent = {};
+    for (const p of all) {
+      try { parent[p] = fs.readFileSync(`/proc/${p}/stat`, 'utf8').split(') ')[1].split(' ')[1]; } catch (e) {}
+    }
+    const mine = new Set([String(root)]);
+    for (let grew = true; grew;) {
+      grew = false;
+      for (const p of all) if (!mine.has(p) && mine.has(parent[p])) { mine.add(p); grew = true; }
+    }
+    return [...mine];
+  };
+  const cpu_ms = () => pids().reduce((sum, p) => {
+    try {
+      const f = fs.readFileSync(`/proc/${p}/stat`, 'utf8').split(') ')[1].split(' ');
+      return sum + (Number(f[11]) + Number(f[12])) * 10;  // utime + stime, in 10 ms ticks
+    } catch (e) { return sum; }
+  }, 0);
+  const runs = [];
+  for (let run = 0; run < 3; ++run) {
+    await load('fresh=1');
+    await settled();
+    l = await layout();
+    const s = span(l, 'material.front.diffuse', 0);
+    const [sx, sy] = centre(s.rect);
+    await page.mouse.move(sx, sy);
+    await page.mouse.down();
+    await settled();
+    const events = 200;
+    const c0 = cpu_ms(), f0 = await frames(), t0 = Date.now();
+    for (let i = 1; i <= events; ++i) {
+      await page.mouse.move(sx + (i % 40) - 20, sy);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+    }
+    const c1 = cpu_ms(), f1 = await frames(), t1 = Date.now();
+    await page.mouse.up();
+    runs.push({cpu_ms_per_event: (c1 - c0) / events, frames: f1 - f0, events, seconds: (t1 - t0) / 1000});
+  }
+  const sizes = {};
+  for (const f of ['gltutor.html', 'gltutor.js', 'gltutor.wasm', 'gltutor.data'])
+    sizes[f] = fs.statSync(path.join(buildDir, f)).size;
+  fs.writeFileSync(path.join(out, 'measure.json'), JSON.stringify({first_frame: first, drag: runs, sizes}, null, 1));
+}
+
+if (screenshots) {
+  const dir = path.join(workDir, 'screenshots');
+  fs.mkdirSync(dir, {recursive: true});
+  for (const tutor of ['lightmaterial', 'lightposition'])
+    for (const lecture of [0, 1]) {
+      await load(`fresh=1&tutor=${tutor}&lecture=${lecture}`);
+      await settled();
+      await page.screenshot({path: path.join(dir, `${tutor}${lecture ? '-lecture' : ''}.png`)});
+    }
+}
+
+fs.writeFileSync(path.join(out, 'console.txt'), log.join('\n'));
+await browser.close();
+server.close();
+console.log('page_test: done');
