@@ -4,9 +4,14 @@
 # time on its seed corpus. Window tests each start an Xvfb of their own.
 #   GLTUTOR_QUICK=1 scripts/test.sh     only the first part (a normal build and ctest)
 #   GLTUTOR_FUZZ_SECONDS=N               seconds per fuzzer (default 60)
+#   GLTUTOR_NO_WEB=1 scripts/test.sh     without building the web page (its test then skips)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
+if [[ -z ${GLTUTOR_NO_WEB:-} ]]; then
+  echo "== the web page"
+  scripts/web.sh --test-deps
+fi
 jobs=$(nproc)
 echo "== tests"
 ctest --test-dir build --output-on-failure -j"$jobs" "$@"

@@ -3,13 +3,19 @@
 # with Debian's emscripten, installing what is missing as scripts/deps.sh does. Serve it with
 #   python3 -m http.server -d build-web 8000      then open http://localhost:8000/gltutor.html
 # Any static host serves it the same way: the four files are the whole page.
+#   scripts/web.sh --test-deps    also installs what the page's test needs (Debian's chromium,
+#                                 and puppeteer-core from tests/web/package-lock.json)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 SUDO=""
 [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+packages=(emscripten fonts-dejavu-core libglm-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev dpkg-dev cmake)
+[[ ${1:-} == --test-deps ]] && packages+=(chromium nodejs npm)
 need=()
-for p in emscripten fonts-dejavu-core libglm-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev dpkg-dev cmake; do
+for p in "${packages[@]}"; do
+  # npm: any npm will do (Node.js from elsewhere brings its own)
+  [[ $p == npm || $p == nodejs ]] && command -v "$p" >/dev/null && continue
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
 done
 if ((${#need[@]})); then
@@ -17,6 +23,9 @@ if ((${#need[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi
+if [[ ${1:-} == --test-deps ]]; then
+  (cd tests/web && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
 # Dear ImGui's sources, of the very version libimgui-dev is (Debian's source package), fetched
