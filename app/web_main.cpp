@@ -21,6 +21,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <set>
+#include <vector>
 #include <string>
 
 #include "app/glfw_keys.h"
@@ -115,6 +117,7 @@ struct Page {
     std::string stored_session;
     std::string layout;     // gltutor_layout_json's answer
     std::string clipboard;  // ImGui's clipboard: what was copied, or pasted into the page
+    std::set<std::string> quiet_saves;  // gltutor_save_png's files: not downloaded
 };
 
 Page& page() {
@@ -124,14 +127,53 @@ Page& page() {
 
 void note_input() { page().input = true; }
 
-void on_key(GLFWwindow*, int key, int, int action, int mods) {
+// The input goes to ImGui through its GLFW backend's callbacks, called from ours. Dear ImGui
+// 1.86 reads a key as down or up once per frame, so a key pressed and released between two
+// frames (a quick tap while the page draws slowly, on software WebGL) would never be seen: its
+// release is held back until a frame has seen the press.
+struct HeldRelease {
+    int key, scancode, mods;
+};
+std::set<int> pressed_since_frame;
+std::vector<HeldRelease> held_releases;
+
+void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
     note_input();
+    if (action == GLFW_RELEASE && pressed_since_frame.count(key)) {
+        held_releases.push_back({key, scancode, mods});
+        return;
+    }
+    if (action == GLFW_PRESS) pressed_since_frame.insert(key);
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
     if (const std::optional<ui::Key> k = tutor_key(key, action, mods)) page().app->key(*k);
 }
-void on_char(GLFWwindow*, unsigned) { note_input(); }
-void on_cursor(GLFWwindow*, double, double) { note_input(); }
-void on_button(GLFWwindow*, int, int, int) { note_input(); }
-void on_scroll(GLFWwindow*, double, double) { note_input(); }
+void release_held_keys() {
+    pressed_since_frame.clear();
+    for (const HeldRelease& r : held_releases) ImGui_ImplGlfw_KeyCallback(page().win, r.key, r.scancode, GLFW_RELEASE, r.mods);
+    if (!held_releases.empty()) note_input();  // the next frame sees the release
+    held_releases.clear();
+}
+void on_char(GLFWwindow* w, unsigned c) {
+    note_input();
+    ImGui_ImplGlfw_CharCallback(w, c);
+}
+void on_cursor(GLFWwindow*, double, double) { note_input(); }  // ImGui 1.86 polls the pointer
+void on_button(GLFWwindow* w, int button, int action, int mods) {
+    note_input();
+    ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);  // it keeps a press for a frame
+}
+void on_scroll(GLFWwindow* w, double x, double y) {
+    note_input();
+    ImGui_ImplGlfw_ScrollCallback(w, x, y);
+}
+void on_focus(GLFWwindow* w, int focused) {
+    note_input();
+    ImGui_ImplGlfw_WindowFocusCallback(w, focused);
+}
+void on_enter(GLFWwindow* w, int entered) {
+    note_input();
+    ImGui_ImplGlfw_CursorEnterCallback(w, entered);
+}
 
 void on_drop(GLFWwindow*, int count, const char** paths);
 
@@ -178,6 +220,7 @@ void tick() {
         // What the desktop reports on its terminal and exits for: the page can only say so.
         emscripten_log(EM_LOG_ERROR, "gltutor: error: %s", e.what());
     }
+    release_held_keys();
     p.quiet = drew ? 0 : p.quiet + 1;
     if (drew && ++p.frames == 1) js_first_frame();
     const ui::Requests rq = p.app->take_requests();
@@ -253,7 +296,9 @@ ui::AppOptions options_from_page(int argc, char** argv) {
         }
     }
     ao.skip_unchanged_frames = true;
-    ao.file_written = [](const std::string& path) { js_download(path.c_str()); };
+    ao.file_written = [](const std::string& path) {
+        if (!page().quiet_saves.erase(path)) js_download(path.c_str());
+    };
     ao.copy_text = [](const std::string& text) {
         page().clipboard = text;
         js_copy_text(text.c_str());
@@ -286,9 +331,10 @@ EMSCRIPTEN_KEEPALIVE const char* gltutor_state_json() {
     return gt::page().layout.c_str();
 }
 
-// Saves the screen view (or the whole canvas) as a PNG in the page's file system, then
-// offers it as a download: what F12's dialog does.
+// Saves the screen view (or the whole canvas) as a PNG in the page's file system, as F12's
+// dialog does, but without offering it as a download (the page's test reads it from there).
 EMSCRIPTEN_KEEPALIVE void gltutor_save_png(const char* path, int whole_window) {
+    gt::page().quiet_saves.insert(path);
     gt::page().app->save_png(path, whole_window != 0);
     gt::note_input();
 }
@@ -326,13 +372,14 @@ int main(int argc, char** argv) {
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    // Ours first: the ImGui backend chains to callbacks installed before it.
+    ImGui_ImplGlfw_InitForOpenGL(p.win, false);  // our callbacks call the backend's
     glfwSetKeyCallback(p.win, on_key);
     glfwSetCharCallback(p.win, on_char);
     glfwSetCursorPosCallback(p.win, on_cursor);
     glfwSetMouseButtonCallback(p.win, on_button);
     glfwSetScrollCallback(p.win, on_scroll);
-    ImGui_ImplGlfw_InitForOpenGL(p.win, true);
+    glfwSetWindowFocusCallback(p.win, on_focus);
+    glfwSetCursorEnterCallback(p.win, on_enter);
     glfwSetDropCallback(p.win, on_drop);
     ImGuiIO& io = ImGui::GetIO();
     io.GetClipboardTextFn = clipboard_get;  // emscripten's GLFW has no clipboard

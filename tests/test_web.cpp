@@ -258,8 +258,9 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
         std::cout << "[web] " << std::left << std::setw(38) << scenes[i].name << std::setw(10)
                   << (std::to_string(w) + "x" + std::to_string(h)) << std::fixed << std::setprecision(3)
                   << std::setw(10) << d.mean << std::setw(14) << d.interior << std::setw(9) << d.edges << d.model << "\n";
-        if (scenes[i].scene.polygon_mode == PolygonMode::Fill)  // a dense wireframe is all edges
+        if (scenes[i].scene.polygon_mode == PolygonMode::Fill) {  // a dense wireframe is all edges
             EXPECT_GT(d.model, 1000) << name << ": the model's interior is compared";
+        }
         EXPECT_LE(d.mean, 0.5) << name;
         EXPECT_LE(d.interior, 2) << name;
     }
@@ -287,4 +288,31 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
     const std::string clip = slurp(work + "/page/copied.c"), expected = slurp(work + "/export.c");
     EXPECT_GT(std::count(expected.begin(), expected.end(), '\n'), 20);
     EXPECT_EQ(clip, expected);
+
+    // Export, Save PNG and Save session: each after its dialog, as a download of that name.
+    const json dl = json::parse(slurp(work + "/page/downloads.json"));
+    EXPECT_EQ(dl["F12"], "gltutor-screen-001.png");
+    EXPECT_EQ(dl["e"], "lightmaterial-snippet.c");
+    EXPECT_EQ(dl["s"], "gltutor-session.json");
+    const Image png = read_png(work + "/downloads/gltutor-screen-001.png");
+    EXPECT_EQ(png.width, copied["screen"][2].get<int>());
+    EXPECT_EQ(slurp(work + "/downloads/lightmaterial-snippet.c"), expected) << "the export is the copied snippet";
+    const Session ses = session_from_json(slurp(work + "/downloads/gltutor-session.json"), "the downloaded session");
+    EXPECT_NEAR(ses.scenes[0].front.diffuse[0], 0.727451f, 0.01f);
+
+    // Bad input: one clear message in the window, naming the file and line; nothing changes.
+    const json bad = json::parse(slurp(work + "/page/bad_input.json"));
+    EXPECT_TRUE(bad["bad_state"]["error"].get<bool>());
+    EXPECT_TRUE(bad["bad_state"]["unchanged"].get<bool>());
+    EXPECT_NE(bad["bad_state"]["status"].get<std::string>().find("broken.json:1:"), std::string::npos) << bad.dump();
+    EXPECT_TRUE(bad["bad_obj"]["error"].get<bool>());
+    EXPECT_TRUE(bad["bad_obj"]["unchanged"].get<bool>());
+    EXPECT_EQ(bad["bad_obj"]["status"], "/uploads/index-out-of-range.obj:6: vertex index 9 out of range (the file has 3 vertices)");
+
+    // The session comes back on the next visit; an OBJ and its MTL open from the file chooser.
+    const json restored = json::parse(slurp(work + "/page/restored.json"));
+    EXPECT_EQ(restored["kept"], restored["restored"]);
+    const json obj = json::parse(slurp(work + "/page/good_obj.json"));
+    EXPECT_EQ(obj["model"]["name"], "/uploads/al.obj") << obj.dump();
+    EXPECT_EQ(obj["status"], "") << "al.mtl was found beside it";
 }

@@ -353,9 +353,16 @@ void TutorApp::file_dialog() {
     const bool enter =
         ImGui::InputText("##dialog_path", dialog_path_, sizeof dialog_path_,
                          ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+#ifdef __EMSCRIPTEN__
+    if (kind == FileDialog::OpenFile)
+        ImGui::TextDisabled("A file saved in this page (Open... picks one from your computer)");
+    else
+        ImGui::TextDisabled("Saved, then offered as a download of this name");
+#else
     std::error_code ec;
     const std::string cwd = std::filesystem::current_path(ec).string();
     ImGui::TextDisabled("A relative path is in %s", cwd.c_str());
+#endif
     if (!dialog_error_.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, code_palette(lecture_).error);
         ImGui::TextWrapped("%s", dialog_error_.c_str());

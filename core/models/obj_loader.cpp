@@ -192,6 +192,11 @@ struct Tokens {
 enum class NumberResult { Ok, NotANumber, NotFinite };
 
 // A real number as tinyobjloader will read it, which must also fit a float (it stores floats).
+// "vertices", "normals", "texture coordinates": the kinds' names in the plural.
+std::string plural(const std::string& kind) {
+    return kind == "vertex" ? "vertices" : kind + "s";
+}
+
 NumberResult parse_real(std::string_view tok, double& out) {
     const char* b = tok.data();
     const char* e = b + tok.size();
@@ -388,7 +393,7 @@ ObjScan scan_obj(const std::string& file, std::string_view text) {
             fail(file, r.line,
                  std::string(kKindName[r.kind]) + " index " + std::to_string(r.index) +
                      " out of range (the file has " + std::to_string(have) + " " +
-                     kKindName[r.kind] + (have == 1 ? "" : "s") + ")");
+                     (have == 1 ? std::string(kKindName[r.kind]) : plural(kKindName[r.kind])) + ")");
     }
     for (size_t f = 0; f < s.face_material.size(); ++f)
         if (s.face_material[f] < 0) s.face_material[f] = group_material[face_group[f]];

@@ -16,6 +16,9 @@ import path from 'node:path';
 import puppeteer from 'puppeteer-core';
 
 const [buildDir, workDir, ...flags] = process.argv.slice(2);
+const here = path.dirname(new URL(import.meta.url).pathname);
+const badObj = path.join(here, '../data/bad_obj/index-out-of-range.obj');
+const goodObj = ['al.obj', 'al.mtl'].map((f) => path.join(here, '../../data/models', f));
 const measure = flags.includes('--measure');
 const screenshots = flags.includes('--screenshots');
 const deadline = 120000;  // generous: CI's machine is busy; every wait is for an event
@@ -42,14 +45,21 @@ const browser = await puppeteer.launch({
   args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--disable-quic', '--no-first-run',
          '--disable-background-networking', '--disable-component-update', '--disable-sync'],
 });
-const context = browser.defaultBrowserContext();
-await context.overridePermissions(origin, ['clipboard-read', 'clipboard-write', 'clipboard-sanitized-write']);
 const page = await browser.newPage();
 await page.setViewport({width: 1280, height: 800});
 const log = [];
 page.on('console', (m) => log.push(m.text()));
 page.on('pageerror', (e) => log.push('page error: ' + e.message));
 
+const downloads = path.join(workDir, 'downloads');
+fs.mkdirSync(downloads, {recursive: true});
+const cdp = await browser.target().createCDPSession();
+await cdp.send('Browser.setDownloadBehavior', {behavior: 'allow', downloadPath: downloads, eventsEnabled: true});
+cdp.on('Browser.downloadWillBegin', (e) => log.push('download: ' + e.suggestedFilename));
+// The clipboard, for reading back what Ctrl+C put there. (Puppeteer's overridePermissions would
+// deny every other permission, downloads after the first among them.)
+for (const name of ['clipboard-read', 'clipboard-write'])
+  await cdp.send('Browser.setPermission', {permission: {name}, setting: 'granted', origin});
 const out = path.join(workDir, 'page');
 fs.mkdirSync(out, {recursive: true});
 const fail = (what) => {
@@ -145,6 +155,76 @@ await page.waitForFunction(() => Module.lastCopied, {timeout: deadline}).catch((
 const copied = await page.evaluate(() => navigator.clipboard.readText());
 fs.writeFileSync(path.join(out, 'copied.c'), copied);
 fs.writeFileSync(path.join(out, 'copied.json'), JSON.stringify({screen: (await layout()).screen, state: await state()}));
+
+// ---- downloads: what F12, Ctrl+E and Ctrl+S save, each after its dialog -------------------
+const downloaded = async (re) => {
+  const start = Date.now();
+  for (;;) {
+    const f = fs.readdirSync(downloads).find((n) => re.test(n) && !n.endsWith('.crdownload'));
+    if (f) return f;
+    if (Date.now() - start > deadline) fail('no download like ' + re + '; the page says: ' + (await layout()).status);
+    await new Promise((r) => setTimeout(r, 200));
+  }
+};
+const chord = async (mod, key) => {
+  if (mod) await page.keyboard.down(mod);
+  await page.keyboard.press(key);
+  if (mod) await page.keyboard.up(mod);
+};
+const saved = {};
+for (const [mod, key, title, re] of [[null, 'F12', 'Save screen view', /^gltutor-screen-\d+\.png$/],
+                                     ['Control', 'e', 'Export', /\.c$/], ['Control', 's', 'Save session', /\.json$/]]) {
+  await chord(mod, key);
+  // The dialog, with its file name field taking the keys (as the desktop's test waits).
+  await page.waitForFunction((t) => {
+    const j = JSON.parse(Module.ccall('gltutor_layout_json', 'string', [], []));
+    return j.dialog.startsWith(t) && j.text_input;
+  }, {timeout: deadline}, title).catch(() => fail(key + ' opened no dialog'));
+  await settled();
+  await page.keyboard.press('Enter');
+  saved[key] = await downloaded(re);
+  await settled();
+}
+fs.writeFileSync(path.join(out, 'downloads.json'), JSON.stringify(saved));
+
+// ---- bad input and the file chooser ----------------------------------------------------------
+const before = JSON.stringify(await state());
+await page.evaluate(() => {
+  try { Module.FS.mkdir('/uploads'); } catch (e) {}
+  Module.FS.writeFile('/uploads/broken.json', '{"tutor": "lightmaterial", "material": {"front": {"diffuse": [0.5, 2');
+  Module.ccall('gltutor_open', null, ['string'], ['/uploads/broken.json']);
+});
+await settled();
+l = await layout();
+const bad_state = {status: l.status, error: l.status_is_error, unchanged: JSON.stringify(await state()) === before};
+// The file chooser reads the file, then opens it: wait for what it says.
+const status_after = async (prev) => {
+  await page.waitForFunction((p) => JSON.parse(Module.ccall('gltutor_layout_json', 'string', [], [])).status !== p,
+                             {timeout: deadline}, prev).catch(() => fail('the file chooser opened nothing'));
+  await settled();
+};
+let prev = l.status;
+await (await page.$('#gltutor-open')).uploadFile(badObj);
+await status_after(prev);
+l = await layout();
+const bad_obj = {status: l.status, error: l.status_is_error, unchanged: JSON.stringify(await state()) === before};
+fs.writeFileSync(path.join(out, 'bad_input.json'), JSON.stringify({bad_state, bad_obj}));
+
+// ---- the session comes back on the next visit ------------------------------------------------
+await page.evaluate(() => Module.ccall('gltutor_page_hidden', null, [], []));
+const kept = await state();
+await load('');
+await settled();
+fs.writeFileSync(path.join(out, 'restored.json'), JSON.stringify({kept, restored: await state()}));
+
+// ---- an OBJ with its MTL, chosen with the browser's file chooser -----------------------------
+await (await page.$('#gltutor-open')).uploadFile(...goodObj);
+await page.waitForFunction(() => JSON.parse(Module.ccall('gltutor_state_json', 'string', [], [])).model.name.includes('uploads'),
+                           {timeout: deadline}).catch(() => fail('the chosen OBJ did not open'));
+await settled();
+l = await layout();
+const good_obj = {status: l.status, error: l.status_is_error, model: (await state()).model};
+fs.writeFileSync(path.join(out, 'good_obj.json'), JSON.stringify(good_obj));
 
 // ---- measurements ---------------------------------------------------------------------------
 if (measure) {
