@@ -470,8 +470,17 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
 
 namespace {
 
+// Polygons filled again (desktop GL; OpenGL ES has only filled polygons).
+void fill_polygons(bool polygon_mode) {
+#ifndef __EMSCRIPTEN__
+    if (polygon_mode) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+#endif
+    (void)polygon_mode;
+}
+
 // A fresh context's raster state, as the fixed-function views start from.
-void begin_view(const Viewport& vp) {
+void begin_view(const Viewport& vp, bool polygon_mode) {
+    fill_polygons(polygon_mode);
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);
     glScissor(vp.x, vp.y, vp.width, vp.height);
@@ -484,10 +493,7 @@ void begin_view(const Viewport& vp) {
 }
 
 void end_view(bool polygon_mode) {
-#ifndef __EMSCRIPTEN__
-    if (polygon_mode) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-#endif
-    (void)polygon_mode;
+    fill_polygons(polygon_mode);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
@@ -495,25 +501,21 @@ void end_view(bool polygon_mode) {
 
 }  // namespace
 
-void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
+Gl33Renderer::MeshBuffers& Gl33Renderer::begin(const Scene& s, const Viewport& vp) {
     if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
     MeshBuffers& mb = buffers(s.model);
-    begin_view(vp);
-#ifndef __EMSCRIPTEN__
-    if (polygon_mode_) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-#endif
-    run(s, screen_calls(s, vp), mb, std::nullopt, nullptr, true);
+    begin_view(vp, polygon_mode_);
+    return mb;
+}
+
+void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
+    run(s, screen_calls(s, vp), begin(s, vp), std::nullopt, nullptr, true);
     end_view(polygon_mode_);
 }
 
 void Gl33Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam, float screen_aspect,
                                    bool show_model) {
-    if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
-    MeshBuffers& mb = buffers(s.model);
-    begin_view(vp);
-#ifndef __EMSCRIPTEN__
-    if (polygon_mode_) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-#endif
+    MeshBuffers& mb = begin(s, vp);
     const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
     const glm::mat4 projection = cam.projection(aspect);
     // As Renderer::draw_world_view: the scene's own lighting code under the world camera, the
@@ -521,9 +523,7 @@ void Gl33Renderer::draw_world_view(const Scene& s, const Viewport& vp, const Wor
     Scene ws = s;
     if (ws.shading == Shading::Split) ws.shading = Shading::FixedFunction;
     run(ws, screen_calls(ws, vp), mb, cam.view() * glm::inverse(view_matrix(s.camera)), &projection, show_model);
-#ifndef __EMSCRIPTEN__
-    if (polygon_mode_) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-#endif
+    fill_polygons(polygon_mode_);
     draw_overlay(world_overlay(s, screen_aspect), projection * cam.view());
     end_view(polygon_mode_);
 }

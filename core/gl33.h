@@ -110,6 +110,7 @@ private:
     unsigned generation_ = 0;
     struct MeshBuffers;
     MeshBuffers& buffers(const ModelChoice& m);
+    MeshBuffers& begin(const Scene& s, const Viewport& vp);  // the program built, a fresh raster state
     void run(const Scene& s, const std::vector<GlCall>& calls, MeshBuffers& mb, std::optional<glm::mat4> modelview_base,
              const glm::mat4* projection, bool draw_model);
     void draw_overlay(const std::vector<OverlayBatch>& batches, const glm::mat4& view_projection);

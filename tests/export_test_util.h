@@ -92,6 +92,21 @@ inline Scene random_scene(std::mt19937& rng, bool shaders) {
 
 // The states every export is tested on: both tutors' defaults, each of the 19 material
 // presets, spotlights on and off, several lights, every light space, then random states.
+// lightmaterial's default with lights 1 to 3 on too: positional and directional, coloured,
+// attenuated.
+inline Scene four_lights_scene() {
+    Scene s = default_scene(Tutor::LightMaterial);
+    for (int i = 1; i < 4; ++i) {
+        Light& l = s.lights[static_cast<size_t>(i)];
+        l.enabled = true;
+        l.position = {i - 2.0f, 1.5f - i, 1.0f + i, i == 2 ? 0.0f : 1.0f};
+        l.diffuse = {0.3f * i, 0.2f, 1 - 0.25f * i, 1};
+        l.specular = {0.5f, 0.5f * i / 3, 0.25f, 1};
+        l.linear_attenuation = 0.1f * i;
+    }
+    return s;
+}
+
 inline std::vector<NamedScene> export_scenes(int random_count, bool shaders) {
     std::vector<NamedScene> out;
     out.push_back({"lightmaterial default", default_scene(Tutor::LightMaterial), 512, 512});
@@ -120,15 +135,7 @@ inline std::vector<NamedScene> export_scenes(int random_count, bool shaders) {
         out.push_back({"lightposition spotlight", s, 240, 180});
     }
     {
-        Scene s = default_scene(Tutor::LightMaterial);
-        for (int i = 1; i < 4; ++i) {
-            Light& l = s.lights[static_cast<size_t>(i)];
-            l.enabled = true;
-            l.position = {i - 2.0f, 1.5f - i, 1.0f + i, i == 2 ? 0.0f : 1.0f};
-            l.diffuse = {0.3f * i, 0.2f, 1 - 0.25f * i, 1};
-            l.specular = {0.5f, 0.5f * i / 3, 0.25f, 1};
-            l.linear_attenuation = 0.1f * i;
-        }
+        Scene s = four_lights_scene();
         s.light_model.two_side = true;
         s.light_model.local_viewer = true;
         s.back = *find_preset("Ruby");

@@ -63,15 +63,7 @@ std::vector<Named> web_scenes() {
         s.lights[0].spot_direction = {-0.2f, -0.6f, -1};
         out.push_back({"spotlight", s});
     }
-    Scene four = default_scene(Tutor::LightMaterial);
-    for (int i = 1; i < 4; ++i) {
-        Light& l = four.lights[static_cast<size_t>(i)];
-        l.enabled = true;
-        l.position = {i - 2.0f, 1.5f - i, 1.0f + i, i == 2 ? 0.0f : 1.0f};
-        l.diffuse = {0.3f * i, 0.2f, 1 - 0.25f * i, 1};
-        l.specular = {0.5f, 0.5f * i / 3, 0.25f, 1};
-        l.linear_attenuation = 0.1f * i;
-    }
+    const Scene four = four_lights_scene();
     {
         Scene s = four;
         s.light_model.two_side = true;
