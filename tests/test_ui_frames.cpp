@@ -99,16 +99,26 @@ TEST(UiFrames, AFrameThatChangesNothingDrawsNothing) {
     EXPECT_FALSE(ui.app().frame(1280, 800)) << "nothing changed: nothing drawn";
     const int drawn = ui.app().frames_drawn();
 
-    // A hover over a number: only the UI changes (its help line, the hover box).
+    // A hover over a number: only the UI changes (its help line, the hover box). The views
+    // are on screen but not kept yet (the frame after the one that drew them drew nothing, so
+    // they were rendered once): the first frame that must draw renders them again and keeps
+    // them; from then on a hover composites them.
     const ui::SpanHit& kd = ui.span("material.front.diffuse", 0);
+    const ui::SpanHit& ks = ui.span("material.front.specular", 0);
     io.MousePos = UiHarness::centre(kd.rect);
     const ui::ViewCache& sc = ui.app().view_cache(false);
     const ui::ViewCache& wc = ui.app().view_cache(true);
-    const int renders = sc.renders + wc.renders;
-    const int reuses = sc.reuses + wc.reuses;
+    const int stored = sc.renders + wc.renders;
     EXPECT_TRUE(ui.app().frame(1280, 800)) << "the hover is drawn";
     EXPECT_EQ(ui.app().frames_drawn(), drawn + 1);
     EXPECT_NE(ui.app().command_window().help().find("diffuse"), std::string::npos);
+    EXPECT_EQ(sc.renders + wc.renders, stored + 2) << "the views are rendered again and kept";
+    EXPECT_FALSE(ui.app().frame(1280, 800)) << "and then nothing more";
+    const int renders = sc.renders + wc.renders;
+    const int reuses = sc.reuses + wc.reuses;
+    io.MousePos = UiHarness::centre(ks.rect);
+    EXPECT_TRUE(ui.app().frame(1280, 800)) << "another hover is drawn";
+    EXPECT_NE(ui.app().command_window().help().find("specular"), std::string::npos);
     EXPECT_EQ(sc.renders + wc.renders, renders) << "a hover does not re-render the views";
     EXPECT_EQ(sc.reuses + wc.reuses, reuses + 2) << "it composites them";
     EXPECT_FALSE(ui.app().frame(1280, 800)) << "and then nothing more";

@@ -354,12 +354,17 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     // same views, and nothing to read back from the framebuffer.
     const size_t ui = ui_signature(fb_width, fb_height);
     const std::array<ViewKey, 2> keys = {view_key(false, fb_width, fb_height), view_key(true, fb_width, fb_height)};
-    const bool views_held = view_cache_[0].holds(keys[0]) && view_cache_[1].holds(keys[1]);
-    if (skip_unchanged_ && !force_draw_ && views_held && ui == last_ui_signature_ && !pending_png_ &&
+    // The views on screen are these keys' pictures whether or not their cache holds them: the
+    // frame after a drag event, the same again, draws nothing instead of rendering the views
+    // a second time (the cache keeps a picture once it is rendered twice: at the next frame
+    // that must draw, a hover say).
+    const bool views_on_screen = last_drawn_keys_ && *last_drawn_keys_ == keys;
+    if (skip_unchanged_ && !force_draw_ && views_on_screen && ui == last_ui_signature_ && !pending_png_ &&
         !inspector_.readback_due())
         return false;
     force_draw_ = false;
     last_ui_signature_ = ui;
+    last_drawn_keys_ = keys;
 
     // The menu bar's and the command window's backgrounds are cleared rather than drawn by
     // ImGui: on software GL a blended, textured quad over a third of the window costs more

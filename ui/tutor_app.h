@@ -275,6 +275,7 @@ private:
     std::function<void()> open_file_picker_;
     bool force_draw_ = true;
     size_t last_ui_signature_ = 0;
+    std::optional<std::array<ViewKey, 2>> last_drawn_keys_;  // what the last drawn frame's views show
     std::array<ViewCache, 2> view_cache_;  // screen, world
     std::array<std::optional<ViewKey>, 2> last_rendered_;  // rendered, not yet kept
     std::map<std::string, Rect> model_menu_items_;
