@@ -57,6 +57,9 @@ fi
 # Debian's nodejs finds node-acorn (emscripten's JS optimiser) in /usr/share/nodejs; another
 # Node.js on the PATH does not look there.
 export NODE_PATH=/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}
-emcmake cmake -S . -B build-web -DCMAKE_BUILD_TYPE=Release -DGLTUTOR_IMGUI_SOURCE_DIR="$imgui" >/dev/null
+werror=OFF
+[[ -n ${CI:-} ]] && werror=ON  # as scripts/build.sh: CI treats the page's warnings as errors too
+emcmake cmake -S . -B build-web -DCMAKE_BUILD_TYPE=Release -DGLTUTOR_IMGUI_SOURCE_DIR="$imgui" \
+  -DGLTUTOR_WERROR=$werror >/dev/null
 cmake --build build-web -j"$(nproc)"
 ls -l build-web/gltutor.{html,js,wasm,data} | awk '{print $5, $9}'
