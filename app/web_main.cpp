@@ -6,8 +6,8 @@
 // would draw what is on screen draws nothing (the canvas keeps its picture). What a desktop
 // does with paths and the clipboard, the page does the browser's way (AppOptions' hooks):
 // a saved session, an export or a PNG is written into the page's memory file system and
-// offered as a download; Copy code goes to the system clipboard; Open shows the browser's file
-// chooser. The session is kept in the browser's storage as it changes, and comes back on the
+// offered as a download; Copy code goes to the system clipboard (ImGui's clipboard functions
+// are the page's); Open shows the browser's file chooser. The session is kept in the browser's storage as it changes, and comes back on the
 // next visit.
 //
 // The page's script (app/web/gltutor.html) and the tests reach the app through the
@@ -298,10 +298,6 @@ ui::AppOptions options_from_page(int argc, char** argv) {
     ao.skip_unchanged_frames = true;
     ao.file_written = [](const std::string& path) {
         if (!page().quiet_saves.erase(path)) js_download(path.c_str());
-    };
-    ao.copy_text = [](const std::string& text) {
-        page().clipboard = text;
-        js_copy_text(text.c_str());
     };
     ao.open_file_picker = [] { js_open_picker(); };
     return ao;

@@ -56,7 +56,7 @@ float wrap_degrees(float a) { return std::fmod(a, 360.0f); }
 TutorApp::TutorApp(const AppOptions& opt)
     : lecture_(opt.lecture), content_scale_(opt.content_scale > 0 ? opt.content_scale : 1),
       font_path_(opt.font_path), skip_unchanged_(opt.skip_unchanged_frames), file_written_(opt.file_written),
-      copy_text_(opt.copy_text), open_file_picker_(opt.open_file_picker) {
+      open_file_picker_(opt.open_file_picker) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is computed, not remembered
     io.LogFilename = nullptr;
@@ -617,12 +617,7 @@ void TutorApp::menu_bar() {
              if (ImGui::MenuItem("Save session", "Ctrl+S")) key(Key::SaveSession);
              if (ImGui::MenuItem("Save session as...")) open_dialog(FileDialog::SaveSession);
              ImGui::Separator();
-             if (ImGui::MenuItem("Open OBJ...")) {
-                 if (open_file_picker_)
-                     open_file_picker_();  // the web page: the browser's chooser
-                 else
-                     open_dialog_ = true;
-             }
+             if (ImGui::MenuItem("Open OBJ...")) ask_for_obj_to_open();
              ImGui::Separator();
              if (ImGui::MenuItem("Save screen view as PNG...", "F12")) open_dialog(FileDialog::ScreenPng);
              if (ImGui::MenuItem("Save window as PNG...", "Shift+F12")) open_dialog(FileDialog::WindowPng);
@@ -666,12 +661,7 @@ void TutorApp::menu_bar() {
              ImGui::Separator();
              if (!is_builtin_model(ts.scene().model.name) && !is_classic_model(ts.scene().model.name))
                  ImGui::MenuItem(ts.scene().model.name.c_str(), nullptr, true, false);
-             if (ImGui::MenuItem("Open OBJ...")) {
-                 if (open_file_picker_)
-                     open_file_picker_();  // the web page: the browser's chooser
-                 else
-                     open_dialog_ = true;
-             }
+             if (ImGui::MenuItem("Open OBJ...")) ask_for_obj_to_open();
          }},
         {"Lights", [&] {
              PanelContext pc = panel_context();

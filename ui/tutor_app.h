@@ -77,13 +77,13 @@ struct AppOptions {
     // (frame() returns false and the platform does not swap). Offscreen users (tests, the
     // benchmark) draw every frame unless they ask.
     bool skip_unchanged_frames = false;
-    // The web page's equivalents of what a desktop does with paths and the clipboard; unset on
+    // The web page's equivalents of what a desktop does with paths; unset on
     // the desktop. file_written: a file the student saved (a session, an export, a PNG) was
-    // written, and the page offers it as a download. copy_text: text for the system clipboard.
+    // written, and the page offers it as a download. (Copy code needs no hook: it goes through
+    // ImGui's clipboard, which the page sets to the system's.)
     // open_file_picker: Ctrl+O and Open... show the browser's file chooser instead of asking
     // for a path (what is chosen arrives through drop_file).
     std::function<void(const std::string& path)> file_written;
-    std::function<void(const std::string& text)> copy_text;
     std::function<void()> open_file_picker;
 };
 
@@ -222,6 +222,7 @@ private:
     bool fonts_dirty_ = true;
     std::string font_path_;
     void ask_for_file_to_open();
+    void ask_for_obj_to_open();
     Fonts fonts_;
     ViewRenderer renderer_;
     // The Shader version page's screen view: the same picture from its own shaders. Off for
@@ -271,7 +272,7 @@ private:
     int frame_count_ = 0;  // frames drawn
     int build_count_ = 0;  // frames built (drawn or found unchanged)
     bool skip_unchanged_ = false;
-    std::function<void(const std::string&)> file_written_, copy_text_;  // AppOptions' web hooks
+    std::function<void(const std::string&)> file_written_;  // AppOptions' web hooks
     std::function<void()> open_file_picker_;
     bool force_draw_ = true;
     size_t last_ui_signature_ = 0;

@@ -161,7 +161,6 @@ std::string TutorApp::copy_code() {
     eo.height = std::max(1, screen_viewport_.height);
     const std::string code = export_snippet(active().scene(), eo);
     ImGui::SetClipboardText(code.c_str());
-    if (copy_text_) copy_text_(code);
     set_note("Copied " + std::to_string(count_lines(code)) +
              " lines to the clipboard (the exact code of this " + std::to_string(eo.width) + "x" +
              std::to_string(eo.height) + " view; it goes inside a function body)");
@@ -271,6 +270,13 @@ void TutorApp::ask_for_file_to_open() {
         open_file_picker_();  // the web page: the browser's own chooser
     else
         open_dialog(FileDialog::OpenFile);
+}
+
+void TutorApp::ask_for_obj_to_open() {
+    if (open_file_picker_)
+        open_file_picker_();  // the web page: the browser's own chooser
+    else
+        open_dialog_ = true;
 }
 
 void TutorApp::open_dialog(FileDialog kind) {
