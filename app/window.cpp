@@ -10,7 +10,8 @@
 // and swaps nothing. Builds are paced to the display's refresh (60 Hz when it is unknown) by
 // waiting with a timeout, never by spinning: without vsync (Xvfb, VMs, software GL) a drag or
 // an orbiting light would otherwise draw as fast as the CPU allows. Input that arrives after a
-// pause is drawn at once.
+// pause is drawn at once. On software GL a frame draws, and presents, only the pixels that
+// changed (app/window_present.h, ui/damage.h).
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -25,6 +26,7 @@
 
 #include "app/cli.h"
 #include "app/glfw_keys.h"
+#include "app/window_present.h"
 #include "core/image.h"
 #include "core/state_json.h"
 #include "ui/tutor_app.h"
@@ -151,6 +153,9 @@ int run_window(const WindowOptions& opt) {
     glfwSetWindowSizeLimits(win, ui::kMinWindowWidth, ui::kMinWindowHeight, GLFW_DONT_CARE, GLFW_DONT_CARE);
     glfwMakeContextCurrent(win);
     glfwSwapInterval(1);
+    Presenter presenter;
+    presenter.init();
+    ao.preserved_framebuffer = presenter.preserves();
     WindowState ws;
     glfwSetWindowUserPointer(win, &ws);
     float xscale = 1, yscale = 1;
@@ -224,7 +229,7 @@ int run_window(const WindowOptions& opt) {
                 const ui::Requests rq = app.take_requests();
                 if (rq.quit) glfwSetWindowShouldClose(win, GLFW_TRUE);
                 if (rq.toggle_fullscreen) toggle_fullscreen(win, ws);
-                if (drew) glfwSwapBuffers(win);
+                if (drew && presenter.present(win, app.damage(), fb_w, fb_h)) app.invalidate();
             }
             if (opt.save_state_on_exit)
                 write_file_atomic(*opt.save_state_on_exit, scene_to_json(app.active().scene()));

@@ -6,9 +6,11 @@
 // views are composited from their cached pictures). Prints the median and 95th percentile
 // frame time, the ratio of the full UI to the views alone, and of a UI-only frame to a frame
 // that re-renders the views. Goals: p95 <= 8 ms at 1920x1080 on software GL; a UI-only frame
-// <= 0.3 of a re-rendering one.
+// <= 0.3 of a re-rendering one. Frames draw only what changed, as the window does on software
+// GL (OSMesa keeps the last frame's pixels, as the window's unswapped back buffer does);
+// --whole-frames draws every frame whole, as a window that swaps does.
 //
-//   build/bench/gltutor_ui_bench [--frames N] [--lecture]
+//   build/bench/gltutor_ui_bench [--frames N] [--lecture] [--whole-frames]
 #include <GL/gl.h>
 #include <imgui.h>
 
@@ -47,13 +49,13 @@ double now_ms() {
 
 struct Result {
     Stats full, views, ui_only;
-    int view_renders = 0;  // views re-rendered during the UI-only frames (0: all cached)
+    int view_renders = 0; // views re-rendered during the UI-only frames (0: all cached)
 };
 
-Result run(int w, int h, int frames, bool lecture) {
+Result run(int w, int h, int frames, bool lecture, bool whole) {
     OffscreenContext ctx(w, h);
     ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
+    ImGuiIO &io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
     io.DeltaTime = 1.0f / 60;
     std::vector<double> full, views, ui_only;
@@ -61,11 +63,13 @@ Result run(int w, int h, int frames, bool lecture) {
     {
         ui::AppOptions ao;
         ao.lecture = lecture;
+        ao.preserved_framebuffer = !whole;
         ui::TutorApp app(ao);
-        for (int i = 0; i < 5; ++i) app.frame(w, h);  // fonts, display lists, layout
+        for (int i = 0; i < 5; ++i)
+            app.frame(w, h); // fonts, display lists, layout
         // Press on the light's x and drag it back and forth: every frame is a real edit.
         ImVec2 at(0, 0);
-        for (const auto& hit : app.command_window().hits())
+        for (const auto &hit : app.command_window().hits())
             if (hit.param_path == "lights[0].position" && hit.component == 0)
                 at = ImVec2(hit.rect.x + hit.rect.w / 2, hit.rect.y + hit.rect.h / 2);
         io.MousePos = at;
@@ -89,10 +93,11 @@ Result run(int w, int h, int frames, bool lecture) {
         }
         // Hover between two numbers, no button: only the UI changes.
         ImVec2 hover[2] = {at, at};
-        for (const auto& hit : app.command_window().hits())
+        for (const auto &hit : app.command_window().hits())
             if (hit.param_path == "lights[0].position" && hit.component == 2)
                 hover[1] = ImVec2(hit.rect.x + hit.rect.w / 2, hit.rect.y + hit.rect.h / 2);
-        for (int i = 0; i < 60; ++i) app.frame(w, h);  // the drag's highlight fades
+        for (int i = 0; i < 60; ++i)
+            app.frame(w, h); // the drag's highlight fades
         const int renders0 = app.view_cache(false).renders + app.view_cache(true).renders;
         for (int i = 0; i < frames; ++i) {
             io.MousePos = hover[i % 2];
@@ -109,34 +114,42 @@ Result run(int w, int h, int frames, bool lecture) {
     return {stats(full), stats(views), stats(ui_only), view_renders};
 }
 
-}  // namespace
+} // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
     // As the window does (app/window.cpp): software GL's per-frame memory stays in the heap.
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     mallopt(M_TOP_PAD, 32 << 20);
     int frames = 300;
-    bool lecture = false;
+    bool lecture = false, whole = false;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::max(10, std::atoi(argv[++i]));
-        else if (!std::strcmp(argv[i], "--lecture")) lecture = true;
+        if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+            frames = std::max(10, std::atoi(argv[++i]));
+        else if (!std::strcmp(argv[i], "--lecture"))
+            lecture = true;
+        else if (!std::strcmp(argv[i], "--whole-frames"))
+            whole = true;
         else {
-            std::fprintf(stderr, "usage: gltutor_ui_bench [--frames N] [--lecture]\n");
+            std::fprintf(stderr,
+                         "usage: gltutor_ui_bench [--frames N] [--lecture] [--whole-frames]\n");
             return 2;
         }
     }
     const int sizes[][2] = {{1280, 800}, {1920, 1080}};
-    for (const auto& sz : sizes) {
-        const Result r = run(sz[0], sz[1], frames, lecture);
+    const std::string mode =
+        std::string(lecture ? " lecture" : "") + (whole ? " whole frames" : "");
+    for (const auto &sz : sizes) {
+        const Result r = run(sz[0], sz[1], frames, lecture, whole);
         std::printf("ui-bench %dx%d%s: full UI median %.2f ms, p95 %.2f ms; views only median "
                     "%.2f ms, p95 %.2f ms; ratio %.2f (%d frames)\n",
-                    sz[0], sz[1], lecture ? " lecture" : "", r.full.median, r.full.p95, r.views.median,
+                    sz[0], sz[1], mode.c_str(), r.full.median, r.full.p95, r.views.median,
                     r.views.p95, r.full.median / r.views.median, frames);
-        std::printf("ui-bench %dx%d%s: UI-only frame (hover, views cached) median %.2f ms, p95 %.2f ms; "
-                    "ratio to a re-rendering frame %.2f; views re-rendered meanwhile: %d\n",
-                    sz[0], sz[1], lecture ? " lecture" : "", r.ui_only.median, r.ui_only.p95,
-                    r.ui_only.median / r.full.median, r.view_renders);
+        std::printf(
+            "ui-bench %dx%d%s: UI-only frame (hover, views cached) median %.2f ms, p95 %.2f ms; "
+            "ratio to a re-rendering frame %.2f; views re-rendered meanwhile: %d\n",
+            sz[0], sz[1], mode.c_str(), r.ui_only.median, r.ui_only.p95,
+            r.ui_only.median / r.full.median, r.view_renders);
     }
     return 0;
 }

@@ -7,6 +7,7 @@
 
 #include "core/state_json.h"
 
+#include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -142,6 +143,89 @@ TEST(UiFrames, AFrameThatChangesNothingDrawsNothing) {
     ui.app().active().editor.set(*find_param("material.front.shininess"), 0, 90);
     EXPECT_TRUE(ui.app().frame(1280, 800));
     EXPECT_TRUE(ui.app().animating()) << "the changed line fades";
+}
+
+// The framebuffer keeps the last frame (a window on software GL presenting with
+// glXCopySubBufferMESA; OSMesa here): each frame draws only what changed. Through a random
+// session (edits, hovers, drags, pages, popups over the views, the other tutor, an orbit,
+// lecture mode, a resize) the window stays bit for bit what drawing the same frame whole
+// gives, and most frames draw a small part of it.
+TEST(UiFrames, DrawingOnlyWhatChangedIsExactlyTheWholeFrame) {
+    ui::AppOptions opt;
+    opt.preserved_framebuffer = true;
+    int w = 1024, h = 700;
+    UiHarness ui(w, h, opt);
+    ImGuiIO& io = ImGui::GetIO();
+    std::mt19937 rng(20261216);
+    const std::vector<ui::Key> pages = {ui::Key::M, ui::Key::L, ui::Key::S, ui::Key::C, ui::Key::V};
+    auto any_span = [&]() -> const ui::SpanHit& {
+        const auto& hits = ui.app().command_window().hits();
+        return hits[std::uniform_int_distribution<size_t>(0, hits.size() - 1)(rng)];
+    };
+    int compared = 0, partial = 0;
+    long long drawn = 0, total = 0;
+    for (int step = 0; step < 160; ++step) {
+        const int what = static_cast<int>(rng() % 100);
+        std::string did;
+        if (what < 30) {
+            random_edit(ui.app().active().editor, rng);
+            did = "an edit";
+        } else if (what < 55) {
+            io.MousePos = UiHarness::centre(any_span().rect);
+            did = "a hover";
+        } else if (what < 65) {
+            const ui::SpanHit& sp = any_span();
+            if (!sp.is_bool) ui.drag(UiHarness::centre(sp.rect), static_cast<float>(rng() % 30) - 15, 0, 3);
+            did = "a drag of " + sp.param_path;
+        } else if (what < 72) {
+            ui.app().key(pages[rng() % pages.size()]);
+            did = "a page";
+        } else if (what < 78) {
+            ui.app().key(ui::Key::Help);  // the shortcuts window over the views, or gone again
+            did = "F1";
+        } else if (what < 83) {
+            did = "no colour on this page";
+            for (const ui::SpanHit& sp : ui.app().command_window().hits())
+                if (sp.param_path.find("diffuse") != std::string::npos) {
+                    ui.click(UiHarness::centre(sp.rect), 1);  // a right-click: the colour picker
+                    did = "a colour picker";
+                    break;
+                }
+        } else if (what < 86) {
+            ui.app().key(ui::Key::Escape);
+            did = "Esc";
+        } else if (what < 90) {
+            ui.app().set_tutor(ui.app().tutor() == Tutor::LightMaterial ? Tutor::LightPosition : Tutor::LightMaterial);
+            did = "the other tutor";
+        } else if (what < 95) {
+            ui.app().active().world_camera.yaw += 23;
+            did = "an orbit";
+        } else if (what < 98) {
+            ui.app().set_lecture(!ui.app().lecture());
+            did = "lecture mode";
+        } else {
+            w = w == 1024 ? 900 : 1024;
+            ui.resize(w, h);
+            did = "a resize";
+        }
+        ui.frames(1 + static_cast<int>(rng() % 3));
+        for (const Viewport& r : ui.app().damage()) drawn += static_cast<long long>(r.width) * r.height;
+        total += static_cast<long long>(w) * h;
+        if (ui.app().damage().size() != 1 || ui.app().damage()[0].width != w || ui.app().damage()[0].height != h)
+            ++partial;
+        if (step % 3 != 2) continue;  // between comparisons, pictures are kept and composited
+        const Image part = ui.pixels();
+        ui.app().redraw_whole();
+        const Image whole = ui.pixels();
+        ASSERT_EQ(differing(part, whole, ui::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)}), 0)
+            << "step " << step << ", after " << did;
+        ++compared;
+    }
+    std::printf("partial frames: %d of 160 steps; pixels drawn: %.1f%% of the frames' pixels\n", partial,
+                100.0 * static_cast<double>(drawn) / static_cast<double>(total));
+    EXPECT_EQ(compared, 53);
+    EXPECT_GT(partial, 100) << "most frames drew a part of the window";
+    EXPECT_LT(drawn, total / 3) << "and all of them together less than a third of its pixels";
 }
 
 // The pointer jumps to the screen view and presses at once (a tap, a pen, a presenter's

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -46,7 +47,9 @@ void pause_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms
 // The tutor running in the virtual server.
 class RunningTutor {
 public:
-    RunningTutor(const XServer& x, const std::string& args, const std::string& name) : x_(x) {
+    // env: more VAR=value settings for the tutor's environment.
+    RunningTutor(const XServer& x, const std::string& args, const std::string& name, const std::string& env = "")
+        : x_(x) {
         dir_ = temp_dir() + "/" + name;
         std::filesystem::remove_all(dir_);
         std::filesystem::create_directories(dir_);
@@ -54,7 +57,7 @@ public:
         state_path_ = dir_ + "/state.json";
         // Its own XDG_CONFIG_HOME: the session one tutor saves is never another's to restore.
         config_dir_ = dir_ + "/xdg-config";
-        const std::string cmd = "exec env DISPLAY=" + x.display() + " XDG_CONFIG_HOME=" + config_dir_ +
+        const std::string cmd = "exec env " + env + " DISPLAY=" + x.display() + " XDG_CONFIG_HOME=" + config_dir_ +
                                 " GLTUTOR_LAYOUT_FILE=" + layout_path_ +
                                 " " + gltutor() + " --save-state-on-exit " + state_path_ + " " + args +
                                 " >" + dir_ + "/out.txt 2>" + dir_ + "/err.txt";
@@ -261,6 +264,54 @@ TEST(Window, DraggingANumberChangesThePictureAndTheState) {
     const json st = t.saved_state();
     EXPECT_NEAR(st["material"]["front"]["diffuse"][0].get<float>(), 0.427451f + 0.3f, 0.01f) << st.dump();
     EXPECT_EQ(st["material"]["front"]["diffuse"][1].get<float>(), 0.470588f) << "only the dragged number";
+}
+
+// On software GL the window draws only what changed and copies just that to the screen
+// (app/window_present.h). After a drag, a hover and the highlight's fade, what the X server
+// shows is pixel for pixel what the same session shows when every frame is drawn whole and
+// swapped (GLTUTOR_PRESENT=swap).
+TEST(Window, APartlyRedrawnWindowShowsWhatWholeFramesShow) {
+    REQUIRE_X();
+    std::array<Image, 2> shown;
+    for (int swap = 0; swap < 2; ++swap) {
+        RunningTutor t(xserver, "--window-size 880x587", swap ? "present-swap" : "present-copy",
+                       swap ? "GLTUTOR_PRESENT=swap" : "");
+        ASSERT_TRUE(t.started()) << t.err();
+        const json l = t.layout();
+        const json kd = span_of(l, "material.front.diffuse", 0), ks = span_of(l, "material.front.specular", 2);
+        ASSERT_FALSE(kd.empty() || ks.empty()) << l.dump();
+        const float x = cx(kd["rect"]), y = cy(kd["rect"]);
+        t.mouse(x, y);
+        ASSERT_TRUE(t.wait_layout([](const json& j) {
+            return j["help"].get<std::string>().find("diffuse RGBA reflectance") != std::string::npos;
+        }));
+        t.xdo("mousedown 1");
+        ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dragging"] == true; })) << "the press starts a drag";
+        for (int d = 10; d <= 60; d += 10) t.mouse(x + static_cast<float>(d), y);
+        const bool reached = t.wait_layout(
+            [](const json& j) { return span_of(j, "material.front.diffuse", 0)["text"] == "0.73"; });
+        t.xdo("mouseup 1");
+        ASSERT_TRUE(reached) << t.layout()["code"];
+        t.mouse(cx(ks["rect"]), cy(ks["rect"]));
+        ASSERT_TRUE(t.wait_layout([](const json& j) {
+            return j["help"].get<std::string>().find("specular") != std::string::npos;
+        }));
+        ASSERT_TRUE(t.wait_idle()) << "the highlight faded and the window went idle";
+        const json end = t.layout();
+        if (swap)
+            EXPECT_EQ(end["partial_frames"], 0) << "swapped frames are drawn whole";
+        else
+            EXPECT_GT(end["partial_frames"].get<int>(), 10) << "frames drew only what changed";
+        shown[static_cast<size_t>(swap)] = t.screenshot("shown");
+        EXPECT_EQ(t.quit(), 0);
+    }
+    ASSERT_EQ(shown[0].width, shown[1].width);
+    ASSERT_EQ(shown[0].height, shown[1].height);
+    int differ = 0;
+    for (int yy = 0; yy < shown[0].height; ++yy)
+        for (int xx = 0; xx < shown[0].width; ++xx)
+            differ += std::memcmp(shown[0].at(xx, yy), shown[1].at(xx, yy), 3) != 0;
+    EXPECT_EQ(differ, 0) << "pixels that differ between the two windows";
 }
 
 TEST(Window, ResizingRelaysOutTheThreeParts) {

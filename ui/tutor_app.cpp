@@ -56,7 +56,7 @@ float wrap_degrees(float a) { return std::fmod(a, 360.0f); }
 TutorApp::TutorApp(const AppOptions& opt)
     : lecture_(opt.lecture), content_scale_(opt.content_scale > 0 ? opt.content_scale : 1),
       font_path_(opt.font_path), skip_unchanged_(opt.skip_unchanged_frames), file_written_(opt.file_written),
-      open_file_picker_(opt.open_file_picker) {
+      open_file_picker_(opt.open_file_picker), preserve_(opt.preserved_framebuffer) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is computed, not remembered
     io.LogFilename = nullptr;
@@ -140,6 +140,7 @@ void TutorApp::apply_fonts_if_needed() {
     if (!fonts_.ui || fonts_.scale != content_scale_ || fonts_.lecture != lecture_) {
         fonts_ = build_fonts(content_scale_, font_path_, lecture_);
         imgui_gl_destroy_fonts();  // NewFrame uploads the new atlas
+        force_draw_ = true;        // the same texture name may hold other glyphs now
     }
     apply_style(lecture_, content_scale_);
     ImGui::GetIO().FontDefault = lecture_ ? fonts_.ui_lecture : fonts_.ui;
@@ -362,31 +363,192 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     if (skip_unchanged_ && !force_draw_ && views_on_screen && ui == last_ui_signature_ && !pending_png_ &&
         !inspector_.readback_due())
         return false;
+    const size_t background = background_signature(fb_width, fb_height);
+    bool full = !preserve_ || force_draw_ || !last_drawn_keys_ || background != last_background_;
+    std::array<bool, 2> views = {true, true};
+    std::vector<PixelRect> damage = find_damage(keys, full, views);
     force_draw_ = false;
     last_ui_signature_ = ui;
+    last_background_ = background;
     last_drawn_keys_ = keys;
+    damage_gl_.clear();
+    for (const PixelRect& r : damage)
+        damage_gl_.push_back({r.x0, fb_height - r.y1, r.x1 - r.x0, r.y1 - r.y0});
+    // Nothing changed after all (what differs is clipped away): the framebuffer holds the frame.
+    if (damage.empty() && !pending_png_ && !inspector_.readback_due()) return !skip_unchanged_;
 
+    paint(keys, full, damage, views, true);
+    ++frame_count_;
+    if (!full) ++partial_frames_;
+    return true;
+}
+
+namespace {
+
+PixelRect to_pixels(const Viewport& vp, int fb_h) {
+    return {vp.x, fb_h - vp.y - vp.height, vp.x + vp.width, fb_h - vp.y};
+}
+
+// Framebuffer scales at which an integer pixel divided by the scale and multiplied back is
+// the same integer, so that ImGui's backend scissors exactly the rectangles cleared.
+bool exact_scale(float s) { return s == 1.0f || s == 2.0f; }
+
+// The pixels ImGui's OpenGL backends scissor a draw command to, as they compute them.
+PixelRect backend_scissor(const ImVec4& clip, const ImDrawData& dd, int fb_h) {
+    const ImVec2 off = dd.DisplayPos, sc = dd.FramebufferScale;
+    const float x0 = (clip.x - off.x) * sc.x, y0 = (clip.y - off.y) * sc.y;
+    const float x1 = (clip.z - off.x) * sc.x, y1 = (clip.w - off.y) * sc.y;
+    if (x1 <= x0 || y1 <= y0) return {};
+    const int gx = static_cast<int>(x0), gy = static_cast<int>(static_cast<float>(fb_h) - y1);
+    const int gw = static_cast<int>(x1 - x0), gh = static_cast<int>(y1 - y0);
+    return {gx, fb_h - gy - gh, gx + gw, fb_h - gy};
+}
+
+}  // namespace
+
+std::vector<PixelRect> TutorApp::find_damage(const std::array<ViewKey, 2>& keys, bool& full,
+                                             std::array<bool, 2>& views) {
+    const ImDrawData* dd = ImGui::GetDrawData();
+    views = {true, true};
+    if (!dd || !exact_scale(dd->FramebufferScale.x) || !exact_scale(dd->FramebufferScale.y) ||
+        dd->DisplayPos.x != std::floor(dd->DisplayPos.x) || dd->DisplayPos.y != std::floor(dd->DisplayPos.y))
+        full = true;
+    if (full) {
+        ui_damage_.forget();
+        if (dd) ui_damage_.diff(*dd, fb_width_, fb_height_);  // what the next frame compares with
+        return {{0, 0, fb_width_, fb_height_}};
+    }
+    std::vector<PixelRect> damage = ui_damage_.diff(*dd, fb_width_, fb_height_);
+    std::array<PixelRect, 2> rect;
+    for (size_t v = 0; v < 2; ++v) {
+        rect[v] = to_pixels(keys[v].viewport, fb_height_);
+        views[v] = keys[v] != (*last_drawn_keys_)[v];
+    }
+    // The screen view's pixels are read back (the inspector, a PNG) before ImGui draws over it.
+    if (pending_png_ || inspector_.readback_due()) views[0] = true;
+    for (size_t v = 0; v < 2; ++v)
+        if (views[v]) damage.push_back(rect[v]);
+    // A view under a changed part of the UI is cleared there, so it is drawn again (from its
+    // cached picture when it holds one) and all of it joins the damage.
+    for (bool more = true; more;) {
+        simplify_rects(damage, 8);
+        more = false;
+        for (size_t v = 0; v < 2; ++v) {
+            if (views[v]) continue;
+            for (const PixelRect& r : damage)
+                if (r.intersects(rect[v])) {
+                    views[v] = more = true;
+                    damage.push_back(rect[v]);
+                    break;
+                }
+        }
+    }
+    return damage;
+}
+
+// ImGui's draw data drawn once per rectangle, each command clipped to it and given only its
+// triangles that reach into it: the pixels of a full frame inside the rectangles, and none
+// outside. Each command's clip rectangle is first snapped to the pixels the backend scissors
+// it to in a full frame.
+void TutorApp::render_imgui_in(const std::vector<PixelRect>& rects) {
+    ImDrawData* dd = ImGui::GetDrawData();
+    if (!dd || rects.empty()) return;
+    const int fb_h = static_cast<int>(dd->DisplaySize.y * dd->FramebufferScale.y);
+    struct Saved {
+        ImVec4 clip;
+        unsigned elems;
+    };
+    std::vector<Saved> saved;
+    std::vector<std::vector<ImDrawIdx>> indices(static_cast<size_t>(dd->CmdListsCount));
+    for (int n = 0; n < dd->CmdListsCount; ++n) {
+        const ImDrawList* dl = dd->CmdLists[n];
+        indices[static_cast<size_t>(n)].assign(dl->IdxBuffer.Data, dl->IdxBuffer.Data + dl->IdxBuffer.Size);
+        for (const ImDrawCmd& cmd : dl->CmdBuffer) saved.push_back({cmd.ClipRect, cmd.ElemCount});
+    }
+    const ImVec2 off = dd->DisplayPos, sc = dd->FramebufferScale;
+    auto display_rect = [&](const PixelRect& p) {
+        return ImVec4(static_cast<float>(p.x0) / sc.x + off.x, static_cast<float>(p.y0) / sc.y + off.y,
+                      static_cast<float>(p.x1) / sc.x + off.x, static_cast<float>(p.y1) / sc.y + off.y);
+    };
+    for (const PixelRect& r : rects) {
+        size_t k = 0;
+        for (int n = 0; n < dd->CmdListsCount; ++n) {
+            ImDrawList* dl = dd->CmdLists[n];
+            const std::vector<ImDrawIdx>& idx = indices[static_cast<size_t>(n)];
+            for (ImDrawCmd& cmd : dl->CmdBuffer) {
+                const Saved& was = saved[k++];
+                const PixelRect c = backend_scissor(was.clip, *dd, fb_h).intersection(r);
+                cmd.ElemCount = 0;
+                if (!c.empty()) {
+                    // The triangles whose bounding box (a pixel wider) meets the rectangle, in order.
+                    const ImDrawVert* v = dl->VtxBuffer.Data + cmd.VtxOffset;
+                    ImDrawIdx* out = dl->IdxBuffer.Data + cmd.IdxOffset;
+                    for (unsigned t = 0; t + 3 <= was.elems; t += 3) {
+                        const ImDrawIdx* tri = idx.data() + cmd.IdxOffset + t;
+                        if (!triangle_pixels(v[tri[0]].pos, v[tri[1]].pos, v[tri[2]].pos, off, sc).intersects(c))
+                            continue;
+                        std::copy(tri, tri + 3, out + cmd.ElemCount);
+                        cmd.ElemCount += 3;
+                    }
+                }
+                cmd.ClipRect = cmd.ElemCount == 0 ? ImVec4(0, 0, 0, 0) : display_rect(c);
+            }
+        }
+        imgui_gl_render(dd);
+    }
+    size_t k = 0;
+    for (int n = 0; n < dd->CmdListsCount; ++n) {
+        ImDrawList* dl = dd->CmdLists[n];
+        std::copy(indices[static_cast<size_t>(n)].begin(), indices[static_cast<size_t>(n)].end(), dl->IdxBuffer.Data);
+        for (ImDrawCmd& cmd : dl->CmdBuffer) {
+            cmd.ClipRect = saved[k].clip;
+            cmd.ElemCount = saved[k++].elems;
+        }
+    }
+}
+
+// The frame's pixels: the backgrounds, the views flagged, ImGui's draw data; everywhere
+// (full) or only inside the damage rectangles.
+void TutorApp::paint(const std::array<ViewKey, 2>& keys, bool full, const std::vector<PixelRect>& damage,
+                     std::array<bool, 2> views, bool readbacks) {
     // The menu bar's and the command window's backgrounds are cleared rather than drawn by
     // ImGui: on software GL a blended, textured quad over a third of the window costs more
     // than everything else in the frame. The whole framebuffer is cleared at once (software GL
     // clears a whole buffer without shading a pixel; a scissored clear is a drawn quad), then
-    // the small menu bar; the views clear their own rectangles.
+    // the small menu bar; the views clear their own rectangles. A frame that draws only what
+    // changed clears just those rectangles.
     const ImGuiStyle& style = ImGui::GetStyle();
     const ImVec4& bg = style.Colors[ImGuiCol_WindowBg];
-    glClearColor(bg.x, bg.y, bg.z, 1);
-    glDisable(GL_SCISSOR_TEST);  // the whole buffer, whatever the last frame left on
-    glClear(GL_COLOR_BUFFER_BIT);
-    clear_rect(layout_.menu, style.Colors[ImGuiCol_MenuBarBg], fb_width, fb_height);
-    draw_views_cached(keys);
-    {
+    const ImVec4& menu_bg = style.Colors[ImGuiCol_MenuBarBg];
+    if (full) {
+        glClearColor(bg.x, bg.y, bg.z, 1);
+        glDisable(GL_SCISSOR_TEST);  // the whole buffer, whatever the last frame left on
+        glClear(GL_COLOR_BUFFER_BIT);
+        clear_rect(layout_.menu, menu_bg, fb_width_, fb_height_);
+    } else {
+        const PixelRect menu = to_pixels(to_gl(layout_.menu, fb_width_, fb_height_), fb_height_);
+        for (const PixelRect& r : damage) {
+            clear_pixels(r, bg, fb_height_);
+            clear_pixels(r.intersection(menu), menu_bg, fb_height_);
+        }
+    }
+    draw_views_cached(keys, views);
+    if (readbacks) {
         PanelContext pc = panel_context();
         inspector_.after_draw(pc, screen_viewport_);  // the pixel read back before ImGui draws over it
+        capture_png_if_pending(false);  // the screen view, before ImGui draws its label over it
     }
-    capture_png_if_pending(false);  // the screen view, before ImGui draws its label over it
-    imgui_gl_render(ImGui::GetDrawData());
-    capture_png_if_pending(true);
-    ++frame_count_;
-    return true;
+    if (full)
+        imgui_gl_render(ImGui::GetDrawData());
+    else
+        render_imgui_in(damage);
+    if (readbacks) capture_png_if_pending(true);
+}
+
+void TutorApp::redraw_whole() {
+    if (!last_drawn_keys_) return;
+    invalidate_view_cache();
+    paint(*last_drawn_keys_, true, {}, {true, true}, false);
 }
 
 bool TutorApp::settling() const {
@@ -402,18 +564,30 @@ bool TutorApp::settling() const {
 
 // Everything the frame's pixels depend on besides the views: ImGui's draw data (every
 // vertex, index, clip rectangle and texture), the cleared backgrounds and the framebuffer.
-size_t TutorApp::ui_signature(int fb_w, int fb_h) const {
+namespace {
+
+void mix_hash(size_t& h, const void* data, size_t size) {
+    const size_t v = std::hash<std::string_view>{}(std::string_view(static_cast<const char*>(data), size));
+    h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+}
+
+}  // namespace
+
+// What the cleared backgrounds depend on: a change redraws the whole framebuffer.
+size_t TutorApp::background_signature(int fb_w, int fb_h) const {
     size_t h = 0;
-    auto mix = [&h](const void* data, size_t size) {
-        const size_t v = std::hash<std::string_view>{}(std::string_view(static_cast<const char*>(data), size));
-        h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    };
     const int fb[2] = {fb_w, fb_h};
-    mix(fb, sizeof fb);
+    mix_hash(h, fb, sizeof fb);
     const ImGuiStyle& style = ImGui::GetStyle();
-    mix(&style.Colors[ImGuiCol_MenuBarBg], sizeof(ImVec4));
-    mix(&style.Colors[ImGuiCol_WindowBg], sizeof(ImVec4));
-    for (const Rect* r : {&layout_.menu, &layout_.command}) mix(r, sizeof *r);
+    mix_hash(h, &style.Colors[ImGuiCol_MenuBarBg], sizeof(ImVec4));
+    mix_hash(h, &style.Colors[ImGuiCol_WindowBg], sizeof(ImVec4));
+    for (const Rect* r : {&layout_.menu, &layout_.command}) mix_hash(h, r, sizeof *r);
+    return h;
+}
+
+size_t TutorApp::ui_signature(int fb_w, int fb_h) const {
+    size_t h = background_signature(fb_w, fb_h);
+    auto mix = [&h](const void* data, size_t size) { mix_hash(h, data, size); };
     const ImDrawData* dd = ImGui::GetDrawData();
     if (!dd) return h;
     mix(&dd->DisplayPos, sizeof dd->DisplayPos);
@@ -455,9 +629,10 @@ ViewKey TutorApp::view_key(bool world, int fb_w, int fb_h) {
 // shows, else rendered. A picture is kept once the view renders the same twice running: while
 // a drag or an orbit changes it every frame, a copy would only cost (on software GL a copy of
 // the pixels costs about half a render).
-void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys) {
+void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<bool, 2> draw) {
     for (bool world : {false, true}) {
         const int v = world ? 1 : 0;
+        if (!draw[static_cast<size_t>(v)]) continue;
         ViewCache& cache = view_cache_[v];
         const ViewKey& key = keys[static_cast<size_t>(v)];
         if (cache.holds(key)) {
@@ -465,6 +640,7 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys) {
             continue;
         }
         glLineWidth(key.line_width);
+        ++view_renders_;
         bool drawn_by_gl33 = false;
         if (key.gl33) {
             try {
@@ -496,6 +672,15 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys) {
 
 bool TutorApp::screen_by_gl33() const {
     return !gl33_failed_ && tutors_[static_cast<size_t>(active_)]->page == Page::ShaderVersion;
+}
+
+void TutorApp::clear_pixels(const PixelRect& r, const ImVec4& colour, int fb_h) const {
+    if (r.empty()) return;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(r.x0, fb_h - r.y1, r.x1 - r.x0, r.y1 - r.y0);
+    glClearColor(colour.x, colour.y, colour.z, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void TutorApp::clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const {
@@ -920,6 +1105,9 @@ std::string TutorApp::layout_json() const {
     const ImGuiIO& io = ImGui::GetIO();
     json j;
     j["frame"] = frame_count_;
+    j["view_renders"] = view_renders_;
+    j["partial_frames"] = partial_frames_;
+    j["dragging"] = command_.dragging();
     j["tutor"] = tutor_name(active_);
     const TutorState& ts = *tutors_[static_cast<int>(active_)];
     j["page"] = page_title(ts.page);

@@ -22,6 +22,7 @@
 #include "core/scene.h"
 #include "core/state_json.h"
 #include "ui/command_window.h"
+#include "ui/damage.h"
 #include "core/editor.h"
 #include "core/export.h"
 #include "ui/edit.h"
@@ -85,6 +86,10 @@ struct AppOptions {
     // for a path (what is chosen arrives through drop_file).
     std::function<void(const std::string& path)> file_written;
     std::function<void()> open_file_picker;
+    // The framebuffer keeps each frame's pixels until the next one draws (a window that
+    // presents with glXCopySubBufferMESA, an offscreen context): a frame then draws only what
+    // changed (ui/damage.h), and damage() says where.
+    bool preserved_framebuffer = false;
 };
 
 // What the UI asks of the platform after a frame.
@@ -149,6 +154,12 @@ public:
     }
     const ViewCache& view_cache(bool world) const { return view_cache_[world ? 1 : 0]; }
     int frames_drawn() const { return frame_count_; }
+    // Where the last frame drawn changed the framebuffer, in GL window coordinates (origin
+    // bottom left): the whole of it unless preserved_framebuffer. Empty when nothing changed.
+    const std::vector<Viewport>& damage() const { return damage_gl_; }
+    // The last frame drawn again, whole: the backgrounds cleared, both views rendered afresh,
+    // all of ImGui's draw data (tests compare it with a frame that drew only what changed).
+    void redraw_whole();
 
     Tutor tutor() const { return active_; }
     void set_tutor(Tutor t);
@@ -210,9 +221,19 @@ private:
     void apply_fonts_if_needed();
     Viewport to_gl(const Rect& r, int fb_w, int fb_h) const;
     ViewKey view_key(bool world, int fb_w, int fb_h);
-    void draw_views_cached(const std::array<ViewKey, 2>& keys);  // screen, world
+    // screen, world; only those whose flag is set
+    void draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<bool, 2> draw = {true, true});
     size_t ui_signature(int fb_w, int fb_h) const;
+    size_t background_signature(int fb_w, int fb_h) const;
+    // The views to draw and the rectangles of the framebuffer to draw again, when it keeps the
+    // last frame's pixels. full: everything (returned as one rectangle); set when only that
+    // can be exact.
+    std::vector<PixelRect> find_damage(const std::array<ViewKey, 2>& keys, bool& full, std::array<bool, 2>& views);
+    void render_imgui_in(const std::vector<PixelRect>& rects);
+    void paint(const std::array<ViewKey, 2>& keys, bool full, const std::vector<PixelRect>& damage,
+               std::array<bool, 2> views, bool readbacks);
     void clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const;
+    void clear_pixels(const PixelRect& r, const ImVec4& colour, int fb_h) const;
     CodeStyle code_style(float scale) const;
 
     std::array<std::unique_ptr<TutorState>, 2> tutors_;
@@ -270,11 +291,17 @@ private:
     };
     std::vector<MenuRect> menu_rects_;
     int frame_count_ = 0;  // frames drawn
+    int view_renders_ = 0;  // views rendered (not drawn from the view cache)
+    int partial_frames_ = 0;  // frames that drew only what changed
     int build_count_ = 0;  // frames built (drawn or found unchanged)
     bool skip_unchanged_ = false;
     std::function<void(const std::string&)> file_written_;  // AppOptions' web hooks
     std::function<void()> open_file_picker_;
     bool force_draw_ = true;
+    bool preserve_ = false;       // AppOptions::preserved_framebuffer
+    UiDamage ui_damage_;
+    size_t last_background_ = 0;  // background_signature() of the last frame drawn
+    std::vector<Viewport> damage_gl_;
     size_t last_ui_signature_ = 0;
     std::optional<std::array<ViewKey, 2>> last_drawn_keys_;  // what the last drawn frame's views show
     std::array<ViewCache, 2> view_cache_;  // screen, world
