@@ -39,6 +39,9 @@ namespace {
 struct WindowState {
     ui::TutorApp* app = nullptr;
     int windowed_x = 0, windowed_y = 0, windowed_w = 1280, windowed_h = 800;
+    // Kept from callbacks: asking X for them every frame is a round trip each.
+    int fb_w = 0, fb_h = 0;
+    double refresh = 0;  // seconds between frames; 0: to be asked (after a move or a mode change)
 };
 
 WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGetWindowUserPointer(w)); }
@@ -75,6 +78,15 @@ void on_refresh(GLFWwindow* w) {
     WindowState& ws = state_of(w);
     if (ws.app) ws.app->invalidate();
 }
+
+void on_framebuffer_size(GLFWwindow* w, int width, int height) {
+    WindowState& ws = state_of(w);
+    ws.fb_w = width;
+    ws.fb_h = height;
+}
+
+// The window moved (perhaps to another monitor) or changed mode: ask the refresh again.
+void on_moved(GLFWwindow* w, int, int) { state_of(w).refresh = 0; }
 
 // Seconds between frames: the monitor's refresh, 60 Hz when it does not say.
 double refresh_interval(GLFWwindow* w) {
@@ -170,6 +182,9 @@ int run_window(const WindowOptions& opt) {
     glfwSetDropCallback(win, on_drop);
     glfwSetWindowContentScaleCallback(win, on_content_scale);
     glfwSetWindowRefreshCallback(win, on_refresh);
+    glfwSetFramebufferSizeCallback(win, on_framebuffer_size);
+    glfwSetWindowPosCallback(win, on_moved);
+    glfwGetFramebufferSize(win, &ws.fb_w, &ws.fb_h);
     ao.skip_unchanged_frames = true;
 
     int status = 0;
@@ -194,7 +209,8 @@ int run_window(const WindowOptions& opt) {
                 // Paced to the display: no build sooner than one refresh after the last. Input
                 // meanwhile is taken at once (ImGui sees its latest state); nothing spins.
                 if (!opt.screenshot) {
-                    const double interval = refresh_interval(win);
+                    if (ws.refresh <= 0) ws.refresh = refresh_interval(win);
+                    const double interval = ws.refresh;
                     for (double wait; (wait = last_build + interval - glfwGetTime()) > 0;) {
                         glfwWaitEventsTimeout(wait);
                         if (glfwWindowShouldClose(win)) break;
@@ -202,8 +218,7 @@ int run_window(const WindowOptions& opt) {
                 }
                 glfwPollEvents();  // everything pending, before the frame
                 if (glfwWindowShouldClose(win)) break;
-                int fb_w = 1, fb_h = 1;
-                glfwGetFramebufferSize(win, &fb_w, &fb_h);
+                const int fb_w = ws.fb_w, fb_h = ws.fb_h;
                 if (fb_w <= 0 || fb_h <= 0) {  // minimised: nothing to draw until it comes back
                     quiet = 2;
                     continue;
@@ -228,7 +243,10 @@ int run_window(const WindowOptions& opt) {
                 }
                 const ui::Requests rq = app.take_requests();
                 if (rq.quit) glfwSetWindowShouldClose(win, GLFW_TRUE);
-                if (rq.toggle_fullscreen) toggle_fullscreen(win, ws);
+                if (rq.toggle_fullscreen) {
+                    toggle_fullscreen(win, ws);
+                    ws.refresh = 0;
+                }
                 if (drew && presenter.present(win, app.damage(), fb_w, fb_h)) app.invalidate();
             }
             if (opt.save_state_on_exit)

@@ -25,13 +25,12 @@ class Presenter {
     // Returns whether the framebuffer lost its pixels, so that the next frame must draw all.
     // A frame of a new size is swapped: the swap is when the GL driver takes the window's new
     // size for its buffers (copying a sub-buffer never resizes them).
-    bool present(GLFWwindow *w, const std::vector<Viewport> &changed, int fb_w, int fb_h);
+    bool present(GLFWwindow* w, const std::vector<Viewport>& changed, int fb_w, int fb_h);
 
   private:
-    using CopySubBuffer = void (*)(void *display, unsigned long drawable, int x, int y, int w,
-                                   int h);
+    using CopySubBuffer = void (*)(void* display, unsigned long drawable, int x, int y, int w, int h);
     CopySubBuffer copy_ = nullptr;
-    void *display_ = nullptr;
+    void* display_ = nullptr;
     unsigned long drawable_ = 0;
     int width_ = 0, height_ = 0; // the size last presented
 };

@@ -22,18 +22,19 @@ namespace gt::ui {
 struct PixelRect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     bool empty() const { return x1 <= x0 || y1 <= y0; }
-    bool intersects(const PixelRect &o) const {
-        return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
-    }
-    PixelRect intersection(const PixelRect &o) const;
-    PixelRect united(const PixelRect &o) const;
+    bool intersects(const PixelRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+    PixelRect intersection(const PixelRect& o) const;
+    PixelRect united(const PixelRect& o) const;
     long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
-    bool operator==(const PixelRect &) const = default;
+    bool operator==(const PixelRect&) const = default;
 };
 
+// The parts of a that are not in b: up to four rectangles.
+std::vector<PixelRect> subtract(const PixelRect& a, const PixelRect& b);
+
 // The pixels an ImGui triangle (display coordinates) may touch, and one more on each side.
-PixelRect triangle_pixels(const ImVec2 &a, const ImVec2 &b, const ImVec2 &c,
-                          const ImVec2 &display_pos, const ImVec2 &framebuffer_scale);
+PixelRect triangle_pixels(const ImVec2& a, const ImVec2& b, const ImVec2& c, const ImVec2& display_pos,
+                          const ImVec2& framebuffer_scale);
 
 class UiDamage {
   public:
@@ -41,7 +42,7 @@ class UiDamage {
 
     // The tiles where this frame's triangles differ from the last call's, as rectangles (the
     // whole framebuffer on the first call, after forget() and when the size changed).
-    std::vector<PixelRect> diff(const ImDrawData &dd, int fb_w, int fb_h);
+    std::vector<PixelRect> diff(const ImDrawData& dd, int fb_w, int fb_h);
     void forget() { prev_.clear(); }
 
   private:
@@ -51,12 +52,12 @@ class UiDamage {
 
 // Rectangles covering the set tiles of a cols x rows grid of `tile`-pixel tiles, clipped to
 // the framebuffer: the runs of each row, joined with the rows below that have the same run.
-std::vector<PixelRect> tiles_to_rects(const std::vector<uint8_t> &dirty, int cols, int rows,
-                                      int tile, int fb_w, int fb_h);
+std::vector<PixelRect> tiles_to_rects(const std::vector<uint8_t>& dirty, int cols, int rows, int tile, int fb_w,
+                                      int fb_h);
 
 // At most max_count rectangles covering all of `rects`: the pair whose union adds the least
 // area is joined until few enough are left. Overlapping rectangles are joined first, so no
 // pixel is covered twice (a pixel drawn twice would blend ImGui's text twice).
-void simplify_rects(std::vector<PixelRect> &rects, size_t max_count);
+void simplify_rects(std::vector<PixelRect>& rects, size_t max_count);
 
 } // namespace gt::ui

@@ -527,7 +527,16 @@ void TutorApp::paint(const std::array<ViewKey, 2>& keys, bool full, const std::v
         clear_rect(layout_.menu, menu_bg, fb_width_, fb_height_);
     } else {
         const PixelRect menu = to_pixels(to_gl(layout_.menu, fb_width_, fb_height_), fb_height_);
-        for (const PixelRect& r : damage) {
+        // Not where a view is drawn again: it clears its own rectangle.
+        std::vector<PixelRect> background = damage;
+        for (size_t v = 0; v < 2; ++v) {
+            if (!views[v]) continue;
+            std::vector<PixelRect> rest;
+            for (const PixelRect& r : background)
+                for (const PixelRect& p : subtract(r, to_pixels(keys[v].viewport, fb_height_))) rest.push_back(p);
+            background.swap(rest);
+        }
+        for (const PixelRect& r : background) {
             clear_pixels(r, bg, fb_height_);
             clear_pixels(r.intersection(menu), menu_bg, fb_height_);
         }
