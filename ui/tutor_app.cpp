@@ -415,7 +415,7 @@ std::vector<PixelRect> TutorApp::find_damage(const std::array<ViewKey, 2>& keys,
         full = true;
     if (full) {
         ui_damage_.forget();
-        if (dd) ui_damage_.diff(*dd, fb_width_, fb_height_);  // what the next frame compares with
+        if (dd && preserve_) ui_damage_.diff(*dd, fb_width_, fb_height_);  // what the next frame compares with
         return {{0, 0, fb_width_, fb_height_}};
     }
     std::vector<PixelRect> damage = ui_damage_.diff(*dd, fb_width_, fb_height_);
