@@ -273,6 +273,7 @@ TEST(Window, DraggingANumberChangesThePictureAndTheState) {
 TEST(Window, APartlyRedrawnWindowShowsWhatWholeFramesShow) {
     REQUIRE_X();
     std::array<Image, 2> shown;
+    std::array<json, 2> states;
     for (int swap = 0; swap < 2; ++swap) {
         RunningTutor t(xserver, "--window-size 880x587", swap ? "present-swap" : "present-copy",
                        swap ? "GLTUTOR_PRESENT=swap" : "");
@@ -287,7 +288,9 @@ TEST(Window, APartlyRedrawnWindowShowsWhatWholeFramesShow) {
         }));
         t.xdo("mousedown 1");
         ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dragging"] == true; })) << "the press starts a drag";
-        for (int d = 10; d <= 60; d += 10) t.mouse(x + static_cast<float>(d), y);
+        // One move: the value is then the same float in both runs (moves that frames took in
+        // other batches would sum other floats, a last bit apart: a pixel 1/255 apart).
+        t.mouse(x + 60, y);
         const bool reached = t.wait_layout(
             [](const json& j) { return span_of(j, "material.front.diffuse", 0)["text"] == "0.73"; });
         t.xdo("mouseup 1");
@@ -304,7 +307,9 @@ TEST(Window, APartlyRedrawnWindowShowsWhatWholeFramesShow) {
             EXPECT_GT(end["partial_frames"].get<int>(), 10) << "frames drew only what changed";
         shown[static_cast<size_t>(swap)] = t.screenshot("shown");
         EXPECT_EQ(t.quit(), 0);
+        states[static_cast<size_t>(swap)] = t.saved_state();
     }
+    ASSERT_EQ(states[0], states[1]) << "the same session in both";
     ASSERT_EQ(shown[0].width, shown[1].width);
     ASSERT_EQ(shown[0].height, shown[1].height);
     int differ = 0;
