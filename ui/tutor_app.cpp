@@ -353,7 +353,8 @@ bool TutorApp::frame(int fb_width, int fb_height) {
 
     // Nothing to draw when the frame would be the one on screen: the same draw data over the
     // same views, and nothing to read back from the framebuffer.
-    const size_t ui = ui_signature(fb_width, fb_height);
+    const size_t background = background_signature(fb_width, fb_height);
+    const size_t ui = ui_signature(background);
     const std::array<ViewKey, 2> keys = {view_key(false, fb_width, fb_height), view_key(true, fb_width, fb_height)};
     // The views on screen are these keys' pictures whether or not their cache holds them: the
     // frame after a drag event, the same again, draws nothing instead of rendering the views
@@ -363,7 +364,6 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     if (skip_unchanged_ && !force_draw_ && views_on_screen && ui == last_ui_signature_ && !pending_png_ &&
         !inspector_.readback_due())
         return false;
-    const size_t background = background_signature(fb_width, fb_height);
     bool full = !preserve_ || force_draw_ || !last_drawn_keys_ || background != last_background_;
     std::array<bool, 2> views = {true, true};
     std::vector<PixelRect> damage = find_damage(keys, full, views);
@@ -571,8 +571,6 @@ bool TutorApp::settling() const {
     return false;
 }
 
-// Everything the frame's pixels depend on besides the views: ImGui's draw data (every
-// vertex, index, clip rectangle and texture), the cleared backgrounds and the framebuffer.
 namespace {
 
 void mix_hash(size_t& h, const void* data, size_t size) {
@@ -594,8 +592,10 @@ size_t TutorApp::background_signature(int fb_w, int fb_h) const {
     return h;
 }
 
-size_t TutorApp::ui_signature(int fb_w, int fb_h) const {
-    size_t h = background_signature(fb_w, fb_h);
+// Everything the frame's pixels depend on besides the views: ImGui's draw data (every
+// vertex, index, clip rectangle and texture) over the backgrounds' signature.
+size_t TutorApp::ui_signature(size_t background) const {
+    size_t h = background;
     auto mix = [&h](const void* data, size_t size) { mix_hash(h, data, size); };
     const ImDrawData* dd = ImGui::GetDrawData();
     if (!dd) return h;
@@ -693,12 +693,7 @@ void TutorApp::clear_pixels(const PixelRect& r, const ImVec4& colour, int fb_h) 
 }
 
 void TutorApp::clear_rect(const Rect& r, const ImVec4& colour, int fb_w, int fb_h) const {
-    const Viewport vp = to_gl(r, fb_w, fb_h);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(vp.x, vp.y, vp.width, vp.height);
-    glClearColor(colour.x, colour.y, colour.z, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
+    clear_pixels(to_pixels(to_gl(r, fb_w, fb_h), fb_h), colour, fb_h);
 }
 
 void TutorApp::draw_views_only(int fb_width, int fb_height) {

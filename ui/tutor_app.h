@@ -223,7 +223,7 @@ private:
     ViewKey view_key(bool world, int fb_w, int fb_h);
     // screen, world; only those whose flag is set
     void draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<bool, 2> draw = {true, true});
-    size_t ui_signature(int fb_w, int fb_h) const;
+    size_t ui_signature(size_t background) const;
     size_t background_signature(int fb_w, int fb_h) const;
     // The views to draw and the rectangles of the framebuffer to draw again, when it keeps the
     // last frame's pixels. full: everything (returned as one rectangle); set when only that
