@@ -412,7 +412,9 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
         t.apply(c);
         switch (c.fn) {
         case GlFn::ClearColor: glClearColor(c.v[0], c.v[1], c.v[2], c.v[3]); break;
-        case GlFn::Clear: glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); break;
+        case GlFn::Clear:
+            glClear(depth_cleared_ ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            break;
         case GlFn::Enable:
         case GlFn::Disable:
             if (c.target == GL_DEPTH_TEST || c.target == GL_SCISSOR_TEST || c.target == GL_POLYGON_OFFSET_FILL)
@@ -479,11 +481,12 @@ void fill_polygons(bool polygon_mode) {
 }
 
 // A fresh context's raster state, as the fixed-function views start from.
-void begin_view(const Viewport& vp, bool polygon_mode) {
+void begin_view(const Viewport& vp, const std::optional<Viewport>& scissor, bool polygon_mode) {
     fill_polygons(polygon_mode);
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(vp.x, vp.y, vp.width, vp.height);
+    const Viewport& sc = scissor ? *scissor : vp;
+    glScissor(sc.x, sc.y, sc.width, sc.height);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_TRUE);
     glDisable(GL_CULL_FACE);
@@ -504,7 +507,7 @@ void end_view(bool polygon_mode) {
 Gl33Renderer::MeshBuffers& Gl33Renderer::begin(const Scene& s, const Viewport& vp) {
     if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
     MeshBuffers& mb = buffers(s.model);
-    begin_view(vp, polygon_mode_);
+    begin_view(vp, scissor_, polygon_mode_);
     return mb;
 }
 

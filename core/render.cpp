@@ -92,10 +92,11 @@ GLuint compile_mesh(const Mesh& m, bool with_materials) {
     return list;
 }
 
-void begin_viewport(const Viewport& vp) {
+void begin_viewport(const Viewport& vp, const std::optional<Viewport>& scissor) {
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(vp.x, vp.y, vp.width, vp.height);
+    const Viewport& s = scissor ? *scissor : vp;
+    glScissor(s.x, s.y, s.width, s.height);
 }
 
 void end_viewport() { glDisable(GL_SCISSOR_TEST); }
@@ -127,10 +128,11 @@ void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
     // Every frame starts from GL's defaults, as a fresh context would: what the list does not
     // set is not left over from the previous frame, so the echo is the whole truth.
     glPushAttrib(GL_ALL_ATTRIB_BITS);
-    begin_viewport(vp);
+    begin_viewport(vp, scissor_);
     ExecuteOptions eo;
     const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
     eo.draw_model = [list] { glCallList(list); };
+    eo.depth_cleared = depth_cleared_;
     if (s.shading != Shading::FixedFunction) eo.phong_program = phong_program();
     execute(screen_calls(s, vp), eo);
     glUseProgram(0);
@@ -164,7 +166,7 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     // Saved before the viewport's scissor is switched on, so that the pop leaves it off (as the
     // screen view does): a scissor left on would confine the caller's next full clear.
     glPushAttrib(GL_ALL_ATTRIB_BITS);
-    begin_viewport(vp);
+    begin_viewport(vp, scissor_);
     const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(glm::value_ptr(cam.projection(aspect)));
@@ -175,6 +177,7 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     ExecuteOptions eo;
     eo.skip_projection = true;
     eo.modelview_base = cam.view() * glm::inverse(view_matrix(s.camera));
+    eo.depth_cleared = depth_cleared_;
     const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
     if (show_model) eo.draw_model = [list] { glCallList(list); };
     if (ws.shading == Shading::Phong) eo.phong_program = phong_program();

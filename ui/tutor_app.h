@@ -223,6 +223,9 @@ private:
     ViewKey view_key(bool world, int fb_w, int fb_h);
     // screen, world; only those whose flag is set
     void draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<bool, 2> draw = {true, true});
+    void clear_depth_for_views(const Viewport& a, const Viewport& b);
+    std::optional<PixelRect> changed_screen_part(const ViewKey& now, const ViewKey& before);
+    std::optional<PixelRect> model_pixels(const ViewKey& k);
     size_t ui_signature(size_t background) const;
     size_t background_signature(int fb_w, int fb_h) const;
     // The views to draw and the rectangles of the framebuffer to draw again, when it keeps the
@@ -293,6 +296,15 @@ private:
     int frame_count_ = 0;  // frames drawn
     int view_renders_ = 0;  // views rendered (not drawn from the view cache)
     int partial_frames_ = 0;  // frames that drew only what changed
+    int screen_view_parts_ = 0;  // screen views drawn only where the model's lighting changed
+    // Set when this frame draws the screen view only inside this rectangle (top-left pixels):
+    // what changed in it is the lighting of its model, and the rest of it is on screen.
+    std::optional<PixelRect> screen_scissor_;
+    struct ModelBounds {
+        ModelChoice model;
+        glm::vec3 lo, hi;
+    };
+    std::vector<ModelBounds> model_bounds_;  // of the models drawn lately
     int build_count_ = 0;  // frames built (drawn or found unchanged)
     bool skip_unchanged_ = false;
     std::function<void(const std::string&)> file_written_;  // AppOptions' web hooks
