@@ -55,6 +55,7 @@ struct OverlayBatch {
     float point_size = 1;     // GL_POINTS: glPointSize
     bool depth_write = true;  // false: glDepthMask(GL_FALSE) while drawn
     std::vector<glm::vec3> vertices;
+    bool operator==(const OverlayBatch&) const = default;
 };
 // The overlay in drawing order: axes, the eye and its frustum, each enabled light's marker
 // (and a spot's cone). screen_aspect: the screen view's width / height, for the frustum.

@@ -222,52 +222,58 @@ TEST(UiFrames, DrawingOnlyWhatChangedIsExactlyTheWholeFrame) {
             << "step " << step << ", after " << did;
         ++compared;
     }
-    const int screen_parts = nlohmann::json::parse(ui.app().layout_json())["screen_view_parts"];
-    std::printf("partial frames: %d of 160 steps; pixels drawn: %.1f%% of the frames' pixels; screen view drawn "
-                "only around its model %d times\n",
-                partial, 100.0 * static_cast<double>(drawn) / static_cast<double>(total), screen_parts);
+    const int parts = nlohmann::json::parse(ui.app().layout_json())["view_parts"];
+    std::printf("partial frames: %d of 160 steps; pixels drawn: %.1f%% of the frames' pixels; views drawn in "
+                "part: %d\n",
+                partial, 100.0 * static_cast<double>(drawn) / static_cast<double>(total), parts);
     EXPECT_EQ(compared, 53);
-    EXPECT_GT(screen_parts, 10) << "edits of the lighting drew only the model's part of the screen view";
+    EXPECT_GT(parts, 10) << "edits of the lighting drew only the changed part of a view";
     EXPECT_GT(partial, 100) << "most frames drew a part of the window";
     EXPECT_LT(drawn, total / 3) << "and all of them together less than a third of its pixels";
 }
 
-// Dragging a light changes only the lighting of the screen view's model: each frame of the
-// drag draws the part of the screen view around the model, not all of it, and what is then on
-// screen is what a whole frame draws.
-TEST(UiFrames, ALightDragDrawsOnlyTheModelsPartOfTheScreenView) {
+// Dragging a light changes only the lighting of the model and the light's marker: each frame
+// of the drag draws the parts of the two views around them, not all of them, and what is then
+// on screen is what a whole frame draws.
+TEST(UiFrames, ALightDragDrawsOnlyTheChangedPartsOfTheViews) {
     ui::AppOptions opt;
     opt.preserved_framebuffer = true;
     const int w = 1280, h = 800;
     UiHarness ui(w, h, opt);
     ui.frames(3);
-    const ui::Rect screen = ui.app().layout().screen;
-    const int sx0 = static_cast<int>(screen.x), sx1 = static_cast<int>(screen.x + screen.w);
-    const int sy0 = h - static_cast<int>(screen.y + screen.h), sy1 = h - static_cast<int>(screen.y);  // GL rows
-    auto parts = [&] { return nlohmann::json::parse(ui.app().layout_json())["screen_view_parts"].get<int>(); };
+    auto parts = [&] { return nlohmann::json::parse(ui.app().layout_json())["view_parts"].get<int>(); };
+    // The pixels of a view (a top-left rectangle) in this frame's damage (GL rectangles).
+    auto drawn_in = [&](const ui::Rect& view) {
+        const int vx0 = static_cast<int>(view.x), vx1 = static_cast<int>(view.x + view.w);
+        const int vy0 = h - static_cast<int>(view.y + view.h), vy1 = h - static_cast<int>(view.y);
+        long long n = 0;
+        for (const Viewport& r : ui.app().damage()) {
+            const int ix = std::min(r.x + r.width, vx1) - std::max(r.x, vx0);
+            const int iy = std::min(r.y + r.height, vy1) - std::max(r.y, vy0);
+            if (ix > 0 && iy > 0) n += static_cast<long long>(ix) * iy;
+        }
+        return n;
+    };
+    const ui::Layout lay = ui.app().layout();
     const ImVec2 at = UiHarness::centre(ui.span("lights[0].position", 0).rect);
     const float x0 = ui.scene().lights[0].position[0];
     ui.frames(20);
     ui.move(at);
     ui.button(true);
-    int drawn_in_part = 0;
+    int in_parts = 0;
     for (int i = 1; i <= 8; ++i) {
         const int before = parts();
         ui.move(ImVec2(at.x + 5.0f * static_cast<float>(i), at.y));
-        if (parts() == before) continue;
-        ++drawn_in_part;
-        long long in_view = 0;  // pixels of the screen view this frame drew
-        for (const Viewport& r : ui.app().damage()) {
-            const int ix = std::min(r.x + r.width, sx1) - std::max(r.x, sx0);
-            const int iy = std::min(r.y + r.height, sy1) - std::max(r.y, sy0);
-            if (ix > 0 && iy > 0) in_view += static_cast<long long>(ix) * iy;
+        if (parts() != before + 2) continue;
+        ++in_parts;
+        for (const ui::Rect& view : {lay.screen, lay.world}) {
+            EXPECT_GT(drawn_in(view), 0) << "move " << i;
+            EXPECT_LT(drawn_in(view), static_cast<long long>(view.w * view.h) / 2) << "move " << i;
         }
-        EXPECT_GT(in_view, 0) << "move " << i;
-        EXPECT_LT(in_view, static_cast<long long>(screen.w * screen.h) / 2) << "move " << i;
     }
     ui.button(false);
     EXPECT_NE(ui.scene().lights[0].position[0], x0) << "the drag moved the light";
-    EXPECT_GE(drawn_in_part, 6) << "frames of the drag drew only the model's part of the screen view";
+    EXPECT_GE(in_parts, 6) << "frames of the drag drew only the changed parts of both views";
     const Image part = ui.pixels();
     ui.app().redraw_whole();
     EXPECT_EQ(differing(part, ui.pixels(), ui::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)}), 0);

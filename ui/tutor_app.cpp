@@ -17,7 +17,6 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
-#include "core/execute.h"
 #include "core/mesh.h"
 #include "core/params.h"
 
@@ -411,7 +410,7 @@ std::vector<PixelRect> TutorApp::find_damage(const std::array<ViewKey, 2>& keys,
                                              std::array<bool, 2>& views) {
     const ImDrawData* dd = ImGui::GetDrawData();
     views = {true, true};
-    screen_scissor_.reset();
+    view_scissor_ = {};
     if (!dd || !exact_scale(dd->FramebufferScale.x) || !exact_scale(dd->FramebufferScale.y) ||
         dd->DisplayPos.x != std::floor(dd->DisplayPos.x) || dd->DisplayPos.y != std::floor(dd->DisplayPos.y))
         full = true;
@@ -429,35 +428,42 @@ std::vector<PixelRect> TutorApp::find_damage(const std::array<ViewKey, 2>& keys,
     // The screen view's pixels are read back (the inspector, a PNG) before ImGui draws over it.
     const bool readback = pending_png_ || inspector_.readback_due();
     if (readback) views[0] = true;
-    // When only the lighting of the screen view's model changed (a light or material dragged),
-    // only the pixels its model covers change: the rest is the clear colour before and after.
-    std::optional<PixelRect> part;
-    if (views[0] && !readback) part = changed_screen_part(keys[0], (*last_drawn_keys_)[0]);
-    if (part && part->empty()) views[0] = false;
+    // When only the lighting changed (a light or a material dragged), only the pixels of the
+    // model and of the light's marker change: the rest of a view is the same before and after.
+    std::array<std::optional<PixelRect>, 2> part;
+    for (size_t v = 0; v < 2; ++v) {
+        if (!views[v] || (v == 0 && readback)) continue;
+        const ViewKey& before = (*last_drawn_keys_)[v];
+        try {
+            part[v] = changed_view_part(keys[v], model_box(keys[v].scene.model), before,
+                                        model_box(before.scene.model), fb_height_);
+        } catch (const ModelError&) {
+        }
+        if (part[v] && part[v]->empty()) views[v] = false;
+    }
     for (size_t v = 0; v < 2; ++v)
-        if (views[v]) damage.push_back(v == 0 && part ? *part : rect[v]);
+        if (views[v]) damage.push_back(part[v] ? *part[v] : rect[v]);
     // A view under a changed part of the UI is cleared there, so it is drawn again (from its
     // cached picture when it holds one) and all of it joins the damage.
-    const auto screen_box = [&] {  // the bounding box of the screen view's damaged pixels
+    const auto box_of = [&](size_t v) {  // the bounding box of a view's damaged pixels
         PixelRect b{};
-        for (const PixelRect& r : damage) {
-            const PixelRect c = r.intersection(rect[0]);
-            if (!c.empty()) b = b.empty() ? c : b.united(c);
-        }
+        for (const PixelRect& r : damage) b = b.united(r.intersection(rect[v]));
         return b;
     };
     for (bool more = true; more;) {
         simplify_rects(damage, 8);
         more = false;
-        if (views[0] && part) {
-            // Drawn inside that box, all of which is then damage (ImGui draws over all of it).
-            const PixelRect b = screen_box();
+        // A view drawn in part is drawn inside that box, all of which is then damage (ImGui
+        // draws over all of it).
+        for (size_t v = 0; v < 2 && !more; ++v) {
+            if (!views[v] || !part[v]) continue;
+            const PixelRect b = box_of(v);
             if (std::none_of(damage.begin(), damage.end(), [&](const PixelRect& r) { return r.intersection(b) == b; })) {
                 damage.push_back(b);
                 more = true;
-                continue;
             }
         }
+        if (more) continue;
         for (size_t v = 0; v < 2; ++v) {
             if (views[v]) continue;
             for (const PixelRect& r : damage)
@@ -468,74 +474,22 @@ std::vector<PixelRect> TutorApp::find_damage(const std::array<ViewKey, 2>& keys,
                 }
         }
     }
-    if (views[0] && part) {
-        const PixelRect b = screen_box();
-        if (b != rect[0]) screen_scissor_ = b;
-    }
+    for (size_t v = 0; v < 2; ++v)
+        if (views[v] && part[v]) {
+            const PixelRect b = box_of(v);
+            if (b != rect[v]) view_scissor_[v] = b;
+        }
     return damage;
 }
 
-// The pixels of the screen view its model may cover, and a few more for wide lines and
-// rounding: the mesh's bounding box under the matrices of the view's own command list. Unset
-// when a corner of the box is behind the eye (its projection then bounds nothing).
-std::optional<PixelRect> TutorApp::model_pixels(const ViewKey& k) {
-    const TracedGlState gl = trace_gl_state(screen_calls(k.scene, k.viewport));
-    if (!gl.draws_model) return PixelRect{};
-    auto known = std::find_if(model_bounds_.begin(), model_bounds_.end(),
-                              [&](const ModelBounds& b) { return b.model == k.scene.model; });
-    if (known == model_bounds_.end()) {
-        const Mesh& mesh = renderer_.mesh(k.scene.model);  // loaded: the view was drawn with it
-        ModelBounds b{k.scene.model, glm::vec3(INFINITY), glm::vec3(-INFINITY)};
-        for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
-            const glm::vec3 p(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
-            b.lo = glm::min(b.lo, p);
-            b.hi = glm::max(b.hi, p);
-        }
-        if (model_bounds_.size() >= 4) model_bounds_.erase(model_bounds_.begin());
-        model_bounds_.push_back(b);
-        known = model_bounds_.end() - 1;
-    }
-    if (!(known->lo.x <= known->hi.x)) return PixelRect{};  // no vertices
-    const glm::mat4 m = gl.projection * gl.modelview;
-    const Viewport& vp = k.viewport;
-    float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;  // GL window coordinates
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec4 c = m * glm::vec4(i & 1 ? known->hi.x : known->lo.x, i & 2 ? known->hi.y : known->lo.y,
-                                          i & 4 ? known->hi.z : known->lo.z, 1);
-        if (!(c.w > 1e-6f)) return std::nullopt;
-        const float x = static_cast<float>(vp.x) + (c.x / c.w + 1) * 0.5f * static_cast<float>(vp.width);
-        const float y = static_cast<float>(vp.y) + (c.y / c.w + 1) * 0.5f * static_cast<float>(vp.height);
-        if (!std::isfinite(x) || !std::isfinite(y)) return std::nullopt;
-        x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-    }
-    const float margin = 2 + std::ceil(k.line_width);
-    const auto clamp_x = [&](float x) {
-        return static_cast<int>(std::clamp(x, static_cast<float>(vp.x), static_cast<float>(vp.x + vp.width)));
-    };
-    const auto clamp_y = [&](float y) {
-        return static_cast<int>(std::clamp(y, static_cast<float>(vp.y), static_cast<float>(vp.y + vp.height)));
-    };
-    const int gx0 = clamp_x(std::floor(x0 - margin)), gx1 = clamp_x(std::ceil(x1 + margin));
-    const int gy0 = clamp_y(std::floor(y0 - margin)), gy1 = clamp_y(std::ceil(y1 + margin));
-    return PixelRect{gx0, fb_height_ - gy1, gx1, fb_height_ - gy0};
-}
-
-// What a frame must draw of the screen view whose picture on screen is `before`'s, to show
-// `now`'s: when the two differ only where the model is (the same viewport, clear colour and
-// line width, one draw of the model), the pixels either model covers; an empty rectangle when
-// neither is drawn. Unset: all of it.
-std::optional<PixelRect> TutorApp::changed_screen_part(const ViewKey& now, const ViewKey& before) {
-    if (now.world || before.world || now.gl33 || before.gl33 || now.viewport != before.viewport ||
-        now.line_width != before.line_width || now.scene.clear_color != before.scene.clear_color ||
-        now.scene.shading == Shading::Split || before.scene.shading == Shading::Split)
-        return std::nullopt;
-    try {
-        const std::optional<PixelRect> a = model_pixels(now), b = model_pixels(before);
-        if (!a || !b) return std::nullopt;
-        return a->empty() ? *b : b->empty() ? *a : a->united(*b);
-    } catch (const ModelError&) {
-        return std::nullopt;
-    }
+// The model's box, kept for the models drawn lately.
+Box TutorApp::model_box(const ModelChoice& m) {
+    for (const auto& [model, box] : model_boxes_)
+        if (model == m) return box;
+    const Box box = mesh_box(renderer_.mesh(m));  // loaded already: a view was drawn with it
+    if (model_boxes_.size() >= 4) model_boxes_.erase(model_boxes_.begin());
+    model_boxes_.emplace_back(m, box);
+    return box;
 }
 
 // ImGui's draw data drawn once per rectangle, each command clipped to it and given only its
@@ -649,7 +603,7 @@ void TutorApp::paint(const std::array<ViewKey, 2>& keys, bool full, const std::v
 void TutorApp::redraw_whole() {
     if (!last_drawn_keys_) return;
     invalidate_view_cache();
-    screen_scissor_.reset();
+    view_scissor_ = {};
     paint(*last_drawn_keys_, true, {}, {true, true}, false);
 }
 
@@ -760,19 +714,17 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<
                 set_status(std::string("The shader version's screen view is drawn by fixed function: ") + e.what());
             }
         }
-        // Only a part of the screen view: the rest of it on screen is this picture already.
-        const bool part = !world && screen_scissor_ && !drawn_by_gl33;
-        if (world) {
-            renderer_.draw_world_view(key.scene, key.viewport, key.camera, key.screen_aspect, key.show_model);
-        } else if (!drawn_by_gl33) {
-            if (part) {
-                const PixelRect& r = *screen_scissor_;
-                renderer_.set_scissor(Viewport{r.x0, fb_height_ - r.y1, r.x1 - r.x0, r.y1 - r.y0});
-            }
-            renderer_.draw_screen_view(key.scene, key.viewport);
-            renderer_.set_scissor(std::nullopt);
-            if (part) ++screen_view_parts_;
+        // Only a part of the view: the rest of it on screen is this picture already.
+        const std::optional<PixelRect>& part = view_scissor_[static_cast<size_t>(v)];
+        if (part && !drawn_by_gl33) {
+            renderer_.set_scissor(Viewport{part->x0, fb_height_ - part->y1, part->x1 - part->x0, part->y1 - part->y0});
+            ++view_parts_;
         }
+        if (world)
+            renderer_.draw_world_view(key.scene, key.viewport, key.camera, key.screen_aspect, key.show_model);
+        else if (!drawn_by_gl33)
+            renderer_.draw_screen_view(key.scene, key.viewport);
+        renderer_.set_scissor(std::nullopt);
         // The render may have built a program or geometry: key it by what it was drawn with.
         ViewKey drawn = key;
         drawn.renderer_generation = renderer_.generation();
@@ -1235,7 +1187,7 @@ std::string TutorApp::layout_json() const {
     j["frame"] = frame_count_;
     j["view_renders"] = view_renders_;
     j["partial_frames"] = partial_frames_;
-    j["screen_view_parts"] = screen_view_parts_;
+    j["view_parts"] = view_parts_;
     j["dragging"] = command_.dragging();
     j["tutor"] = tutor_name(active_);
     const TutorState& ts = *tutors_[static_cast<int>(active_)];

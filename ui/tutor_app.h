@@ -32,6 +32,7 @@
 #include "ui/pages.h"
 #include "ui/theme.h"
 #include "ui/view_cache.h"
+#include "ui/view_parts.h"
 #include "ui/view_renderer.h"
 
 struct ImVec4;
@@ -224,8 +225,7 @@ private:
     // screen, world; only those whose flag is set
     void draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<bool, 2> draw = {true, true});
     void clear_depth_for_views(const Viewport& a, const Viewport& b);
-    std::optional<PixelRect> changed_screen_part(const ViewKey& now, const ViewKey& before);
-    std::optional<PixelRect> model_pixels(const ViewKey& k);
+    Box model_box(const ModelChoice& m);
     size_t ui_signature(size_t background) const;
     size_t background_signature(int fb_w, int fb_h) const;
     // The views to draw and the rectangles of the framebuffer to draw again, when it keeps the
@@ -296,15 +296,11 @@ private:
     int frame_count_ = 0;  // frames drawn
     int view_renders_ = 0;  // views rendered (not drawn from the view cache)
     int partial_frames_ = 0;  // frames that drew only what changed
-    int screen_view_parts_ = 0;  // screen views drawn only where the model's lighting changed
-    // Set when this frame draws the screen view only inside this rectangle (top-left pixels):
-    // what changed in it is the lighting of its model, and the rest of it is on screen.
-    std::optional<PixelRect> screen_scissor_;
-    struct ModelBounds {
-        ModelChoice model;
-        glm::vec3 lo, hi;
-    };
-    std::vector<ModelBounds> model_bounds_;  // of the models drawn lately
+    int view_parts_ = 0;  // views drawn only where their lighting or overlay changed (view_parts.h)
+    // Screen, world: set when this frame draws the view only inside this rectangle (top-left
+    // pixels); the rest of it on screen is the picture already.
+    std::array<std::optional<PixelRect>, 2> view_scissor_;
+    std::vector<std::pair<ModelChoice, Box>> model_boxes_;  // of the models drawn lately
     int build_count_ = 0;  // frames built (drawn or found unchanged)
     bool skip_unchanged_ = false;
     std::function<void(const std::string&)> file_written_;  // AppOptions' web hooks
