@@ -5,7 +5,8 @@
 // mouse hovers from one number to another: the help line and the hover highlight change, the
 // views are composited from their cached pictures). Prints the median and 95th percentile
 // frame time, the ratio of the full UI to the views alone, and of a UI-only frame to a frame
-// that re-renders the views. Goals: p95 <= 8 ms at 1920x1080 on software GL; a UI-only frame
+// that re-renders the views (a drag frame, which draws the parts of the views that changed) and
+// to the two views rendered whole. Goals: p95 <= 8 ms at 1920x1080 on software GL; a UI-only frame
 // <= 0.3 of a re-rendering one. Frames draw only what changed, as the window does on software
 // GL (OSMesa keeps the last frame's pixels, as the window's unswapped back buffer does);
 // --whole-frames draws every frame whole, as a window that swaps does.
@@ -147,9 +148,10 @@ int main(int argc, char **argv) {
                     r.views.p95, r.full.median / r.views.median, frames);
         std::printf(
             "ui-bench %dx%d%s: UI-only frame (hover, views cached) median %.2f ms, p95 %.2f ms; "
-            "ratio to a re-rendering frame %.2f; views re-rendered meanwhile: %d\n",
-            sz[0], sz[1], mode.c_str(), r.ui_only.median, r.ui_only.p95,
-            r.ui_only.median / r.full.median, r.view_renders);
+            "ratio to a re-rendering frame %.2f (to both views rendered whole %.2f); views re-rendered "
+            "meanwhile: %d\n",
+            sz[0], sz[1], mode.c_str(), r.ui_only.median, r.ui_only.p95, r.ui_only.median / r.full.median,
+            r.ui_only.median / r.views.median, r.view_renders);
     }
     return 0;
 }

@@ -21,10 +21,6 @@ struct ExecuteOptions {
     std::optional<glm::mat4> modelview_base;
     bool skip_projection = false;
     bool skip_setup = false;  // glClearColor etc.
-    // The caller has cleared the depth buffer already (all of it: software GL clears a whole
-    // buffer several times faster than a scissored part, which it shades as a quad): glClear
-    // clears the colour only.
-    bool depth_cleared = false;
     // What draw_model() draws (the renderer's display list); nothing when unset.
     std::function<void()> draw_model;
     // The per-pixel Phong program (0: not available, so its calls fall back to fixed function).

@@ -53,9 +53,7 @@ void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt) {
         case GlFn::Enable: glEnable(c.target); break;
         case GlFn::Disable: glDisable(c.target); break;
         case GlFn::ShadeModel: glShadeModel(c.target); break;
-        case GlFn::Clear:
-            glClear(opt.depth_cleared ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            break;
+        case GlFn::Clear: glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); break;
         case GlFn::PolygonMode: glPolygonMode(GL_FRONT_AND_BACK, c.target); break;
         case GlFn::PolygonOffset: glPolygonOffset(c.v[0], c.v[1]); break;
         case GlFn::Color3f: glColor3f(c.v[0], c.v[1], c.v[2]); break;

@@ -412,9 +412,7 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
         t.apply(c);
         switch (c.fn) {
         case GlFn::ClearColor: glClearColor(c.v[0], c.v[1], c.v[2], c.v[3]); break;
-        case GlFn::Clear:
-            glClear(depth_cleared_ ? GL_COLOR_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            break;
+        case GlFn::Clear: glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); break;
         case GlFn::Enable:
         case GlFn::Disable:
             if (c.target == GL_DEPTH_TEST || c.target == GL_SCISSOR_TEST || c.target == GL_POLYGON_OFFSET_FILL)

@@ -97,8 +97,6 @@ public:
     // Changes whenever the program or cached geometry change, as Renderer::generation().
     unsigned generation() const { return generation_; }
 
-    // As Renderer::set_depth_cleared: while on, a view's glClear clears its colour only.
-    void set_depth_cleared(bool on) { depth_cleared_ = on; }
     // As Renderer::set_scissor: while set, a view draws only inside this rectangle.
     void set_scissor(const std::optional<Viewport>& r) { scissor_ = r; }
 
@@ -112,7 +110,6 @@ private:
     std::string vs_, fs_;
     bool tried_ = false;
     bool polygon_mode_ = true;
-    bool depth_cleared_ = false;
     std::optional<Viewport> scissor_;
     unsigned generation_ = 0;
     struct MeshBuffers;

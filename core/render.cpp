@@ -132,7 +132,6 @@ void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
     ExecuteOptions eo;
     const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
     eo.draw_model = [list] { glCallList(list); };
-    eo.depth_cleared = depth_cleared_;
     if (s.shading != Shading::FixedFunction) eo.phong_program = phong_program();
     execute(screen_calls(s, vp), eo);
     glUseProgram(0);
@@ -177,7 +176,6 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     ExecuteOptions eo;
     eo.skip_projection = true;
     eo.modelview_base = cam.view() * glm::inverse(view_matrix(s.camera));
-    eo.depth_cleared = depth_cleared_;
     const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
     if (show_model) eo.draw_model = [list] { glCallList(list); };
     if (ws.shading == Shading::Phong) eo.phong_program = phong_program();

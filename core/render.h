@@ -34,10 +34,6 @@ public:
     void draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam,
                          float screen_aspect = 1.0f, bool show_model = true);
 
-    // While on, the caller has cleared the whole depth buffer before drawing views that do
-    // not overlap: a view's glClear then clears its colour only (software GL clears a whole
-    // buffer several times faster than a scissored rectangle).
-    void set_depth_cleared(bool on) { depth_cleared_ = on; }
     // While set, a view draws only inside this rectangle of its viewport (GL window
     // coordinates); its other pixels are left as they are.
     void set_scissor(const std::optional<Viewport>& r) { scissor_ = r; }
@@ -64,7 +60,6 @@ private:
     unsigned phong_program_ = 0;
     unsigned generation_ = 0;
     bool phong_tried_ = false;
-    bool depth_cleared_ = false;
     std::optional<Viewport> scissor_;
     std::string phong_log_;
     std::string phong_vs_, phong_fs_;

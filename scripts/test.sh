@@ -20,7 +20,11 @@ ctest --test-dir build --output-on-failure -j"$jobs" "$@"
 werror=OFF
 [[ -n ${CI:-} ]] && werror=ON
 echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLTUTOR_SANITIZE=ON -DGLTUTOR_BENCH=OFF \
+# -O1 -g1, as the sanitizers' manuals advise: reports keep their file:line stacks, and the
+# build takes half the time of -O2 -g (most of the suite's time is in Mesa, not in our code).
+sanitized_flags="-O1 -g1 -DNDEBUG"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$sanitized_flags" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$sanitized_flags" -DGLTUTOR_SANITIZE=ON -DGLTUTOR_BENCH=OFF \
   -DGLTUTOR_WERROR=$werror >/dev/null
 cmake --build build-asan -j"$jobs"
 # Mesa's own allocations are not ours to answer for; ASan still reports every memory error.
@@ -29,6 +33,7 @@ ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 
 echo "== fuzzers"
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLTUTOR_FUZZ=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$sanitized_flags" -DCMAKE_C_FLAGS_RELWITHDEBINFO="$sanitized_flags" \
   -DGLTUTOR_TESTS=OFF -DGLTUTOR_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j"$jobs" --target fuzz_state fuzz_obj
 seconds=${GLTUTOR_FUZZ_SECONDS:-60}

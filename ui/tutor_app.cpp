@@ -686,7 +686,6 @@ ViewKey TutorApp::view_key(bool world, int fb_w, int fb_h) {
 // a drag or an orbit changes it every frame, a copy would only cost (on software GL a copy of
 // the pixels costs about half a render).
 void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<bool, 2> draw) {
-    bool depth_cleared = false;
     for (bool world : {false, true}) {
         const int v = world ? 1 : 0;
         if (!draw[static_cast<size_t>(v)]) continue;
@@ -695,10 +694,6 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<
         if (cache.holds(key)) {
             cache.draw();
             continue;
-        }
-        if (!depth_cleared) {
-            clear_depth_for_views(keys[0].viewport, keys[1].viewport);
-            depth_cleared = true;
         }
         glLineWidth(key.line_width);
         ++view_renders_;
@@ -739,18 +734,6 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<
             last_rendered_[v] = drawn;
         }
     }
-    renderer_.set_depth_cleared(false);
-}
-
-// The views' depth cleared by one clear of the whole depth buffer, which nothing else draws
-// with: on software GL a scissored clear is shaded as a quad, and clearing the depth of two
-// views that way costs several times one whole clear. Views that overlap clear their own.
-void TutorApp::clear_depth_for_views(const Viewport& a, const Viewport& b) {
-    const bool apart = a.x + a.width <= b.x || b.x + b.width <= a.x || a.y + a.height <= b.y || b.y + b.height <= a.y;
-    renderer_.set_depth_cleared(apart);
-    if (!apart) return;
-    glDisable(GL_SCISSOR_TEST);
-    glClear(GL_DEPTH_BUFFER_BIT);
 }
 
 bool TutorApp::screen_by_gl33() const {
@@ -776,12 +759,10 @@ void TutorApp::draw_views_only(int fb_width, int fb_height) {
     const Viewport world = to_gl(layout_.world, fb_width, fb_height);
     // Lecture: lines a projector does not wash out (the render core leaves the width alone).
     glLineWidth(lecture_ ? 2.5f * content_scale_ : content_scale_);
-    clear_depth_for_views(screen, world);
     renderer_.draw_screen_view(ts.scene(), screen);
     renderer_.draw_world_view(ts.scene(), world, ts.world_camera,
                               static_cast<float>(screen.width) / static_cast<float>(screen.height),
                               ts.show_model_in_world);
-    renderer_.set_depth_cleared(false);
 }
 
 void TutorApp::build_ui() {

@@ -224,7 +224,6 @@ private:
     ViewKey view_key(bool world, int fb_w, int fb_h);
     // screen, world; only those whose flag is set
     void draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<bool, 2> draw = {true, true});
-    void clear_depth_for_views(const Viewport& a, const Viewport& b);
     Box model_box(const ModelChoice& m);
     size_t ui_signature(size_t background) const;
     size_t background_signature(int fb_w, int fb_h) const;
