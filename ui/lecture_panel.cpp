@@ -296,7 +296,7 @@ void LecturePanel::light_strip(PanelContext& c) {
     ImGui::SetCursorPosX(ImGui::GetCursorPosX() + avail - need);
     ImGui::TextDisabled("Light");
     for (int i = 0; i < kMaxLights; ++i) {
-        char label[8];
+        char label[16];
         std::snprintf(label, sizeof label, "%d##lt", i);
         const bool on = s.lights[i].enabled;
         ImGui::PushStyleColor(ImGuiCol_Text,
@@ -344,7 +344,7 @@ void LecturePanel::lights_menu_items(PanelContext& c) {
             if (ImGui::Checkbox("##on", &on)) set_light_enabled(c, i, on);
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("glEnable(GL_LIGHT%d)", i);
             ImGui::SameLine();
-            char label[32], key[4];
+            char label[32], key[16];
             std::snprintf(label, sizeof label, "GL_LIGHT%d", i);
             std::snprintf(key, sizeof key, "%d", i);
             if (ImGui::MenuItem(label, key, ts.light == i)) select_light(c, i);
@@ -418,7 +418,7 @@ void LecturePanel::light_grid(PanelContext& c) {
         if (i) ImGui::SameLine();
         ImGui::PushID(i);
         ImGui::BeginGroup();
-        char label[4];
+        char label[16];
         std::snprintf(label, sizeof label, "%d", i);
         const bool selected = c.ts.light == i;
         ImGui::PushStyleColor(ImGuiCol_Button,
@@ -616,7 +616,7 @@ void LecturePanel::world_labels(PanelContext& c) {
         if (clip.w <= 0) continue;
         const ImVec2 px(w.x + (clip.x / clip.w * 0.5f + 0.5f) * w.w,
                         w.y + (0.5f - clip.y / clip.w * 0.5f) * w.h);
-        char label[4];
+        char label[16];
         std::snprintf(label, sizeof label, "%d", i);
         const ImVec2 t(px.x + 8 * c.content_scale, px.y - ImGui::GetFontSize() - 2);
         const bool selected = i == c.ts.light;
