@@ -24,6 +24,9 @@ namespace gt::ui {
 
 namespace {
 
+// A pixel rectangle in GL window coordinates.
+Viewport to_viewport(const PixelRect& r, int fb_h) { return {r.x0, fb_h - r.y1, r.x1 - r.x0, r.y1 - r.y0}; }
+
 const ParamDesc& param(const char* path) {
     const ParamDesc* p = find_param(path);
     IM_ASSERT(p && "a parameter the UI needs is missing from the table");
@@ -373,7 +376,7 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     last_drawn_keys_ = keys;
     damage_gl_.clear();
     for (const PixelRect& r : damage)
-        damage_gl_.push_back({r.x0, fb_height - r.y1, r.x1 - r.x0, r.y1 - r.y0});
+        damage_gl_.push_back(to_viewport(r, fb_height));
     // Nothing changed after all (what differs is clipped away): the framebuffer holds the frame.
     if (damage.empty() && !pending_png_ && !inspector_.readback_due()) return !skip_unchanged_;
 
@@ -712,7 +715,7 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<
         // Only a part of the view: the rest of it on screen is this picture already.
         const std::optional<PixelRect>& part = view_scissor_[static_cast<size_t>(v)];
         if (part && !drawn_by_gl33) {
-            renderer_.set_scissor(Viewport{part->x0, fb_height_ - part->y1, part->x1 - part->x0, part->y1 - part->y0});
+            renderer_.set_scissor(to_viewport(*part, fb_height_));
             ++view_parts_;
         }
         if (world)
