@@ -295,6 +295,10 @@ TEST(Window, APartlyRedrawnWindowShowsWhatWholeFramesShow) {
             [](const json& j) { return span_of(j, "material.front.diffuse", 0)["text"] == "0.73"; });
         t.xdo("mouseup 1");
         ASSERT_TRUE(reached) << t.layout()["code"];
+        // Wait for a frame to see the release before moving on: ImGui's GLFW backend reads the
+        // pointer from X at once (XQueryPointer) but the button from the event queue, so a frame
+        // that ran between the release and the move could take the move as more drag.
+        ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dragging"] == false; })) << "the release ends the drag";
         t.mouse(cx(ks["rect"]), cy(ks["rect"]));
         ASSERT_TRUE(t.wait_layout([](const json& j) {
             return j["help"].get<std::string>().find("specular") != std::string::npos;
