@@ -746,7 +746,8 @@ bool TutorApp::screen_by_gl33() const {
 void TutorApp::clear_pixels(const PixelRect& r, const ImVec4& colour, int fb_h) const {
     if (r.empty()) return;
     glEnable(GL_SCISSOR_TEST);
-    glScissor(r.x0, fb_h - r.y1, r.x1 - r.x0, r.y1 - r.y0);
+    const Viewport v = to_viewport(r, fb_h);
+    glScissor(v.x, v.y, v.width, v.height);
     glClearColor(colour.x, colour.y, colour.z, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
