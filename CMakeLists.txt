@@ -9,7 +9,7 @@ project(gltutor VERSION 0.1.0 LANGUAGES C CXX)
 #   gltutor           GLFW + libGL   (the window)
 #   gltutor-headless  libOSMesa only (render, sweep, tests); `gltutor render` runs it.
 # GLU is not used by core (it pulls in libOpenGL): gluPerspective/gluLookAt are computed in
-# core/glmath.cpp and loaded with glMultMatrixd, as GLU itself does.
+# core/render/glmath.cpp and loaded with glMultMatrixd, as GLU itself does.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -68,7 +68,7 @@ set(GLTUTOR_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf" CACHE FIL
 #   PREFIX/bin/gltutor                          build/gltutor
 #   PREFIX/libexec/gltutor/gltutor-headless     build/gltutor-headless
 #   PREFIX/share/gltutor/models/*.obj, *.mtl    build/share/gltutor/models/ (copied at configure)
-# Each executable finds the others relative to itself (core/data_dir.h, app/cli.cpp), so no
+# Each executable finds the others relative to itself (core/models/data_dir.h, app/cli.cpp), so no
 # prefix and no build-tree path is baked in, and an installed tree can be moved.
 include(GNUInstallDirs)
 if(NOT CMAKE_INSTALL_DATADIR STREQUAL "share")
@@ -84,44 +84,20 @@ foreach(f ${GLTUTOR_MODEL_FILES})
 endforeach()
 
 # ---- core: state, command list, executor, reference equation, models, OSMesa, PNG ----------
-add_library(gltutor_core STATIC
-  core/scene.cpp
-  core/params.cpp
-  core/state_json.cpp
-  core/gl_calls.cpp
-  core/glmath.cpp
-  core/execute.cpp
-  core/execute_gl.cpp
-  core/printer.cpp
-  core/export.cpp
-  core/views.cpp
-  core/render.cpp
-  core/phong.cpp
-  core/gl33.cpp
-  core/inspector.cpp
-  core/editor.cpp
-  core/sweep.cpp
-  core/text.cpp
-  core/reference_lighting.cpp
-  core/image.cpp
-  core/gl_readback.cpp
-  core/offscreen.cpp
-  core/data_dir.cpp
-  core/models/builtin.cpp
-  core/models/teapot.cpp
-  core/models/obj_loader.cpp
-)
+# One folder per role (README: How the code is laid out): state/, code/, render/, lighting/, image/, models/, ...
+file(GLOB_RECURSE GLTUTOR_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_library(gltutor_core STATIC ${GLTUTOR_CORE_SOURCES})
 target_include_directories(gltutor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltutor_core PRIVATE GLTUTOR_FONT="${GLTUTOR_FONT}")
 # The exported code's header comment names the version that wrote it.
-set_source_files_properties(core/export.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(core/code/export.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
 # core calls gl* and OSMesa* but links no GL: each executable picks its GL.
 target_include_directories(gltutor_core PUBLIC ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(gltutor_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB
                       PNG::PNG tinyobjloader::tinyobjloader)
 
 # ---- ui: Dear ImGui panels over core ---------------------------------------------------------
-file(GLOB GLTUTOR_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+file(GLOB_RECURSE GLTUTOR_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
 if(GLTUTOR_UI_SOURCES)
   add_library(gltutor_ui STATIC ${GLTUTOR_UI_SOURCES})
   target_include_directories(gltutor_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDE_DIRS})

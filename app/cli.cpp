@@ -10,17 +10,17 @@
 #include <iostream>
 #include <vector>
 
-#include "core/export.h"
-#include "core/image.h"
-#include "core/mesh.h"
-#include "core/params.h"
-#include "core/state_json.h"
+#include "core/code/export.h"
+#include "core/image/image.h"
+#include "core/models/mesh.h"
+#include "core/state/params.h"
+#include "core/state/state_json.h"
 
 #ifdef GLTUTOR_HEADLESS
 #include <thread>
 
 #include "app/headless.h"
-#include "core/sweep.h"
+#include "core/image/sweep.h"
 #endif
 
 namespace gt {

@@ -6,12 +6,12 @@
 #include <iostream>
 
 #include "app/cli.h"
-#include "core/gl33.h"
-#include "core/image.h"
-#include "core/mesh.h"
-#include "core/offscreen.h"
-#include "core/inspector.h"
-#include "core/render.h"
+#include "core/render/gl33.h"
+#include "core/image/image.h"
+#include "core/models/mesh.h"
+#include "core/render/offscreen.h"
+#include "core/lighting/inspector.h"
+#include "core/render/render.h"
 
 #include <nlohmann/json.hpp>
 

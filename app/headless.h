@@ -3,14 +3,14 @@
 
 #include <string>
 
-#include "core/scene.h"
+#include "core/state/scene.h"
 
 namespace gt {
 
 struct RenderRequest {
     Scene scene;
     bool world = false;  // the world-space view instead of the screen-space view
-    // The screen view drawn by the GLSL 3.30 emulator of fixed function (core/gl33.h) in an
+    // The screen view drawn by the GLSL 3.30 emulator of fixed function (core/render/gl33.h) in an
     // OpenGL 3.3 core context, instead of by fixed function.
     bool gl33 = false;
     int width = 512, height = 512;

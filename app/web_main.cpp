@@ -26,7 +26,7 @@
 #include <string>
 
 #include "app/glfw_keys.h"
-#include "core/state_json.h"
+#include "core/state/state_json.h"
 #include "ui/tutor_app.h"
 
 // ---- the browser's side ----------------------------------------------------------------------

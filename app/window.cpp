@@ -27,8 +27,8 @@
 #include "app/cli.h"
 #include "app/glfw_keys.h"
 #include "app/window_present.h"
-#include "core/image.h"
-#include "core/state_json.h"
+#include "core/image/image.h"
+#include "core/state/state_json.h"
 #include "ui/tutor_app.h"
 
 namespace gt {

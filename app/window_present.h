@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "core/views.h"
+#include "core/render/views.h"
 
 struct GLFWwindow;
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/mesh.h"
+#include "core/models/mesh.h"
 
 using namespace gt;
 

@@ -12,8 +12,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/offscreen.h"
-#include "core/render.h"
+#include "core/render/offscreen.h"
+#include "core/render/render.h"
 
 using namespace gt;
 

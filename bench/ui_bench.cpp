@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "core/offscreen.h"
+#include "core/render/offscreen.h"
 #include "ui/tutor_app.h"
 
 using namespace gt;

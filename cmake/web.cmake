@@ -2,7 +2,7 @@
 #
 # The same core/ and ui/ as the desktop, compiled to WebAssembly by Debian's emscripten. WebGL 2
 # has no fixed function, so the views are drawn by the GLSL ES port of the fixed-function
-# emulator (core/gl33.h); what needs fixed function or OSMesa (core/render.cpp, execute_gl.cpp,
+# emulator (core/render/gl33.h); what needs fixed function or OSMesa (core/render/render.cpp, execute_gl.cpp,
 # offscreen.cpp, sweep.cpp) stays out. Dear ImGui is compiled from Debian's source package
 # (libimgui-dev ships no sources); GLM, nlohmann-json, stb and tinyobjloader are Debian's
 # headers. The page: build-web/gltutor.html, gltutor.js, gltutor.wasm and gltutor.data (the
@@ -42,16 +42,14 @@ add_library(web_imgui STATIC
   ${GLTUTOR_IMGUI_SOURCE_DIR}/backends/imgui_impl_opengl3.cpp)
 target_compile_options(web_imgui PRIVATE -w)  # not ours to warn about
 
-add_library(web_core STATIC
-  core/scene.cpp core/params.cpp core/state_json.cpp core/gl_calls.cpp core/glmath.cpp
-  core/execute.cpp core/printer.cpp core/export.cpp core/views.cpp core/phong.cpp core/gl33.cpp
-  core/inspector.cpp core/editor.cpp core/reference_lighting.cpp core/image.cpp
-  core/gl_readback.cpp core/data_dir.cpp
-  core/models/builtin.cpp core/models/teapot.cpp core/models/obj_loader.cpp
+# All of core but what needs fixed function, OSMesa or threads of its own.
+file(GLOB_RECURSE web_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
+list(FILTER web_core_sources EXCLUDE REGEX "/core/(render/render|render/execute_gl|render/offscreen|image/sweep|image/text)\\.cpp$")
+add_library(web_core STATIC ${web_core_sources}
   app/web/tinyobjloader.cpp)
-set_source_files_properties(core/export.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(core/code/export.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
 
-file(GLOB web_ui_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/*.cpp)
+file(GLOB_RECURSE web_ui_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/*.cpp)
 add_library(web_ui STATIC ${web_ui_sources})
 
 add_executable(gltutor app/web_main.cpp app/glfw_keys.cpp)

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "core/export.h"
-#include "core/image.h"
-#include "core/mesh.h"
-#include "core/params.h"
-#include "core/scene.h"
+#include "core/code/export.h"
+#include "core/image/image.h"
+#include "core/models/mesh.h"
+#include "core/state/params.h"
+#include "core/state/scene.h"
 #include "test_helpers.h"
 
 namespace gt::test {

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "core/image.h"
-#include "core/state_json.h"
+#include "core/image/image.h"
+#include "core/state/state_json.h"
 #include "test_helpers.h"
 
 using namespace gt;

@@ -14,9 +14,9 @@
 #include <sstream>
 #include <vector>
 
-#include "core/image.h"
-#include "core/params.h"
-#include "core/state_json.h"
+#include "core/image/image.h"
+#include "core/state/params.h"
+#include "core/state/state_json.h"
 #include "test_helpers.h"
 
 using namespace gt;

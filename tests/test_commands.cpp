@@ -8,11 +8,11 @@
 #include <regex>
 #include <sstream>
 
-#include "core/execute.h"
-#include "core/gl_calls.h"
-#include "core/offscreen.h"
-#include "core/params.h"
-#include "core/printer.h"
+#include "core/render/execute.h"
+#include "core/code/gl_calls.h"
+#include "core/render/offscreen.h"
+#include "core/state/params.h"
+#include "core/code/printer.h"
 
 using namespace gt;
 

@@ -9,10 +9,10 @@
 #include <map>
 #include <regex>
 
-#include "core/export.h"
-#include "core/params.h"
-#include "core/printer.h"
-#include "core/state_json.h"
+#include "core/code/export.h"
+#include "core/state/params.h"
+#include "core/code/printer.h"
+#include "core/state/state_json.h"
 #include "export_test_util.h"
 #include "test_helpers.h"
 

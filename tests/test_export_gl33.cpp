@@ -5,8 +5,8 @@
 // most 1/255 apart anywhere.
 #include <gtest/gtest.h>
 
-#include "core/export.h"
-#include "core/state_json.h"
+#include "core/code/export.h"
+#include "core/state/state_json.h"
 #include "export_test_util.h"
 #include "test_helpers.h"
 #include "x_server.h"

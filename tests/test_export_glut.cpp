@@ -9,8 +9,8 @@
 
 #include <chrono>
 
-#include "core/export.h"
-#include "core/state_json.h"
+#include "core/code/export.h"
+#include "core/state/state_json.h"
 #include "export_test_util.h"
 #include "test_helpers.h"
 #include "x_server.h"

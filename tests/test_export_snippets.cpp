@@ -12,11 +12,11 @@
 #include <chrono>
 #include <map>
 
-#include "core/execute.h"
-#include "core/export.h"
-#include "core/offscreen.h"
-#include "core/phong.h"
-#include "core/render.h"
+#include "core/render/execute.h"
+#include "core/code/export.h"
+#include "core/render/offscreen.h"
+#include "core/render/phong.h"
+#include "core/render/render.h"
 #include "export_test_util.h"
 #include "test_helpers.h"
 

@@ -10,12 +10,12 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "core/inspector.h"
-#include "core/offscreen.h"
-#include "core/params.h"
-#include "core/printer.h"
-#include "core/render.h"
-#include "core/state_json.h"
+#include "core/lighting/inspector.h"
+#include "core/render/offscreen.h"
+#include "core/state/params.h"
+#include "core/code/printer.h"
+#include "core/render/render.h"
+#include "core/state/state_json.h"
 
 using namespace gt;
 

@@ -1,4 +1,4 @@
-// test_gl33.cpp: the GLSL 3.30 emulator of fixed function (core/gl33.h) against Mesa's fixed
+// test_gl33.cpp: the GLSL 3.30 emulator of fixed function (core/render/gl33.h) against Mesa's fixed
 // function, pixel for pixel: the same scenes drawn by the tutor's renderer in a compatibility
 // context and by the emulator in an OpenGL 3.3 core context, both under OSMesa.
 #include <gtest/gtest.h>
@@ -10,10 +10,10 @@
 #include <map>
 #include <random>
 
-#include "core/gl33.h"
-#include "core/offscreen.h"
-#include "core/render.h"
-#include "core/state_json.h"
+#include "core/render/gl33.h"
+#include "core/render/offscreen.h"
+#include "core/render/render.h"
+#include "core/state/state_json.h"
 #include "export_test_util.h"
 
 using namespace gt;
@@ -276,7 +276,7 @@ std::vector<Scene> world_scenes(int count) {
 
 // The world view (the web page's, drawn by the emulator and its overlay program) against the
 // fixed-function renderer's: the model under the orbiting camera, the axes, the eye, the
-// frustum and each light's marker and spot cone, from the same batches (core/views.h).
+// frustum and each light's marker and spot cone, from the same batches (core/render/views.h).
 TEST(Gl33Emulator, TheWorldViewMatchesFixedFunction) {
     constexpr int w = 160, h = 120;
     OffscreenContext fixed(w, h), core(w, h, GlProfile::Core33);

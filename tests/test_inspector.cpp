@@ -16,12 +16,12 @@
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/execute.h"
-#include "core/inspector.h"
-#include "core/mesh.h"
-#include "core/offscreen.h"
-#include "core/render.h"
-#include "core/state_json.h"
+#include "core/render/execute.h"
+#include "core/lighting/inspector.h"
+#include "core/models/mesh.h"
+#include "core/render/offscreen.h"
+#include "core/render/render.h"
+#include "core/state/state_json.h"
 #include "test_helpers.h"
 
 using namespace gt;

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/image.h"
+#include "core/image/image.h"
 #include "test_helpers.h"
 #include "x_server.h"
 

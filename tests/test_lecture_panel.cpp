@@ -14,10 +14,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/image.h"
-#include "core/offscreen.h"
-#include "core/params.h"
-#include "core/render.h"
+#include "core/image/image.h"
+#include "core/render/offscreen.h"
+#include "core/state/params.h"
+#include "core/render/render.h"
 #include "ui/lecture_panel.h"
 #include "ui_harness.h"
 

@@ -16,7 +16,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "core/mesh.h"
+#include "core/models/mesh.h"
 #include "test_helpers.h"
 
 using namespace gt;

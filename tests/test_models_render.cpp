@@ -19,9 +19,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "core/mesh.h"
-#include "core/offscreen.h"
-#include "core/render.h"
+#include "core/models/mesh.h"
+#include "core/render/offscreen.h"
+#include "core/render/render.h"
 
 using namespace gt;
 

@@ -9,9 +9,9 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/offscreen.h"
-#include "core/reference_lighting.h"
-#include "core/render.h"
+#include "core/render/offscreen.h"
+#include "core/lighting/reference_lighting.h"
+#include "core/render/render.h"
 
 using namespace gt;
 

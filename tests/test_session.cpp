@@ -9,12 +9,12 @@
 #include <cstring>
 #include <random>
 
-#include "core/editor.h"
-#include "core/image.h"
-#include "core/offscreen.h"
-#include "core/render.h"
-#include "core/state_json.h"
-#include "core/sweep.h"
+#include "core/state/editor.h"
+#include "core/image/image.h"
+#include "core/render/offscreen.h"
+#include "core/render/render.h"
+#include "core/state/state_json.h"
+#include "core/image/sweep.h"
 #include "test_helpers.h"
 
 using namespace gt;

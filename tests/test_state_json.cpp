@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/params.h"
-#include "core/state_json.h"
+#include "core/state/params.h"
+#include "core/state/state_json.h"
 
 using namespace gt;
 

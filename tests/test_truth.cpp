@@ -1,4 +1,4 @@
-// test_truth.cpp: holds Mesa's fixed-function lighting and core/reference_lighting.cpp to each
+// test_truth.cpp: holds Mesa's fixed-function lighting and core/lighting/reference_lighting.cpp to each
 // other, pixel by pixel, on hundreds of random scenes; plus hand-computed cases of the reference.
 //
 // The truth test draws its own minimal GL, independent of the render core: identity modelview,
@@ -28,9 +28,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "core/offscreen.h"
-#include "core/reference_lighting.h"
-#include "core/scene.h"
+#include "core/render/offscreen.h"
+#include "core/lighting/reference_lighting.h"
+#include "core/state/scene.h"
 
 namespace {
 

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/params.h"
-#include "core/printer.h"
+#include "core/state/params.h"
+#include "core/code/printer.h"
 #include "test_helpers.h"
 #include "ui/layout.h"
 #include "ui/pages.h"

@@ -11,10 +11,10 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "core/export.h"
-#include "core/params.h"
-#include "core/render.h"
-#include "core/state_json.h"
+#include "core/code/export.h"
+#include "core/state/params.h"
+#include "core/render/render.h"
+#include "core/state/state_json.h"
 #include "export_test_util.h"
 #include "ui/pages.h"
 #include "ui/theme.h"

@@ -5,7 +5,7 @@
 // turns the model, the world view or a number by the pointer's jump to it.
 #include <gtest/gtest.h>
 
-#include "core/state_json.h"
+#include "core/state/state_json.h"
 
 #include <cstdio>
 #include <cstring>
@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "core/params.h"
+#include "core/state/params.h"
 #include "ui_harness.h"
 
 using namespace gt;

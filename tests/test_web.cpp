@@ -15,9 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/image.h"
-#include "core/params.h"
-#include "core/state_json.h"
+#include "core/image/image.h"
+#include "core/state/params.h"
+#include "core/state/state_json.h"
 #include "export_test_util.h"
 
 using namespace gt;

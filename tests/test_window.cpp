@@ -22,10 +22,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "core/export.h"
-#include "core/image.h"
-#include "core/params.h"
-#include "core/state_json.h"
+#include "core/code/export.h"
+#include "core/image/image.h"
+#include "core/state/params.h"
+#include "core/state/state_json.h"
 #include "test_helpers.h"
 #include "x_server.h"
 

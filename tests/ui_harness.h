@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/image.h"
-#include "core/offscreen.h"
+#include "core/image/image.h"
+#include "core/render/offscreen.h"
 #include "ui/tutor_app.h"
 
 namespace gt::test {

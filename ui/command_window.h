@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/printer.h"
+#include "core/code/printer.h"
 #include "ui/edit.h"
 #include "ui/layout.h"
 #include "ui/theme.h"

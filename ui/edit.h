@@ -1,11 +1,11 @@
-// edit.h: small helpers the panels share around gt::Editor (core/editor.h), the one path every
+// edit.h: small helpers the panels share around gt::Editor (core/state/editor.h), the one path every
 // edit takes: it clamps through the parameter table and keeps the undo history (one drag, one
 // step). The panels only ever read the Scene; they change it through an Editor.
 #pragma once
 
-#include "core/editor.h"
-#include "core/params.h"
-#include "core/scene.h"
+#include "core/state/editor.h"
+#include "core/state/params.h"
+#include "core/state/scene.h"
 
 namespace gt::ui {
 

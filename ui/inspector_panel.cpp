@@ -10,7 +10,7 @@
 
 #include <glm/common.hpp>
 
-#include "core/mesh.h"
+#include "core/models/mesh.h"
 #include "ui/lecture_panel.h"
 #include "ui/theme.h"
 #include "ui/tutor_app.h"

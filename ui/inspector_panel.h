@@ -2,7 +2,7 @@
 //
 // Demonstrates checking the picture against the equation live: a click on the model in the
 // screen view (a press without a drag, or any press in inspector mode, key i) picks a pixel;
-// after the views are drawn the pixel is read back with glReadPixels and core/inspector.h
+// after the views are drawn the pixel is read back with glReadPixels and core/lighting/inspector.h
 // evaluates every term of the lighting equation at the surface point under it. The panel lists
 // emission, global ambient, per enabled light the attenuation, spot factor, ambient, diffuse
 // and specular, their sum, the colour on screen and the difference, and a cross marks the point.
@@ -12,8 +12,8 @@
 #include <optional>
 #include <string>
 
-#include "core/inspector.h"
-#include "core/render.h"
+#include "core/lighting/inspector.h"
+#include "core/render/render.h"
 #include "ui/layout.h"
 
 namespace gt::ui {

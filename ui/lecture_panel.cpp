@@ -11,10 +11,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
-#include "core/editor.h"
-#include "core/mesh.h"
-#include "core/params.h"
-#include "core/render.h"
+#include "core/state/editor.h"
+#include "core/models/mesh.h"
+#include "core/state/params.h"
+#include "core/render/render.h"
 #include "ui/command_window.h"
 #include "ui/edit.h"
 #include "ui/pages.h"

@@ -12,7 +12,7 @@
 #include <map>
 #include <string>
 
-#include "core/scene.h"
+#include "core/state/scene.h"
 #include "ui/layout.h"
 #include "ui/view_renderer.h"
 

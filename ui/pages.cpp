@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "core/gl33.h"
+#include "core/render/gl33.h"
 
 namespace gt::ui {
 

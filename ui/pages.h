@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/gl_calls.h"
-#include "core/printer.h"
-#include "core/render.h"
-#include "core/scene.h"
+#include "core/code/gl_calls.h"
+#include "core/code/printer.h"
+#include "core/render/render.h"
+#include "core/state/scene.h"
 
 namespace gt::ui {
 
@@ -21,7 +21,7 @@ enum class Page {
     Spotlight,   // lightmaterial: spot direction, exponent, cutoff, attenuation
     Position,    // lightposition: light position and gluLookAt, in the order they run
     AllCode,     // both tutors: the whole program the screen view runs, as the snippet export
-    ShaderVersion,  // both tutors: the same program in OpenGL 3.3 core and GLSL 3.30 (core/gl33.h)
+    ShaderVersion,  // both tutors: the same program in OpenGL 3.3 core and GLSL 3.30 (core/render/gl33.h)
 };
 // The pages that show the whole program (scaled to fit rather than measured for the layout).
 bool is_whole_program(Page p);

@@ -17,8 +17,8 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
-#include "core/mesh.h"
-#include "core/params.h"
+#include "core/models/mesh.h"
+#include "core/state/params.h"
 
 namespace gt::ui {
 

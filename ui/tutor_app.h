@@ -17,14 +17,14 @@
 #include <string>
 #include <vector>
 
-#include "core/gl33.h"
-#include "core/render.h"
-#include "core/scene.h"
-#include "core/state_json.h"
+#include "core/render/gl33.h"
+#include "core/render/render.h"
+#include "core/state/scene.h"
+#include "core/state/state_json.h"
 #include "ui/command_window.h"
 #include "ui/damage.h"
-#include "core/editor.h"
-#include "core/export.h"
+#include "core/state/editor.h"
+#include "core/code/export.h"
 #include "ui/edit.h"
 #include "ui/inspector_panel.h"
 #include "ui/layout.h"

@@ -13,8 +13,8 @@
 #include <set>
 #include <utility>
 
-#include "core/image.h"
-#include "core/params.h"
+#include "core/image/image.h"
+#include "core/state/params.h"
 #include "tutor_app.h"
 
 namespace gt::ui {

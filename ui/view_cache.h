@@ -9,8 +9,8 @@
 // bit for bit).
 #pragma once
 
-#include "core/render.h"
-#include "core/scene.h"
+#include "core/render/render.h"
+#include "core/state/scene.h"
 
 namespace gt::ui {
 

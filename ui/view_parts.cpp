@@ -8,8 +8,8 @@
 #include <glm/common.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "core/execute.h"
-#include "core/views.h"
+#include "core/render/execute.h"
+#include "core/render/views.h"
 
 namespace gt::ui {
 

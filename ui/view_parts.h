@@ -12,7 +12,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "core/mesh.h"
+#include "core/models/mesh.h"
 #include "ui/damage.h"
 #include "ui/view_cache.h"
 

@@ -25,8 +25,8 @@
 #include <limits>
 #include <numbers>
 
-#include "core/data_dir.h"
-#include "core/mesh.h"
+#include "core/models/data_dir.h"
+#include "core/models/mesh.h"
 #include "core/models/models_internal.h"
 
 namespace gt {

@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "core/mesh.h"
+#include "core/models/mesh.h"
 
 namespace gt::models {
 

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/mesh.h"
+#include "core/models/mesh.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // The loader reads files (it resolves mtllib beside the model), so the input becomes one.

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/params.h"
-#include "core/state_json.h"
+#include "core/state/params.h"
+#include "core/state/state_json.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

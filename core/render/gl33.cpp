@@ -1,0 +1,571 @@
+// gl33.cpp: the fixed-function pipeline in GLSL 3.30 core: the shader source, and the executor
+// that runs a command list through GlStateTracker and uploads what it holds at each draw.
+#include "core/render/gl33.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <stdexcept>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "core/render/execute.h"
+#include "core/render/glmath.h"
+#include "core/code/export.h"
+#include "core/render/phong.h"
+
+namespace gt {
+
+const char* gl33_lighting_source() {
+    return R"(// The OpenGL 2.1 fixed-function lighting equation (its section 2.14.1) in GLSL.
+// Each uniform holds what a fixed-function call used to set, and is named after the C array
+// the classic program passes to that call. light_...[i] is GL_LIGHTi;
+// material_...[0] is GL_FRONT and material_...[1] is GL_BACK.
+uniform bool  lighting;                // glEnable(GL_LIGHTING)
+uniform vec4  color;                   // glColor3f: every vertex's colour when lighting is off
+uniform bool  light_enabled[8];        // glEnable(GL_LIGHTi)
+uniform vec4  light_pos[8];            // GL_POSITION, in eye space: the modelview in effect at
+                                       //   glLightfv times light_pos
+uniform vec4  light_Ka[8];             // GL_AMBIENT
+uniform vec4  light_Kd[8];             // GL_DIFFUSE
+uniform vec4  light_Ks[8];             // GL_SPECULAR
+uniform vec3  light_spot_direction[8]; // GL_SPOT_DIRECTION, in eye space (the modelview's 3x3)
+uniform float light_spot_exponent[8];  // GL_SPOT_EXPONENT
+uniform float light_spot_cutoff[8];    // GL_SPOT_CUTOFF in degrees; 180: not a spotlight
+uniform float light_Kc[8];             // GL_CONSTANT_ATTENUATION
+uniform float light_Kl[8];             // GL_LINEAR_ATTENUATION
+uniform float light_Kq[8];             // GL_QUADRATIC_ATTENUATION
+uniform vec4  material_Ka[2];          // GL_AMBIENT
+uniform vec4  material_Kd[2];          // GL_DIFFUSE
+uniform vec4  material_Ks[2];          // GL_SPECULAR
+uniform vec4  material_Ke[2];          // GL_EMISSION
+uniform float material_Se[2];          // GL_SHININESS
+uniform vec4  lmodel_Ka;               // GL_LIGHT_MODEL_AMBIENT
+uniform bool  local_viewer;            // GL_LIGHT_MODEL_LOCAL_VIEWER
+uniform bool  two_side;                // GL_LIGHT_MODEL_TWO_SIDE
+
+uniform bool  per_pixel;               // Phong: the fragment stage lights every pixel
+
+// The highlight's strength, (n.H) to the power shininess, and none on the side facing away
+// from the light (n.L <= 0). GL defines 0 to the power 0 as 1. This program is held to Mesa's
+// fixed function pixel for pixel, and Mesa differs when the shininess is 0: it gives 0 where
+// n.H <= 0, and when no side in use has a shininess above 0 it gives (n.L)^(n.L) for a spot or
+// attenuated light and 1 for any other. Those corners are Mesa's, kept so the pictures agree.
+float highlight(float n_dot_L, float n_dot_H, float shininess, bool attenuated_or_spot) {
+    if (n_dot_L <= 0.0) return 0.0;
+    if (!per_pixel && material_Se[0] == 0.0 && (!two_side || material_Se[1] == 0.0))
+        return attenuated_or_spot ? pow(n_dot_L, n_dot_L) : 1.0;
+    return n_dot_H > 0.0 ? pow(n_dot_H, shininess) : 0.0;
+}
+
+// The colour of the surface at P with normal n (both in eye space) in material `side`.
+vec4 lit_color(vec3 P, vec3 n, int side) {
+    if (!lighting) return color;
+    vec3 sum = material_Ke[side].rgb + material_Ka[side].rgb * lmodel_Ka.rgb;
+    // Towards the eye: from P with a local viewer, else straight along +z.
+    vec3 V = local_viewer ? normalize(-P) : vec3(0.0, 0.0, 1.0);
+    for (int i = 0; i < 8; ++i) {
+        if (!light_enabled[i]) continue;
+        vec3 L;                    // towards the light
+        float attenuation = 1.0;   // a directional light (w = 0) is not attenuated
+        if (light_pos[i].w != 0.0) {
+            vec3 d = light_pos[i].xyz / light_pos[i].w - P;
+            float dist = length(d);
+            L = d / dist;
+            attenuation = 1.0 / (light_Kc[i] + light_Kl[i] * dist + light_Kq[i] * dist * dist);
+        } else {
+            L = normalize(light_pos[i].xyz);
+        }
+        float spot = 1.0;
+        if (light_spot_cutoff[i] != 180.0) {
+            float c = dot(-L, normalize(light_spot_direction[i]));
+            spot = c >= cos(radians(light_spot_cutoff[i])) ? pow(c, light_spot_exponent[i]) : 0.0;
+        }
+        float n_dot_L = dot(n, L);
+        float n_dot_H = dot(n, normalize(L + V));
+        bool attenuated_or_spot = (light_pos[i].w != 0.0 && (light_Kc[i] != 1.0 || light_Kl[i] != 0.0 ||
+                                   light_Kq[i] != 0.0)) || light_spot_cutoff[i] != 180.0;
+        float specular = highlight(n_dot_L, n_dot_H, material_Se[side], attenuated_or_spot);
+        sum += attenuation * spot * (light_Ka[i].rgb * material_Ka[side].rgb +
+                                     max(n_dot_L, 0.0) * light_Kd[i].rgb * material_Kd[side].rgb +
+                                     specular * light_Ks[i].rgb * material_Ks[side].rgb);
+    }
+    return vec4(clamp(sum, 0.0, 1.0), clamp(material_Kd[side].a, 0.0, 1.0));
+}
+)";
+}
+
+const char* gl33_vertex_main() {
+    return R"(// The vertex stage: what fixed function does per vertex.
+layout(location = 0) in vec3 position;  // the model's vertices
+layout(location = 1) in vec3 normal;    // and normals (glNormalPointer)
+uniform mat4 modelview;                 // the modelview matrix in effect at the draw
+uniform mat4 modelview_projection;      // projection * modelview
+uniform mat3 normal_matrix;             // the inverse transpose of modelview's upper 3x3
+uniform bool normalize_normals;         // glEnable(GL_NORMALIZE)
+out vec3 eye_position;
+out vec3 eye_normal;
+smooth out vec4 front_color;            // glShadeModel(GL_SMOOTH): interpolated
+smooth out vec4 back_color;
+flat out vec4 front_color_flat;         // GL_FLAT: each triangle takes its last vertex's
+flat out vec4 back_color_flat;          //   colour (the provoking vertex, as in GL)
+
+void main() {
+    vec3 P = vec3(modelview * vec4(position, 1.0));
+    vec3 n = normal_matrix * normal;
+    eye_position = P;
+    eye_normal = n;                     // Phong normalizes it per pixel
+    if (normalize_normals) n = normalize(n);
+    vec4 front = vec4(0.0), back = vec4(0.0);
+    if (!per_pixel) {
+        front = lit_color(P, n, 0);
+        // Two-sided lighting lights the back with the back material and the reversed normal.
+        back = two_side ? lit_color(P, -n, 1) : front;
+    }
+    front_color = front;
+    back_color = back;
+    front_color_flat = front;
+    back_color_flat = back;
+    gl_Position = modelview_projection * vec4(position, 1.0);
+}
+)";
+}
+
+const char* gl33_fragment_main() {
+    return R"(// The fragment stage: the vertices' colours, or the equation again per pixel.
+uniform bool flat_shading;              // glShadeModel(GL_FLAT)
+in vec3 eye_position;
+in vec3 eye_normal;
+smooth in vec4 front_color;
+smooth in vec4 back_color;
+flat in vec4 front_color_flat;
+flat in vec4 back_color_flat;
+out vec4 frag_color;
+
+void main() {
+    bool back = two_side && !gl_FrontFacing;
+    if (per_pixel) {
+        vec3 n = normalize(eye_normal);
+        frag_color = back ? lit_color(eye_position, -n, 1) : lit_color(eye_position, n, 0);
+    } else if (flat_shading) {
+        frag_color = back ? back_color_flat : front_color_flat;
+    } else {
+        frag_color = back ? back_color : front_color;
+    }
+}
+)";
+}
+
+std::string gl33_vertex_source(const std::string& version_line) {
+    return version_line + "\n" + gl33_lighting_source() + "\n" + gl33_vertex_main();
+}
+
+std::string gl33_fragment_source(const std::string& version_line) {
+    return version_line + "\n" + gl33_lighting_source() + "\n" + gl33_fragment_main();
+}
+
+// ---- the executor ---------------------------------------------------------------------------
+
+namespace {
+
+// Uniform locations, looked up once.
+struct Locations {
+    GLint lighting, color, normalize_normals, per_pixel, flat_shading, local_viewer, two_side, lmodel_Ka;
+    GLint modelview, modelview_projection, normal_matrix;
+    GLint light_enabled[kMaxLights], light_pos[kMaxLights], light_Ka[kMaxLights], light_Kd[kMaxLights],
+        light_Ks[kMaxLights], light_spot_direction[kMaxLights], light_spot_exponent[kMaxLights],
+        light_spot_cutoff[kMaxLights], light_Kc[kMaxLights], light_Kl[kMaxLights], light_Kq[kMaxLights];
+    GLint material_Ka[2], material_Kd[2], material_Ks[2], material_Ke[2], material_Se[2];
+
+    explicit Locations(GLuint p) {
+        auto at = [p](const std::string& n) { return glGetUniformLocation(p, n.c_str()); };
+        lighting = at("lighting");
+        color = at("color");
+        normalize_normals = at("normalize_normals");
+        per_pixel = at("per_pixel");
+        flat_shading = at("flat_shading");
+        local_viewer = at("local_viewer");
+        two_side = at("two_side");
+        lmodel_Ka = at("lmodel_Ka");
+        modelview = at("modelview");
+        modelview_projection = at("modelview_projection");
+        normal_matrix = at("normal_matrix");
+        for (int i = 0; i < kMaxLights; ++i) {
+            const std::string k = "[" + std::to_string(i) + "]";
+            light_enabled[i] = at("light_enabled" + k);
+            light_pos[i] = at("light_pos" + k);
+            light_Ka[i] = at("light_Ka" + k);
+            light_Kd[i] = at("light_Kd" + k);
+            light_Ks[i] = at("light_Ks" + k);
+            light_spot_direction[i] = at("light_spot_direction" + k);
+            light_spot_exponent[i] = at("light_spot_exponent" + k);
+            light_spot_cutoff[i] = at("light_spot_cutoff" + k);
+            light_Kc[i] = at("light_Kc" + k);
+            light_Kl[i] = at("light_Kl" + k);
+            light_Kq[i] = at("light_Kq" + k);
+        }
+        for (int f = 0; f < 2; ++f) {
+            const std::string k = "[" + std::to_string(f) + "]";
+            material_Ka[f] = at("material_Ka" + k);
+            material_Kd[f] = at("material_Kd" + k);
+            material_Ks[f] = at("material_Ks" + k);
+            material_Ke[f] = at("material_Ke" + k);
+            material_Se[f] = at("material_Se" + k);
+        }
+    }
+};
+
+void upload_materials(const Locations& u, const TracedGlState& st) {
+    const Material* sides[2] = {&st.front, &st.back};
+    for (int f = 0; f < 2; ++f) {
+        glUniform4fv(u.material_Ka[f], 1, sides[f]->ambient.data());
+        glUniform4fv(u.material_Kd[f], 1, sides[f]->diffuse.data());
+        glUniform4fv(u.material_Ks[f], 1, sides[f]->specular.data());
+        glUniform4fv(u.material_Ke[f], 1, sides[f]->emission.data());
+        glUniform1f(u.material_Se[f], sides[f]->shininess);
+    }
+}
+
+// Everything fixed function would read at this draw.
+void upload(const Locations& u, const TracedGlState& st) {
+    glUniform1i(u.lighting, st.lighting);
+    glUniform4fv(u.color, 1, glm::value_ptr(st.color));
+    glUniform1i(u.normalize_normals, st.normalize);
+    glUniform1i(u.per_pixel, st.per_pixel);
+    glUniform1i(u.flat_shading, st.shade_model == ShadeModel::Flat);
+    glUniform1i(u.local_viewer, st.light_model.local_viewer);
+    glUniform1i(u.two_side, st.light_model.two_side);
+    glUniform4fv(u.lmodel_Ka, 1, st.light_model.ambient.data());
+    for (int i = 0; i < kMaxLights; ++i) {
+        const EyeLight& l = st.lights[static_cast<size_t>(i)];
+        glUniform1i(u.light_enabled[i], l.enabled);
+        glUniform4fv(u.light_pos[i], 1, glm::value_ptr(l.position));
+        glUniform4fv(u.light_Ka[i], 1, l.params.ambient.data());
+        glUniform4fv(u.light_Kd[i], 1, l.params.diffuse.data());
+        glUniform4fv(u.light_Ks[i], 1, l.params.specular.data());
+        glUniform3fv(u.light_spot_direction[i], 1, glm::value_ptr(l.spot_direction));
+        glUniform1f(u.light_spot_exponent[i], l.params.spot_exponent);
+        glUniform1f(u.light_spot_cutoff[i], l.params.spot_cutoff);
+        glUniform1f(u.light_Kc[i], l.params.constant_attenuation);
+        glUniform1f(u.light_Kl[i], l.params.linear_attenuation);
+        glUniform1f(u.light_Kq[i], l.params.quadratic_attenuation);
+    }
+    upload_materials(u, st);
+    // GL's own products: the vertex goes through projection * modelview (one matrix, as
+    // fixed function multiplies it), the normal through the inverse transpose.
+    const glm::mat4 mvp = st.projection * st.modelview;
+    const glm::mat3 nm = gl_normal_matrix(st.modelview);
+    glUniformMatrix4fv(u.modelview, 1, GL_FALSE, glm::value_ptr(st.modelview));
+    glUniformMatrix4fv(u.modelview_projection, 1, GL_FALSE, glm::value_ptr(mvp));
+    glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
+}
+
+
+// The world view's overlay: unlit lines and points of one colour per batch.
+const char* overlay_vertex_main() {
+    return R"(uniform mat4 view_projection;
+uniform float point_size;
+layout(location = 0) in vec3 position;
+void main() {
+    gl_Position = view_projection * vec4(position, 1.0);
+    gl_PointSize = point_size;
+}
+)";
+}
+
+const char* overlay_fragment_main() {
+    return R"(uniform vec4 color;
+out vec4 frag_color;
+void main() { frag_color = color; }
+)";
+}
+
+}  // namespace
+
+struct Gl33Renderer::MeshBuffers {
+    GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+    GLuint edges = 0;  // each triangle's three edges as GL_LINES (no glPolygonMode), made on first use
+    Mesh mesh;
+};
+
+struct Gl33Renderer::Gpu {
+    GLuint program = 0;
+    std::unique_ptr<Locations> u;
+    std::map<std::string, MeshBuffers> meshes;
+    // The overlay's program and its one streamed buffer; built with the main program.
+    GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
+    GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
+};
+
+Gl33Renderer::Gl33Renderer(bool polygon_mode)
+    : gpu_(std::make_unique<Gpu>()), vs_(gl33_vertex_source()), fs_(gl33_fragment_source()),
+      polygon_mode_(polygon_mode) {
+    if (!polygon_mode) {  // OpenGL ES: WebGL 2's language
+        vs_ = gl33_vertex_source(kGlslEs300Header);
+        fs_ = gl33_fragment_source(kGlslEs300Header);
+    }
+}
+
+Gl33Renderer::~Gl33Renderer() = default;  // GL objects die with their context
+
+namespace {
+void delete_programs(GLuint& program, GLuint& overlay) {
+    if (program) glDeleteProgram(program);
+    if (overlay) glDeleteProgram(overlay);
+    program = overlay = 0;
+}
+}  // namespace
+
+void Gl33Renderer::set_sources(std::string vertex, std::string fragment) {
+    delete_programs(gpu_->program, gpu_->overlay);
+    gpu_->u.reset();
+    tried_ = false;
+    vs_ = std::move(vertex);
+    fs_ = std::move(fragment);
+    ++generation_;
+}
+
+void Gl33Renderer::clear_cache() {
+    for (auto& [key, b] : gpu_->meshes) {
+        glDeleteVertexArrays(1, &b.vao);
+        const GLuint buffers[4] = {b.positions, b.normals, b.indices, b.edges};
+        glDeleteBuffers(b.edges ? 4 : 3, buffers);
+    }
+    gpu_->meshes.clear();
+    delete_programs(gpu_->program, gpu_->overlay);
+    if (gpu_->overlay_vao) glDeleteVertexArrays(1, &gpu_->overlay_vao);
+    if (gpu_->overlay_vbo) glDeleteBuffers(1, &gpu_->overlay_vbo);
+    gpu_->overlay_vao = gpu_->overlay_vbo = 0;
+    gpu_->u.reset();
+    tried_ = false;
+    ++generation_;
+}
+
+bool Gl33Renderer::ready() {
+    if (!tried_) {
+        tried_ = true;
+        const ShaderBuild b = build_program(vs_, fs_);
+        log_ = b.log;
+        gpu_->program = b.program;
+        if (b.program) gpu_->u = std::make_unique<Locations>(b.program);
+        // The overlay takes the main program's version line (and precision statements).
+        const std::string header = vs_.substr(0, vs_.find(gl33_lighting_source()));
+        const ShaderBuild o = build_program(header + overlay_vertex_main(), header + overlay_fragment_main());
+        if (!o.program) log_ += o.log;
+        gpu_->overlay = o.program;
+        if (o.program) {
+            gpu_->overlay_view_projection = glGetUniformLocation(o.program, "view_projection");
+            gpu_->overlay_point_size = glGetUniformLocation(o.program, "point_size");
+            gpu_->overlay_color = glGetUniformLocation(o.program, "color");
+        }
+    }
+    return gpu_->program != 0;
+}
+
+unsigned Gl33Renderer::program() { return ready() ? gpu_->program : 0; }
+
+Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
+    const std::string key = model_cache_key(m);
+    auto it = gpu_->meshes.find(key);
+    if (it != gpu_->meshes.end()) return it->second;
+    MeshBuffers b;
+    b.mesh = load_model(m);  // throws ModelError; nothing is cached then
+    glGenVertexArrays(1, &b.vao);
+    glBindVertexArray(b.vao);
+    GLuint buffers[3];
+    glGenBuffers(3, buffers);
+    b.positions = buffers[0];
+    b.normals = buffers[1];
+    b.indices = buffers[2];
+    auto array = [](GLuint buffer, GLuint location, const std::vector<float>& data) {
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                     GL_STATIC_DRAW);
+        glEnableVertexAttribArray(location);
+        glVertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    };
+    array(b.positions, 0, b.mesh.positions);
+    array(b.normals, 1, b.mesh.normals);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.mesh.indices.size() * sizeof(uint32_t)),
+                 b.mesh.indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    return gpu_->meshes.emplace(key, std::move(b)).first->second;
+}
+
+const Mesh& Gl33Renderer::mesh(const ModelChoice& m) { return buffers(m).mesh; }
+
+void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuffers& mb,
+                       std::optional<glm::mat4> modelview_base, const glm::mat4* projection, bool draw_model) {
+    const bool obj_materials = draws_obj_materials(s);
+    glUseProgram(gpu_->program);
+    glBindVertexArray(mb.vao);
+    const Locations& u = *gpu_->u;
+    GLenum polygon_mode = GL_FILL;
+    GlStateTracker t(modelview_base);
+    if (projection) t.load_projection(*projection);
+    for (const GlCall& c : calls) {
+        if (projection && c.section == GlSection::Projection) continue;
+        t.apply(c);
+        switch (c.fn) {
+        case GlFn::ClearColor: glClearColor(c.v[0], c.v[1], c.v[2], c.v[3]); break;
+        case GlFn::Clear: glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); break;
+        case GlFn::Enable:
+        case GlFn::Disable:
+            if (c.target == GL_DEPTH_TEST || c.target == GL_SCISSOR_TEST || c.target == GL_POLYGON_OFFSET_FILL)
+                (c.fn == GlFn::Enable ? glEnable : glDisable)(c.target);
+            break;  // lighting, lights and GL_NORMALIZE are uniforms now (the tracker has them)
+        case GlFn::PolygonMode:
+            polygon_mode = c.target;
+#ifndef __EMSCRIPTEN__
+            if (polygon_mode_) glPolygonMode(GL_FRONT_AND_BACK, c.target);
+#endif
+            break;
+        case GlFn::PolygonOffset: glPolygonOffset(c.v[0], c.v[1]); break;
+        case GlFn::Scissor:
+            glScissor(static_cast<GLint>(c.v[0]), static_cast<GLint>(c.v[1]), static_cast<GLsizei>(c.v[2]),
+                      static_cast<GLsizei>(c.v[3]));
+            break;
+        case GlFn::DrawModel: {
+            if (!draw_model) break;
+            upload(u, t.state());
+            const bool edges = !polygon_mode_ && polygon_mode == GL_LINE;
+            if (edges && !mb.edges) {
+                std::vector<uint32_t> e;
+                e.reserve(mb.mesh.indices.size() * 2);
+                for (size_t i = 0; i + 2 < mb.mesh.indices.size(); i += 3)
+                    for (int k = 0; k < 3; ++k) {
+                        e.push_back(mb.mesh.indices[i + static_cast<size_t>(k)]);
+                        e.push_back(mb.mesh.indices[i + static_cast<size_t>((k + 1) % 3)]);
+                    }
+                glGenBuffers(1, &mb.edges);
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mb.edges);
+                glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(e.size() * sizeof(uint32_t)), e.data(),
+                             GL_STATIC_DRAW);
+            }
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : mb.indices);
+            for (const MeshGroup& g : mb.mesh.groups) {
+                // An OBJ group's material changes the current material, as glMaterialfv would.
+                if (obj_materials && g.material) {
+                    t.set_material(GL_FRONT_AND_BACK, *g.material);
+                    upload_materials(u, t.state());
+                }
+                const size_t first = edges ? 2 * size_t{g.first_index} : g.first_index;
+                const GLsizei count = static_cast<GLsizei>(edges ? 2 * g.index_count : g.index_count);
+                glDrawElements(edges ? GL_LINES : GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(first * sizeof(uint32_t)));
+            }
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mb.indices);  // the vertex array's own
+            break;
+        }
+        default: break;  // matrices, lights, materials: the tracker's
+        }
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+namespace {
+
+// Polygons filled again (desktop GL; OpenGL ES has only filled polygons).
+void fill_polygons(bool polygon_mode) {
+#ifndef __EMSCRIPTEN__
+    if (polygon_mode) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+#endif
+    (void)polygon_mode;
+}
+
+// A fresh context's raster state, as the fixed-function views start from.
+void begin_view(const Viewport& vp, const std::optional<Viewport>& scissor, bool polygon_mode) {
+    fill_polygons(polygon_mode);
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_SCISSOR_TEST);
+    const Viewport& sc = scissor ? *scissor : vp;
+    glScissor(sc.x, sc.y, sc.width, sc.height);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glPolygonOffset(0, 0);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void end_view(bool polygon_mode) {
+    fill_polygons(polygon_mode);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace
+
+Gl33Renderer::MeshBuffers& Gl33Renderer::begin(const Scene& s, const Viewport& vp) {
+    if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
+    MeshBuffers& mb = buffers(s.model);
+    begin_view(vp, scissor_, polygon_mode_);
+    return mb;
+}
+
+void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
+    run(s, screen_calls(s, vp), begin(s, vp), std::nullopt, nullptr, true);
+    end_view(polygon_mode_);
+}
+
+void Gl33Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam, float screen_aspect,
+                                   bool show_model) {
+    MeshBuffers& mb = begin(s, vp);
+    const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
+    const glm::mat4 projection = cam.projection(aspect);
+    // As Renderer::draw_world_view: the scene's own lighting code under the world camera, the
+    // fixed-function half of a split.
+    Scene ws = s;
+    if (ws.shading == Shading::Split) ws.shading = Shading::FixedFunction;
+    run(ws, screen_calls(ws, vp), mb, cam.view() * glm::inverse(view_matrix(s.camera)), &projection, show_model);
+    fill_polygons(polygon_mode_);
+    draw_overlay(world_overlay(s, screen_aspect), projection * cam.view());
+    end_view(polygon_mode_);
+}
+
+void Gl33Renderer::draw_overlay(const std::vector<OverlayBatch>& batches, const glm::mat4& view_projection) {
+    if (!gpu_->overlay) return;
+    if (!gpu_->overlay_vao) {
+        glGenVertexArrays(1, &gpu_->overlay_vao);
+        glGenBuffers(1, &gpu_->overlay_vbo);
+        glBindVertexArray(gpu_->overlay_vao);
+        glBindBuffer(GL_ARRAY_BUFFER, gpu_->overlay_vbo);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    std::vector<glm::vec3> all;
+    for (const OverlayBatch& b : batches) all.insert(all.end(), b.vertices.begin(), b.vertices.end());
+    glBindVertexArray(gpu_->overlay_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu_->overlay_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(all.size() * sizeof(glm::vec3)), all.data(), GL_STREAM_DRAW);
+    glUseProgram(gpu_->overlay);
+    glUniformMatrix4fv(gpu_->overlay_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+#ifndef __EMSCRIPTEN__
+    glEnable(GL_PROGRAM_POINT_SIZE);  // OpenGL ES always takes gl_PointSize
+#endif
+    GLint first = 0;
+    for (const OverlayBatch& b : batches) {
+        glUniform4f(gpu_->overlay_color, b.colour.r, b.colour.g, b.colour.b, 1.0f);
+        glUniform1f(gpu_->overlay_point_size, b.point_size);
+        if (!b.depth_write) glDepthMask(GL_FALSE);
+        const GLenum mode = b.kind == OverlayBatch::Kind::Points     ? GL_POINTS
+                            : b.kind == OverlayBatch::Kind::LineLoop ? GL_LINE_LOOP
+                                                                     : GL_LINES;
+        glDrawArrays(mode, first, static_cast<GLsizei>(b.vertices.size()));
+        if (!b.depth_write) glDepthMask(GL_TRUE);
+        first += static_cast<GLint>(b.vertices.size());
+    }
+#ifndef __EMSCRIPTEN__
+    glDisable(GL_PROGRAM_POINT_SIZE);
+#endif
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+}  // namespace gt

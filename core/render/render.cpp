@@ -1,0 +1,194 @@
+// render.cpp: the render core shared by the window and the headless executable.
+//
+// The screen-space view executes the scene's command list and draws the model. The world-space
+// view executes the same list's lighting under an orbiting camera and adds what the eye cannot
+// see: the eye itself, its frustum, the lights and the axes.
+#include "core/render/render.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/render/execute.h"
+#include "core/render/glmath.h"
+#include "core/render/phong.h"
+#include "core/lighting/reference_lighting.h"
+
+namespace gt {
+
+struct Renderer::Entry {
+    Mesh mesh;
+    GLuint list_with_materials = 0;  // OBJ materials applied per group
+    GLuint list_plain = 0;           // the scene's material for the whole model
+};
+
+Renderer::Renderer() : phong_vs_(gt::phong_vertex_source()), phong_fs_(gt::phong_fragment_source()) {}
+Renderer::~Renderer() = default;  // display lists and programs die with their context
+
+void Renderer::clear_cache() {
+    for (auto& [key, e] : cache_) {
+        if (e->list_plain) glDeleteLists(e->list_plain, 1);
+        if (e->list_with_materials) glDeleteLists(e->list_with_materials, 1);
+    }
+    cache_.clear();
+    ++generation_;
+    if (phong_program_) glDeleteProgram(phong_program_);
+    phong_program_ = 0;
+    phong_tried_ = false;
+}
+
+unsigned Renderer::phong_program() {
+    if (!phong_tried_) {
+        phong_tried_ = true;
+        ShaderBuild b = build_program(phong_vs_, phong_fs_);
+        phong_program_ = b.program;
+        phong_log_ = b.log;
+    }
+    return phong_program_;
+}
+
+void Renderer::set_phong_sources(std::string vertex, std::string fragment) {
+    if (phong_program_) glDeleteProgram(phong_program_);
+    phong_program_ = 0;
+    phong_tried_ = false;
+    phong_vs_ = std::move(vertex);
+    phong_fs_ = std::move(fragment);
+    ++generation_;
+}
+
+std::vector<GlCall> Renderer::screen_calls(const Scene& s, const Viewport& vp) { return gt::screen_calls(s, vp); }
+
+namespace {
+
+void apply_group_material(const Material& m) {
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, m.ambient.data());
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m.diffuse.data());
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, m.specular.data());
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, m.emission.data());
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+}
+
+GLuint compile_mesh(const Mesh& m, bool with_materials) {
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, m.positions.data());
+    glNormalPointer(GL_FLOAT, 0, m.normals.data());
+    for (const MeshGroup& g : m.groups) {
+        if (with_materials && g.material) apply_group_material(*g.material);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.index_count), GL_UNSIGNED_INT,
+                       m.indices.data() + g.first_index);
+    }
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glEndList();
+    return list;
+}
+
+void begin_viewport(const Viewport& vp, const std::optional<Viewport>& scissor) {
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_SCISSOR_TEST);
+    const Viewport& s = scissor ? *scissor : vp;
+    glScissor(s.x, s.y, s.width, s.height);
+}
+
+void end_viewport() { glDisable(GL_SCISSOR_TEST); }
+
+}  // namespace
+
+Renderer::Entry& Renderer::entry(const ModelChoice& m) {
+    const std::string key = model_cache_key(m);
+    auto it = cache_.find(key);
+    if (it != cache_.end()) return *it->second;
+    auto e = std::make_unique<Entry>();
+    e->mesh = load_model(m);  // throws ModelError; nothing is cached then
+    e->list_plain = compile_mesh(e->mesh, false);
+    e->list_with_materials = compile_mesh(e->mesh, true);
+    return *cache_.emplace(key, std::move(e)).first->second;
+}
+
+const Mesh& Renderer::mesh(const ModelChoice& m) { return entry(m).mesh; }
+
+
+namespace {
+// lightposition shows an OBJ model in its own materials; lightmaterial's panel material
+// applies to the whole model.
+bool uses_obj_materials(const Scene& s) { return s.tutor == Tutor::LightPosition; }
+}  // namespace
+
+void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
+    Entry& e = entry(s.model);
+    // Every frame starts from GL's defaults, as a fresh context would: what the list does not
+    // set is not left over from the previous frame, so the echo is the whole truth.
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    begin_viewport(vp, scissor_);
+    ExecuteOptions eo;
+    const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
+    eo.draw_model = [list] { glCallList(list); };
+    if (s.shading != Shading::FixedFunction) eo.phong_program = phong_program();
+    execute(screen_calls(s, vp), eo);
+    glUseProgram(0);
+    end_viewport();
+    glPopAttrib();
+}
+
+namespace {
+
+// The overlay's batches (views.h) as fixed function draws them: unlit, in immediate mode.
+void draw_overlay(const std::vector<OverlayBatch>& batches) {
+    for (const OverlayBatch& b : batches) {
+        glColor3fv(glm::value_ptr(b.colour));
+        glPointSize(b.point_size);
+        if (!b.depth_write) glDepthMask(GL_FALSE);
+        glBegin(b.kind == OverlayBatch::Kind::Points     ? GL_POINTS
+                : b.kind == OverlayBatch::Kind::LineLoop ? GL_LINE_LOOP
+                                                         : GL_LINES);
+        for (const glm::vec3& v : b.vertices) glVertex3fv(glm::value_ptr(v));
+        glEnd();
+        if (!b.depth_write) glDepthMask(GL_TRUE);
+    }
+    glPointSize(1);
+}
+
+}  // namespace
+
+void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam,
+                               float screen_aspect, bool show_model) {
+    Entry& e = entry(s.model);
+    // Saved before the viewport's scissor is switched on, so that the pop leaves it off (as the
+    // screen view does): a scissor left on would confine the caller's next full clear.
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    begin_viewport(vp, scissor_);
+    const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixf(glm::value_ptr(cam.projection(aspect)));
+    // The scene's own lighting code, run under the world camera. The split view is a screen
+    // view matter; the world view shows the fixed-function half.
+    Scene ws = s;
+    if (ws.shading == Shading::Split) ws.shading = Shading::FixedFunction;
+    ExecuteOptions eo;
+    eo.skip_projection = true;
+    eo.modelview_base = cam.view() * glm::inverse(view_matrix(s.camera));
+    const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
+    if (show_model) eo.draw_model = [list] { glCallList(list); };
+    if (ws.shading == Shading::Phong) eo.phong_program = phong_program();
+    execute(screen_calls(ws, vp), eo);
+    glUseProgram(0);
+
+    // Overlays, unlit, in world coordinates.
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(glm::value_ptr(cam.view()));
+    glDisable(GL_LIGHTING);
+    draw_overlay(world_overlay(s, screen_aspect));
+    end_viewport();
+    glPopAttrib();
+}
+
+}  // namespace gt

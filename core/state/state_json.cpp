@@ -1,0 +1,550 @@
+// state_json.cpp: reading and writing the state file through the parameter table.
+//
+// nlohmann::json parses; a small SAX handler builds the document and notes the line of every
+// field, so an error can say "state.json:12: lights[0].spot_cutoff: ...".
+#include "core/state/state_json.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+#include <sstream>
+#include <sys/stat.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/state/params.h"
+#include "core/image/image.h"
+#include "core/code/printer.h"
+
+namespace gt {
+
+using json = nlohmann::json;
+
+namespace {
+
+// ---- writing -------------------------------------------------------------------------------
+
+// The shortest decimal that reads back to exactly v, whether read as float or as double.
+std::string json_number(float v) {
+    if (v == 0) return "0";
+    char buf[64];
+    for (int p = 1; p <= 9; ++p) {
+        std::snprintf(buf, sizeof buf, "%.*g", p, static_cast<double>(v));
+        if (std::strtof(buf, nullptr) == v && static_cast<float>(std::strtod(buf, nullptr)) == v)
+            break;
+    }
+    return buf;
+}
+
+void set_at_path(json& root, const std::string& path, json value) {
+    json* node = &root;
+    std::stringstream ss(path);
+    std::string part;
+    std::vector<std::string> parts;
+    while (std::getline(ss, part, '.')) parts.push_back(part);
+    for (size_t i = 0; i < parts.size(); ++i) {
+        std::string name = parts[i];
+        int index = -1;
+        if (auto b = name.find('['); b != std::string::npos) {
+            index = std::stoi(name.substr(b + 1));
+            name = name.substr(0, b);
+        }
+        json& child = (*node)[name];
+        json* target = &child;
+        if (index >= 0) {
+            if (!child.is_array()) child = json::array();
+            while (static_cast<int>(child.size()) <= index) child.push_back(json::object());
+            target = &child[static_cast<size_t>(index)];
+        }
+        if (i + 1 == parts.size())
+            *target = std::move(value);
+        else
+            node = target;
+    }
+}
+
+void write_value(std::string& out, const json& v, int depth) {
+    const std::string pad(static_cast<size_t>(depth) * 2, ' ');
+    if (v.is_object()) {
+        out += "{\n";
+        size_t i = 0;
+        for (auto it = v.begin(); it != v.end(); ++it, ++i) {
+            out += pad + "  " + json(it.key()).dump() + ": ";
+            write_value(out, it.value(), depth + 1);
+            out += i + 1 < v.size() ? ",\n" : "\n";
+        }
+        out += pad + "}";
+    } else if (v.is_array()) {
+        const bool flat = std::all_of(v.begin(), v.end(), [](const json& e) { return e.is_primitive(); });
+        if (flat) {
+            out += "[";
+            for (size_t i = 0; i < v.size(); ++i) {
+                if (i) out += ", ";
+                write_value(out, v[i], depth + 1);
+            }
+            out += "]";
+        } else {
+            out += "[\n";
+            for (size_t i = 0; i < v.size(); ++i) {
+                out += pad + "  ";
+                write_value(out, v[i], depth + 1);
+                out += i + 1 < v.size() ? ",\n" : "\n";
+            }
+            out += pad + "]";
+        }
+    } else if (v.is_number_float()) {
+        out += json_number(v.get<float>());
+    } else {
+        out += v.dump();
+    }
+}
+
+// ---- reading -------------------------------------------------------------------------------
+
+// An input iterator that counts how far the parser has read, so SAX events know their line.
+struct CountingIterator {
+    using iterator_category = std::input_iterator_tag;
+    using value_type = char;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const char*;
+    using reference = const char&;
+    const char* p = nullptr;
+    size_t* consumed = nullptr;
+    reference operator*() const { return *p; }
+    CountingIterator& operator++() {
+        ++p;
+        ++*consumed;
+        return *this;
+    }
+    CountingIterator operator++(int) {
+        CountingIterator t = *this;
+        ++*this;
+        return t;
+    }
+    bool operator==(const CountingIterator& o) const { return p == o.p; }
+    bool operator!=(const CountingIterator& o) const { return p != o.p; }
+};
+
+// Builds the document and records each field's path and the byte offset where it was read.
+struct LocatingSax {
+    json root;
+    std::vector<json*> stack;
+    std::vector<std::string> paths;  // path of each open container
+    std::string pending_key;
+    std::map<std::string, size_t> where;
+    const size_t* consumed = nullptr;
+    size_t error_pos = 0;
+    std::string error_text;
+
+    std::string child_path(const json& parent) const {
+        const std::string& base = paths.back();
+        if (parent.is_array()) return base + "[" + std::to_string(parent.size()) + "]";
+        return base.empty() ? pending_key : base + "." + pending_key;
+    }
+    json* put(json v) {
+        if (stack.empty()) {
+            root = std::move(v);
+            return &root;
+        }
+        json& parent = *stack.back();
+        const std::string path = child_path(parent);
+        where.emplace(path, *consumed);
+        if (parent.is_array()) {
+            parent.push_back(std::move(v));
+            return &parent.back();
+        }
+        json& slot = parent[pending_key];
+        slot = std::move(v);
+        return &slot;
+    }
+    bool open(json v) {
+        // Checked as each container opens, before it is built: a hostile file of 50 000 nested
+        // brackets stops at the 33rd level, having read no further.
+        if (stack.size() >= static_cast<size_t>(kMaxStateNesting)) {
+            error_pos = *consumed;
+            error_text = "arrays and objects nested more than " + std::to_string(kMaxStateNesting) +
+                         " deep; legal: at most " + std::to_string(kMaxStateNesting) + " levels";
+            return false;
+        }
+        const std::string path = stack.empty() ? "" : child_path(*stack.back());
+        json* node = put(std::move(v));
+        stack.push_back(node);
+        paths.push_back(path);
+        return true;
+    }
+    bool close() {
+        stack.pop_back();
+        paths.pop_back();
+        return true;
+    }
+
+    bool null() { return put(nullptr), true; }
+    bool boolean(bool v) { return put(v), true; }
+    bool number_integer(json::number_integer_t v) { return put(v), true; }
+    bool number_unsigned(json::number_unsigned_t v) { return put(v), true; }
+    bool number_float(json::number_float_t v, const std::string&) { return put(v), true; }
+    bool string(std::string& v) { return put(v), true; }
+    bool binary(json::binary_t& v) { return put(json::binary(v)), true; }
+    bool start_object(std::size_t) { return open(json::object()); }
+    bool key(std::string& k) {
+        if (stack.back()->contains(k)) {
+            error_pos = *consumed;
+            error_text = "field " + (paths.back().empty() ? k : paths.back() + "." + k) +
+                         " appears twice";
+            return false;
+        }
+        pending_key = k;
+        return true;
+    }
+    bool end_object() { return close(); }
+    bool start_array(std::size_t) { return open(json::array()); }
+    bool end_array() { return close(); }
+    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) {
+        error_pos = position;
+        error_text = ex.what();
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
+        if (auto c = error_text.find("syntax error"); c != std::string::npos)
+            error_text = error_text.substr(c);
+        else if (auto d = error_text.find("] "); d != std::string::npos)
+            error_text = error_text.substr(d + 2);
+        return false;
+    }
+};
+
+struct Located {
+    const std::string& text;
+    const std::string& source;
+    const std::map<std::string, size_t>& where;
+    std::string prefix;  // where the scene sits in the document ("lightmaterial.state.")
+
+    int line_at(size_t pos) const {
+        pos = std::min(pos, text.size());
+        return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+    }
+    [[noreturn]] void fail(const std::string& rel, const std::string& what) const {
+        std::string path = prefix + rel;
+        if (!path.empty() && path.back() == '.') path.pop_back();
+        std::string loc = source;
+        if (auto it = where.find(path); it != where.end())
+            loc += ":" + std::to_string(line_at(it->second > 0 ? it->second - 1 : 0));
+        throw StateError(loc + ": " + (path.empty() ? "" : "field " + path + ": ") + what);
+    }
+};
+
+std::string describe(const json& v) {
+    std::string s = v.dump();
+    if (s.size() > 40) s = s.substr(0, 37) + "...";
+    return s;
+}
+
+std::set<std::string> container_paths() {
+    std::set<std::string> out{""};
+    for (const auto& p : param_table()) {
+        for (size_t i = 0; i < p.path.size(); ++i)
+            if (p.path[i] == '.') out.insert(p.path.substr(0, i));
+    }
+    return out;
+}
+
+void apply_leaf(Scene& s, const ParamDesc& p, const json& v, const Located& loc) {
+    const std::string& path = p.path;
+    auto number = [&](const json& e, const std::string& where_path) {
+        if (!e.is_number())
+            loc.fail(path, "expected a number, got " + describe(e) + "; legal: " + p.range_text());
+        const double d = e.get<double>();
+        const float f = static_cast<float>(d);
+        if (!std::isfinite(d) || !p.in_range(f))
+            loc.fail(path, describe(e) + (where_path.empty() ? "" : " (" + where_path + ")") +
+                               " is out of range; legal: " + p.range_text());
+        return f;
+    };
+    switch (p.kind) {
+    case ParamKind::Float: {
+        float* dst = p.floats(s);
+        if (p.count == 1) {
+            dst[0] = number(v, "");
+            return;
+        }
+        if (!v.is_array() || static_cast<int>(v.size()) != p.count)
+            loc.fail(path, "expected an array of " + std::to_string(p.count) + " numbers, got " +
+                               describe(v));
+        float tmp[4];
+        for (int c = 0; c < p.count; ++c) tmp[c] = number(v[static_cast<size_t>(c)], "element " + std::to_string(c));
+        std::copy(tmp, tmp + p.count, dst);
+        return;
+    }
+    case ParamKind::Bool:
+        if (!v.is_boolean()) loc.fail(path, "expected true or false, got " + describe(v));
+        *p.flag(s) = v.get<bool>();
+        return;
+    case ParamKind::Int: {
+        if (!v.is_number_integer())
+            loc.fail(path, "expected a whole number, got " + describe(v) + "; legal: " + p.range_text());
+        const auto i = v.get<long long>();
+        if (i < p.min || i > p.max)
+            loc.fail(path, describe(v) + " is out of range; legal: " + p.range_text());
+        p.set_int(s, static_cast<int>(i));
+        return;
+    }
+    case ParamKind::Choice: {
+        if (v.is_string()) {
+            const auto& names = p.choices;
+            auto it = std::find(names.begin(), names.end(), v.get<std::string>());
+            if (it != names.end()) {
+                p.set_int(s, static_cast<int>(it - names.begin()));
+                return;
+            }
+        }
+        loc.fail(path, describe(v) + " is not allowed; legal: " + p.range_text());
+    }
+    case ParamKind::String:
+        if (!v.is_string() || v.get<std::string>().empty())
+            loc.fail(path, "expected a non-empty string, got " + describe(v) + "; legal: " + p.range_text());
+        *p.text(s) = v.get<std::string>();
+        return;
+    }
+}
+
+void apply_node(Scene& s, const json& node, const std::string& path, const Located& loc,
+                const std::set<std::string>& containers) {
+    if (path == "tutor") return;  // chose the defaults before anything else was read
+    if (const ParamDesc* p = find_param(path)) {
+        apply_leaf(s, *p, node, loc);
+        return;
+    }
+    if (path == "lights") {
+        if (!node.is_array())
+            loc.fail(path, "expected an array of up to " + std::to_string(kMaxLights) + " lights");
+        if (node.size() > kMaxLights)
+            loc.fail(path, std::to_string(node.size()) + " lights given; OpenGL has " +
+                               std::to_string(kMaxLights) + " (GL_LIGHT0..GL_LIGHT7)");
+        for (size_t i = 0; i < node.size(); ++i)
+            apply_node(s, node[i], "lights[" + std::to_string(i) + "]", loc, containers);
+        return;
+    }
+    if (!containers.count(path)) loc.fail(path, "unknown field");
+    if (!node.is_object()) loc.fail(path, "expected an object, got " + describe(node));
+    for (auto it = node.begin(); it != node.end(); ++it)
+        apply_node(s, it.value(), path.empty() ? it.key() : path + "." + it.key(), loc, containers);
+}
+
+void validate_scene(const Scene& s, const Located& loc) {
+    if (s.camera.znear >= s.camera.zfar)
+        loc.fail("camera.far", "must be greater than camera.near (" + json_number(s.camera.znear) + ")");
+    if (s.camera.eye == s.camera.center)
+        loc.fail("camera.center", "must differ from camera.eye, or there is no viewing direction");
+}
+
+}  // namespace
+
+std::string scene_to_json(const Scene& scene) {
+    Scene& s = const_cast<Scene&>(scene);  // accessors are non-const; nothing is written
+    json root = json::object();
+    root["tutor"] = tutor_name(s.tutor);
+    for (const auto& p : param_table()) {
+        if (p.path == "tutor") continue;
+        json v;
+        switch (p.kind) {
+        case ParamKind::Float:
+            if (p.count == 1) {
+                v = *p.floats(s);
+            } else {
+                v = json::array();
+                for (int c = 0; c < p.count; ++c) v.push_back(p.floats(s)[c]);
+            }
+            break;
+        case ParamKind::Bool: v = *p.flag(s); break;
+        case ParamKind::Int: v = p.get_int(s); break;
+        case ParamKind::Choice: v = p.choices[static_cast<size_t>(p.get_int(s))]; break;
+        case ParamKind::String: v = *p.text(s); break;
+        }
+        set_at_path(root, p.path, std::move(v));
+    }
+    std::string out;
+    write_value(out, root, 0);
+    return out + "\n";
+}
+
+namespace {
+
+json parse_located(const std::string& text, const std::string& source, std::map<std::string, size_t>& where) {
+    if (text.size() > kMaxStateFileBytes)
+        throw StateError(source + ": " + std::to_string(text.size()) +
+                         " bytes is too large for a state or session file; legal: at most " +
+                         std::to_string(kMaxStateFileBytes) + " bytes");
+    size_t consumed = 0;
+    LocatingSax sax;
+    sax.consumed = &consumed;
+    CountingIterator first{text.data(), &consumed}, last{text.data() + text.size(), &consumed};
+    const bool ok = json::sax_parse(first, last, &sax, json::input_format_t::json, true, true);
+    where = std::move(sax.where);
+    if (!ok) {
+        Located loc{text, source, where, ""};
+        const int line = loc.line_at(sax.error_pos > 0 ? sax.error_pos - 1 : 0);
+        throw StateError(source + ":" + std::to_string(line) + ": " +
+                         (sax.error_text.empty() ? "malformed JSON" : sax.error_text));
+    }
+    return std::move(sax.root);
+}
+
+Scene scene_from_node(const json& root, const Located& loc, Tutor fallback_tutor) {
+    if (!root.is_object()) loc.fail("", "expected a JSON object with the state's fields, got " + describe(root));
+    Tutor tutor = fallback_tutor;
+    if (root.contains("tutor")) {
+        const json& t = root["tutor"];
+        if (!t.is_string() || !parse_tutor(t.get<std::string>(), tutor))
+            loc.fail("tutor", describe(t) + " is not a tutor; legal: one of lightmaterial, lightposition");
+    }
+    Scene s = default_scene(tutor);
+    static const std::set<std::string> containers = container_paths();
+    apply_node(s, root, "", loc, containers);
+    validate_scene(s, loc);
+    return s;
+}
+
+}  // namespace
+
+Scene scene_from_json(const std::string& text, const std::string& source, Tutor fallback_tutor) {
+    std::map<std::string, size_t> where;
+    const json root = parse_located(text, source, where);
+    Located loc{text, source, where, ""};
+    if (!root.is_object())
+        throw StateError(source + ":1: expected a JSON object with the state's fields, got " + describe(root));
+    return scene_from_node(root, loc, fallback_tutor);
+}
+
+std::string session_to_json(const Session& ses) {
+    json root = json::object();
+    root["gltutor_session"] = 1;
+    root["active"] = tutor_name(ses.active);
+    root["lecture"] = ses.lecture;
+    root["lecture_panel"] = ses.lecture_panel;
+    for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
+        json part = json::object();
+        part["page"] = ses.pages[static_cast<size_t>(t)];
+        part["light"] = ses.selected_lights[static_cast<size_t>(t)];
+        part["state"] = json::parse(scene_to_json(ses.scenes[static_cast<size_t>(t)]));
+        root[tutor_name(t)] = std::move(part);
+    }
+    std::string out;
+    write_value(out, root, 0);
+    return out + "\n";
+}
+
+Session session_from_json(const std::string& text, const std::string& source) {
+    std::map<std::string, size_t> where;
+    const json root = parse_located(text, source, where);
+    Located top{text, source, where, ""};
+    if (!root.is_object() || !root.contains("gltutor_session"))
+        throw StateError(source + ":1: not a gltutor session (no \"gltutor_session\" field); "
+                         "a state file goes to --state");
+    if (root["gltutor_session"] != 1)
+        top.fail("gltutor_session", describe(root["gltutor_session"]) + " is not a version this gltutor reads; legal: 1");
+    Session ses;
+    for (auto it = root.begin(); it != root.end(); ++it) {
+        const std::string& k = it.key();
+        if (k == "gltutor_session") continue;
+        if (k == "active") {
+            if (!it->is_string() || !parse_tutor(it->get<std::string>(), ses.active))
+                top.fail(k, describe(*it) + " is not a tutor; legal: one of lightmaterial, lightposition");
+        } else if (k == "lecture") {
+            if (!it->is_boolean()) top.fail(k, "expected true or false, got " + describe(*it));
+            ses.lecture = it->get<bool>();
+        } else if (k == "lecture_panel") {
+            if (!it->is_boolean()) top.fail(k, "expected true or false, got " + describe(*it));
+            ses.lecture_panel = it->get<bool>();
+        } else if (Tutor t; parse_tutor(k, t)) {
+            const json& part = *it;
+            if (!part.is_object()) top.fail(k, "expected an object with \"page\" and \"state\"");
+            for (auto p = part.begin(); p != part.end(); ++p) {
+                if (p.key() == "page") {
+                    if (!p->is_string()) top.fail(k + ".page", "expected a page name, got " + describe(*p));
+                    ses.pages[static_cast<size_t>(t)] = p->get<std::string>();
+                } else if (p.key() == "light") {
+                    if (!p->is_number_integer() || p->get<int64_t>() < 0 || p->get<int64_t>() >= kMaxLights)
+                        top.fail(k + ".light", describe(*p) + " is not a light; legal: 0.." + std::to_string(kMaxLights - 1));
+                    ses.selected_lights[static_cast<size_t>(t)] = static_cast<int>(p->get<int64_t>());
+                } else if (p.key() == "state") {
+                    Located loc{text, source, where, k + ".state."};
+                    Scene sc = scene_from_node(*p, loc, t);
+                    sc.tutor = t;
+                    ses.scenes[static_cast<size_t>(t)] = sc;
+                } else {
+                    top.fail(k + "." + p.key(), "unknown field");
+                }
+            }
+        } else {
+            top.fail(k, "unknown field");
+        }
+    }
+    return ses;
+}
+
+Session load_session_file(const std::string& path) {
+    std::string text;
+    try {
+        text = read_text_file(path, kMaxStateFileBytes);
+    } catch (const std::runtime_error& e) {
+        throw StateError(e.what());
+    }
+    return session_from_json(text, path);
+}
+
+std::string default_session_path() {
+    const char* xdg = std::getenv("XDG_CONFIG_HOME");
+    if (xdg && *xdg) return std::string(xdg) + "/gltutor/session.json";
+    const char* home = std::getenv("HOME");
+    if (home && *home) return std::string(home) + "/.config/gltutor/session.json";
+    return "";
+}
+
+void save_session_file(const std::string& path, const Session& s) {
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(dir.string() + ": cannot create: " + ec.message());
+    write_file_atomic(path, session_to_json(s));
+}
+
+std::string read_text_file(const std::string& path, size_t max_bytes) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) throw std::runtime_error(path + ": " + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory, not a file");
+    auto too_big = [&](const std::string& size) {
+        return std::runtime_error(path + ": " + size + " bytes is too large; legal: at most " +
+                                  std::to_string(max_bytes) + " bytes");
+    };
+    if (static_cast<size_t>(st.st_size) > max_bytes) throw too_big(std::to_string(st.st_size));
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(path + ": " + std::strerror(errno));
+    // At most one byte past the limit: a file that grew since stat(), or one with no size (a
+    // pipe, /dev/zero), is refused without being read to its end.
+    std::string data;
+    char chunk[1 << 16];
+    while (in && data.size() <= max_bytes) {
+        in.read(chunk, static_cast<std::streamsize>(std::min(sizeof chunk, max_bytes + 1 - data.size())));
+        data.append(chunk, static_cast<size_t>(in.gcount()));
+    }
+    if (in.bad()) throw std::runtime_error(path + ": read error");
+    if (data.size() > max_bytes) throw too_big("more than " + std::to_string(max_bytes));
+    return data;
+}
+
+Scene load_scene_file(const std::string& path, Tutor fallback_tutor) {
+    std::string text;
+    try {
+        text = read_text_file(path, kMaxStateFileBytes);
+    } catch (const std::runtime_error& e) {
+        throw StateError(e.what());
+    }
+    return scene_from_json(text, path, fallback_tutor);
+}
+
+}  // namespace gt
