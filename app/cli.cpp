@@ -124,8 +124,11 @@ void prefer_huge_pages() {
     argp.push_back(const_cast<char*>("gltutor"));
     for (auto& a : args) argp.push_back(a.data());
     argp.push_back(nullptr);
-    std::cout.flush();  // what this process printed comes first
-    std::fflush(stdout);
+    // What this process printed comes first, and a failure to print it is this process's.
+    if (std::string error; !finish_standard_output(error)) {
+        std::cerr << "gltutor: error: " << error << "\n";
+        std::exit(kExitBadInput);
+    }
     prefer_huge_pages();
     int err = ENOENT;
     for (const auto& twin : candidates) {
@@ -154,17 +157,49 @@ void print_session_path() {
 
 }  // namespace
 
+namespace {
+// Set once a failure to write standard output has been reported: one message, not two.
+bool stdout_failure_reported = false;
+}  // namespace
+
 void write_output(const std::string& path, const std::string& bytes) {
     if (path != "-") {
         write_file_atomic(path, bytes);
         return;
     }
     std::cout.flush();
-    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
-        throw std::runtime_error(std::string("standard output: cannot write: ") + std::strerror(errno));
+    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0) {
+        stdout_failure_reported = true;
+        throw std::runtime_error(std::string("standard output: ") + std::strerror(errno));
+    }
 }
 
-int run_cli(int argc, char** argv) {
+bool finish_standard_output(std::string& error) {
+    if (stdout_failure_reported) {
+        error = "standard output: write error (reported)";
+        return false;
+    }
+    errno = 0;
+    std::cout.flush();  // itself an fflush(stdout): errno then says why it failed
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        // An earlier write failed and fflush had nothing left to write: errno may say nothing.
+        error = std::string("standard output: ") + (errno ? std::strerror(errno) : "write error");
+        return false;
+    }
+    // What some file systems (NFS) report only when a file is closed: close a duplicate, so
+    // that fd 1 stays valid for the process's last moments. No stdout at all (>&-) is fine
+    // when nothing was written to it.
+    const int fd = ::dup(STDOUT_FILENO);
+    if (fd >= 0 && ::close(fd) != 0 && errno != EINTR) {
+        error = std::string("standard output: ") + std::strerror(errno);
+        return false;
+    }
+    return true;
+}
+
+namespace {
+
+int run_command(int argc, char** argv) {
     CLI::App app{"gltutor: an interactive tutor for the OpenGL lighting model"};
     app.name("gltutor");
     app.require_subcommand(0, 1);
@@ -383,6 +418,24 @@ int run_cli(int argc, char** argv) {
         std::cerr << "gltutor: error: " << e.what() << "\n";
         return kExitBadInput;
     }
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+    // Into a file or a pipe, what the commands print goes out at the end in one write (they
+    // print at most a few KB through std::cout; PNGs and code go through write_output), so a
+    // failure is seen where errno still says why.
+    static char stdout_buffer[1 << 16];
+    if (!::isatty(STDOUT_FILENO)) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
+    const int status = run_command(argc, argv);
+    // Every command's output checked to its last byte: `gltutor state > /dev/full` must not
+    // end as if the state had been written.
+    if (std::string error; !finish_standard_output(error)) {
+        if (!stdout_failure_reported) std::cerr << "gltutor: error: " << error << "\n";
+        return kExitBadInput;
+    }
+    return status;
 }
 
 }  // namespace gt

@@ -32,8 +32,14 @@ int run_window(const WindowOptions& opt);
 std::string window_gl_report();
 
 // Writes a command's output: "-" is standard output (binary-safe), anything else a file,
-// written atomically. Throws std::runtime_error with one line.
+// written atomically (a device or pipe in place), every byte checked. Throws
+// std::runtime_error with one line ("standard output: No space left on device").
 void write_output(const std::string& path, const std::string& bytes);
+
+// Flushes standard output and checks that all of it was written (and closes a duplicate of
+// it, for what a file system reports only at close). On failure sets `error` to one line,
+// "standard output: No space left on device", and returns false.
+bool finish_standard_output(std::string& error);
 
 // Parses argv and runs the command; returns the process exit status.
 int run_cli(int argc, char** argv);

@@ -12,22 +12,33 @@
 // an orbiting light would otherwise draw as fast as the CPU allows. Input that arrives after a
 // pause is drawn at once. On software GL a frame draws, and presents, only the pixels that
 // changed (app/window_present.h, ui/damage.h).
+//
+// Nothing lost: the session is saved a second after each change (core/state/autosave.h) into
+// a file this window alone owns (core/state/session_store.h), and again when the loop ends,
+// which SIGTERM, SIGINT and SIGHUP make it do (app/window_signals.h).
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "app/cli.h"
 #include "app/glfw_keys.h"
+#include "app/window_signals.h"
 #include "app/window_present.h"
 #include "core/image/image.h"
+#include "core/state/autosave.h"
+#include "core/state/session_store.h"
 #include "core/state/state_json.h"
 #include "ui/tutor_app.h"
 
@@ -130,24 +141,43 @@ int run_window(const WindowOptions& opt) {
                      "to render without one\n";
         return kExitBadInput;
     }
+    // SIGTERM, SIGINT, SIGHUP: the loop ends and the session is saved. Blocked from here on,
+    // before the GL driver starts its threads.
+    std::optional<StopSignals> stop;
+    stop.emplace([] { glfwPostEmptyEvent(); });
     ui::AppOptions ao;
     ao.tutor = opt.tutor;
     if (opt.state_path) ao.state = load_scene_file(*opt.state_path, opt.tutor.value_or(Tutor::LightMaterial));
+    // This window's session file, locked while it runs (a second window takes the next one);
+    // none for a --screenshot run, which is a picture, not a session.
+    std::optional<SessionStore> store;
+    if (!opt.screenshot) store = SessionStore::claim(default_session_path());
+    std::vector<std::string> notes;
+    if (store && !store->note().empty()) notes.push_back(store->note());
     // The last session comes back unless --fresh; what the command line names (--tutor,
     // --state, --model, --lecture) wins over it (ui::TutorApp's constructor).
-    const std::string session_path = default_session_path();
-    if (!opt.fresh && !session_path.empty() && std::filesystem::exists(session_path)) {
+    std::string restore_path;
+    if (store)
+        restore_path = store->restore_from();
+    else if (const std::string p = default_session_path(); !p.empty() && std::filesystem::exists(p))
+        restore_path = p;
+    if (!opt.fresh && !restore_path.empty()) {
         try {
-            ao.session = load_session_file(session_path);
+            ao.session = load_session_file(restore_path);
         } catch (const std::exception& e) {
-            // Keep the unreadable file for the student to look at; quitting writes a new one.
-            const std::string kept = session_path + ".broken";
-            std::error_code ec;
-            std::filesystem::rename(session_path, kept, ec);
-            ao.startup_note = std::string("The last session was not restored: ") + e.what() +
-                              (ec ? "" : " (kept as " + kept + ")");
+            // Keep the unreadable file for the student to look at (unless another window owns
+            // it); the next save writes a new one.
+            std::string kept_note;
+            if (!store || restore_path == store->path()) {
+                const std::string kept = restore_path + ".broken";
+                std::error_code ec;
+                std::filesystem::rename(restore_path, kept, ec);
+                if (!ec) kept_note = " (kept as " + kept + ")";
+            }
+            notes.push_back(std::string("The last session was not restored: ") + e.what() + kept_note);
         }
     }
+    for (const std::string& n : notes) ao.startup_note += (ao.startup_note.empty() ? "" : " ") + n;
     ao.model = opt.model;
     ao.lecture = opt.lecture;
 
@@ -159,6 +189,7 @@ int run_window(const WindowOptions& opt) {
     GLFWwindow* win = glfwCreateWindow(opt.width, opt.height, "gltutor", nullptr, nullptr);
     if (!win) {
         std::cerr << "gltutor: error: cannot open an OpenGL 2.1 window\n";
+        stop.reset();
         glfwTerminate();
         return kExitBadInput;
     }
@@ -191,6 +222,15 @@ int run_window(const WindowOptions& opt) {
     {
         ui::TutorApp app(ao);
         ws.app = &app;
+        // The session is written shortly after each change (core/state/autosave.h), so a crash
+        // or a kill loses at most the last second or so.
+        std::optional<Autosave> autosave;
+        if (store && store->owns()) autosave.emplace(*store, app.session());
+        // A stop signal closes the window as its close button does.
+        const auto should_close = [&] {
+            if (stop->received()) glfwSetWindowShouldClose(win, GLFW_TRUE);
+            return glfwWindowShouldClose(win) != 0;
+        };
         // Tests drive the window with xdotool and need to know where things are.
         const char* layout_file = std::getenv("GLTUTOR_LAYOUT_FILE");
         std::string last_layout;
@@ -198,13 +238,17 @@ int run_window(const WindowOptions& opt) {
         int quiet = 0;   // builds in a row that drew nothing
         double last_build = -1e9;
         try {
-            while (!glfwWindowShouldClose(win)) {
+            while (!should_close()) {
                 const bool busy = opt.screenshot || quiet < 2 || app.settling() || app.animating() ||
                                   imgui_has_a_release_to_see(win);
                 if (!busy) {
-                    glfwWaitEvents();  // idle: sleep until input
+                    // Idle: sleep until input, or until an autosave is due.
+                    if (const auto save_in = autosave ? autosave->wait(glfwGetTime()) : std::nullopt)
+                        glfwWaitEventsTimeout(std::max(*save_in, 0.001));
+                    else
+                        glfwWaitEvents();
                     quiet = 0;
-                    if (glfwWindowShouldClose(win)) break;
+                    if (should_close()) break;
                 }
                 // Paced to the display: no build sooner than one refresh after the last. Input
                 // meanwhile is taken at once (ImGui sees its latest state); nothing spins.
@@ -213,14 +257,16 @@ int run_window(const WindowOptions& opt) {
                     const double interval = ws.refresh;
                     for (double wait; (wait = last_build + interval - glfwGetTime()) > 0;) {
                         glfwWaitEventsTimeout(wait);
-                        if (glfwWindowShouldClose(win)) break;
+                        if (should_close()) break;
                     }
                 }
                 glfwPollEvents();  // everything pending, before the frame
-                if (glfwWindowShouldClose(win)) break;
+                if (should_close()) break;
                 const int fb_w = ws.fb_w, fb_h = ws.fb_h;
                 if (fb_w <= 0 || fb_h <= 0) {  // minimised: nothing to draw until it comes back
                     quiet = 2;
+                    if (autosave)
+                        if (const auto failed = autosave->save_if_due(glfwGetTime())) app.show_error(*failed);
                     continue;
                 }
                 ImGui_ImplGlfw_NewFrame();
@@ -229,6 +275,10 @@ int run_window(const WindowOptions& opt) {
                 const bool drew = app.frame(fb_w, fb_h);
                 quiet = drew ? 0 : quiet + 1;
                 if (drew) ++frames;
+                if (autosave) {
+                    autosave->observe(app.session(), glfwGetTime());
+                    if (const auto failed = autosave->save_if_due(glfwGetTime())) app.show_error(*failed);
+                }
                 if (layout_file) {
                     std::string j = app.layout_json();
                     if (j != last_layout) {
@@ -251,11 +301,12 @@ int run_window(const WindowOptions& opt) {
             }
             if (opt.save_state_on_exit)
                 write_file_atomic(*opt.save_state_on_exit, scene_to_json(app.active().scene()));
-            // Closed by the student (Esc, the window's close button): keep the session for next
-            // time. A --screenshot run is a picture, not a session.
-            if (!opt.screenshot && !session_path.empty()) {
+            // Closed by the student (Esc, the window's close button) or by a stop signal: what
+            // the last autosave did not write yet.
+            if (autosave) {
                 try {
-                    save_session_file(session_path, app.session());
+                    autosave->observe(app.session(), glfwGetTime());
+                    autosave->save_now();
                 } catch (const std::exception& e) {
                     std::cerr << "gltutor: error: the session was not saved: " << e.what() << "\n";
                 }
@@ -269,6 +320,7 @@ int run_window(const WindowOptions& opt) {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     glfwDestroyWindow(win);
+    stop.reset();  // before glfwTerminate: no wake-up after it
     glfwTerminate();
     return status;
 }

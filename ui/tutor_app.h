@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/render/gl33.h"
@@ -176,6 +177,8 @@ public:
     PanelContext panel_context();
     const std::string& status() const { return status_; }
     bool status_is_error() const { return status_error_; }
+    // A message from the platform (a failed autosave) in the status line, until the next edit.
+    void show_error(std::string message) { set_status(std::move(message)); }
 
     // Files, as the menus and keys use them (tests call them directly). Each returns whether
     // it worked; on failure the state is untouched and status() says why, naming the file.

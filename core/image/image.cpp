@@ -3,7 +3,11 @@
 #include "core/image/image.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <climits>
+#include <cstdlib>
 
 #ifdef __EMSCRIPTEN__
 // The web page has no libpng (nor Debian's compiled stb): stb's encoder and decoder, built here.
@@ -26,32 +30,69 @@
 
 namespace gt {
 
-void write_file_atomic(const std::string& path, const std::string& data) {
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+namespace {
+
+std::runtime_error write_error(const std::string& path, int err) {
+    return std::runtime_error(path + ": cannot write: " + std::strerror(err));
+}
+
+// Every byte to fd, or the errno of the write that failed.
+int write_all(int fd, const std::string& data) {
     size_t off = 0;
     while (off < data.size()) {
         const ssize_t n = ::write(fd, data.data() + off, data.size() - off);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            const int err = errno;
-            ::close(fd);
-            ::unlink(tmp.c_str());
-            throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
-        }
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return errno;
+        if (n == 0) return EIO;
         off += static_cast<size_t>(n);
     }
-    // fsync before rename: a crash then leaves either the old file or the whole new one.
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        const int err = errno;
-        ::unlink(tmp.c_str());
-        throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
+    return 0;
+}
+
+// A device, a pipe or a socket (--out /dev/stdout, a FIFO): written in place, since renaming a
+// file over it would replace the device's name with a file. Checked to the close.
+void write_in_place(const std::string& path, const std::string& data) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) throw write_error(path, errno);
+    const int err = write_all(fd, data);
+    if (::close(fd) != 0 && err == 0 && errno != EINTR) throw write_error(path, errno);
+    if (err) throw write_error(path, err);
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, const std::string& data) {
+    struct stat st {};
+    std::string target = path;
+    if (::stat(path.c_str(), &st) == 0) {
+        if (!S_ISREG(st.st_mode)) {
+            if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": cannot write: is a directory");
+            write_in_place(path, data);
+            return;
+        }
+        // A link to a file: the file is replaced and the link stays a link.
+        char resolved[PATH_MAX];
+        if (::realpath(path.c_str(), resolved)) target = resolved;
     }
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int err = errno;
+    const std::string tmp = target + ".tmp-" + std::to_string(::getpid());
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw write_error(path, errno);
+    // fsync before rename: a crash then leaves either the old file or the whole new one.
+    int err = write_all(fd, data);
+    if (!err && ::fsync(fd) != 0) err = errno;
+    if (::close(fd) != 0 && !err && errno != EINTR) err = errno;
+    if (!err && ::rename(tmp.c_str(), target.c_str()) != 0) err = errno;
+    if (err) {
         ::unlink(tmp.c_str());
-        throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
+        throw write_error(path, err);
+    }
+    // The rename itself is on disk only once the directory is: a crash right after a save
+    // must not bring the old file back.
+    const std::string dir = target.find('/') == std::string::npos ? "." : target.substr(0, target.rfind('/') + 1);
+    const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+        ::fsync(dfd);  // some file systems refuse a directory's fsync (EINVAL): nothing to do then
+        ::close(dfd);
     }
 }
 

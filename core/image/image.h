@@ -29,7 +29,10 @@ std::string encode_png(const Image& img);
 Image read_png(const std::string& path);  // throws std::runtime_error
 Image decode_png(const std::string& bytes);  // a PNG file's bytes; throws std::runtime_error
 
-// Writes `data` to `path` atomically (temporary file, fsync, rename). Throws on failure.
+// Writes `data` to `path` atomically: a temporary file beside it, fsync, rename, fsync of the
+// directory; every byte, the fsync and the close checked. A link to a file replaces the file;
+// a device, pipe or socket (/dev/stdout, a FIFO) is written in place, checked to the close.
+// Throws std::runtime_error naming the path ("PATH: cannot write: No space left on device").
 void write_file_atomic(const std::string& path, const std::string& data);
 
 }  // namespace gt

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -31,16 +32,42 @@ namespace {
 
 // ---- writing -------------------------------------------------------------------------------
 
-// The shortest decimal that reads back to exactly v, whether read as float or as double.
+// The shortest decimal that reads back to exactly v, whether read as float or as double, and
+// without an exponent where a person would not write one: 60, not 6e+01 (state files are for
+// editing). snprintf rather than std::to_chars: the web build's libc++ has no float to_chars.
 std::string json_number(float v) {
     if (v == 0) return "0";
-    char buf[64];
-    for (int p = 1; p <= 9; ++p) {
-        std::snprintf(buf, sizeof buf, "%.*g", p, static_cast<double>(v));
-        if (std::strtof(buf, nullptr) == v && static_cast<float>(std::strtod(buf, nullptr)) == v)
-            break;
+    const auto reads_back = [v](const char* text) {
+        return std::strtof(text, nullptr) == v && static_cast<float>(std::strtod(text, nullptr)) == v;
+    };
+    char sci[64];
+    int digits = 1;  // significant digits: the fewest that read back (9 always do for a float)
+    for (; digits < 9; ++digits) {
+        std::snprintf(sci, sizeof sci, "%.*e", digits - 1, static_cast<double>(v));
+        if (reads_back(sci)) break;
     }
-    return buf;
+    std::snprintf(sci, sizeof sci, "%.*e", digits - 1, static_cast<double>(v));
+    const char* e = std::strchr(sci, 'e');
+    const int exponent = std::atoi(e + 1);  // of the rounded digits
+    if (exponent < -5 || exponent >= 15) {
+        char g[64];  // far from 1: %g's form (1e-07, 3.4e+38) is the readable one
+        std::snprintf(g, sizeof g, "%.*g", digits, static_cast<double>(v));
+        return g;
+    }
+    // The same digits, the same value, without the exponent: d.ddd x 10^exponent.
+    std::string d;
+    for (const char* c = sci; c < e; ++c)
+        if (*c >= '0' && *c <= '9') d += *c;
+    std::string out = v < 0 ? "-" : "";
+    if (exponent < 0) {
+        out += "0." + std::string(static_cast<size_t>(-exponent - 1), '0') + d;
+    } else {
+        const size_t whole = static_cast<size_t>(exponent) + 1;
+        if (d.size() < whole) d.append(whole - d.size(), '0');
+        out += d.substr(0, whole);
+        if (d.size() > whole) out += "." + d.substr(whole);
+    }
+    return out;
 }
 
 void set_at_path(json& root, const std::string& path, json value) {
