@@ -90,7 +90,7 @@ add_library(gltutor_core STATIC ${GLTUTOR_CORE_SOURCES})
 target_include_directories(gltutor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltutor_core PRIVATE GLTUTOR_FONT="${GLTUTOR_FONT}")
 # The exported code's header comment names the version that wrote it.
-set_source_files_properties(core/code/export.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(core/code/export.cpp core/code/export_gl33.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
 # core calls gl* and OSMesa* but links no GL: each executable picks its GL.
 target_include_directories(gltutor_core PUBLIC ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(gltutor_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::STB

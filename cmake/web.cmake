@@ -47,7 +47,7 @@ file(GLOB_RECURSE web_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/
 list(FILTER web_core_sources EXCLUDE REGEX "/core/(render/render|render/execute_gl|render/offscreen|image/sweep|image/text)\\.cpp$")
 add_library(web_core STATIC ${web_core_sources}
   app/web/tinyobjloader.cpp)
-set_source_files_properties(core/code/export.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(core/code/export.cpp core/code/export_gl33.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")
 
 file(GLOB_RECURSE web_ui_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/*.cpp)
 add_library(web_ui STATIC ${web_ui_sources})

@@ -1,0 +1,160 @@
+// export_parts.cpp: the pieces both complete programs print (core/code/export_parts.h).
+#include "core/code/export_parts.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/code/printer.h"
+
+namespace gt::export_parts {
+
+void check_size(const ExportOptions& opt) {
+    if (opt.width < 1 || opt.height < 1)
+        throw std::invalid_argument("export: the view size must be at least 1x1");
+}
+
+std::string size_text(const ExportOptions& opt) {
+    return std::to_string(opt.width) + "x" + std::to_string(opt.height);
+}
+
+
+// A mesh number as a C float literal that reads back to exactly the same float, sign of zero
+// included (format_float prints -0 as 0, which is right for the panel's numbers).
+std::string mesh_float(float v) {
+    if (v == 0 && std::signbit(v)) return "-0.0f";
+    return format_float(v, true);
+}
+
+// A C string literal for arbitrary text.
+std::string c_string(const std::string& s) {
+    std::string out = "\"";
+    for (unsigned char ch : s) {
+        if (ch == '"' || ch == '\\') {
+            out += '\\';
+            out += static_cast<char>(ch);
+        } else if (ch == '\n') {
+            out += "\\n";
+        } else if (ch < 0x20 || ch >= 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\%03o", ch);  // octal: cannot swallow a next digit
+            out += buf;
+        } else {
+            out += static_cast<char>(ch);
+        }
+    }
+    return out + "\"";
+}
+
+// Text inside a C block comment must not end it.
+std::string comment_safe(std::string s) {
+    for (size_t p; (p = s.find("*/")) != std::string::npos;) s.replace(p, 2, "* /");
+    for (char& ch : s)
+        if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
+    return s;
+}
+
+// ---- the model's data -------------------------------------------------------------------
+
+
+std::string describe_model(const Scene& s, const Mesh& m) {
+    std::string what = is_builtin_model(s.model.name)
+                           ? "gltutor's " + s.model.name + ", tessellation " + std::to_string(s.model.tessellation)
+                           : s.model.name;
+    return comment_safe(what) + ": " + std::to_string(m.vertex_count()) + " vertices, " +
+           std::to_string(m.triangle_count()) + " triangles";
+}
+
+void put_material_values(std::string& out, const Material& m) {
+    auto vec = [&](const Vec4& v) {
+        std::string t = "{ ";
+        for (int k = 0; k < 4; ++k) t += (k ? ", " : "") + format_float(v[static_cast<size_t>(k)], true);
+        return t + " }";
+    };
+    out += "    { " + vec(m.ambient) + ", " + vec(m.diffuse) + ", " + vec(m.specular) + ",\n      " +
+           vec(m.emission) + ", " + format_float(m.shininess, true) + " },\n";
+}
+
+
+ModelData model_data(const Scene& s, const Mesh& m) {
+    ModelData d;
+    std::string& out = d.text;
+    out += "\n/* ---- The model (" + describe_model(s, m) + ") ----\n"
+           " * Positions and normals, x y z per vertex, and counter-clockwise triangles. */\n";
+    const bool empty = d.empty = m.indices.empty() || m.positions.empty();
+    if (!empty) {
+        out += "static const GLfloat model_vertices[" + std::to_string(m.positions.size()) + "] = {\n";
+        put_array(out, m.positions, 9, mesh_float);
+        out += "};\n\nstatic const GLfloat model_normals[" + std::to_string(m.normals.size()) + "] = {\n";
+        put_array(out, m.normals, 9, mesh_float);
+        out += "};\n\nstatic const GLuint model_indices[" + std::to_string(m.indices.size()) + "] = {\n";
+        put_array(out, m.indices, 15, [](uint32_t i) { return std::to_string(i); });
+        out += "};\n";
+    }
+
+    // The OBJ's own materials, when the tutor draws the model in them.
+    const bool materials = draws_obj_materials(s);
+    std::vector<const Material*> mats;
+    std::vector<int> group_mat;
+    for (const MeshGroup& g : m.groups) {
+        int id = -1;
+        if (materials && g.material) {
+            for (size_t k = 0; k < mats.size(); ++k)
+                if (*mats[k] == *g.material) id = static_cast<int>(k);
+            if (id < 0) {
+                id = static_cast<int>(mats.size());
+                mats.push_back(&*g.material);
+            }
+        }
+        group_mat.push_back(id);
+    }
+    const bool simple = d.simple = m.groups.size() == 1 && mats.empty();
+    if (!empty && !simple) {
+        if (!mats.empty()) {
+            out += "\n/* The materials of the model's groups (its MTL file). */\n"
+                   "struct model_material {\n"
+                   "    GLfloat ambient[4], diffuse[4], specular[4], emission[4];\n"
+                   "    GLfloat shininess;\n"
+                   "};\n\n"
+                   "static const struct model_material model_materials[" +
+                   std::to_string(mats.size()) + "] = {\n";
+            for (const Material* mt : mats) put_material_values(out, *mt);
+            out += "};\n";
+        }
+        out += "\n/* The groups: first index, index count, material (-1: the lighting code's). */\n"
+               "struct model_group {\n"
+               "    GLuint first, count;\n"
+               "    int material;\n"
+               "};\n\n"
+               "static const struct model_group model_groups[" +
+               std::to_string(m.groups.size()) + "] = {\n";
+        for (size_t g = 0; g < m.groups.size(); ++g) {
+            out += "    { " + std::to_string(m.groups[g].first_index) + ", " +
+                   std::to_string(m.groups[g].index_count) + ", " + std::to_string(group_mat[g]) + " },";
+            if (!m.groups[g].material_name.empty()) out += "  /* " + comment_safe(m.groups[g].material_name) + " */";
+            out += "\n";
+        }
+        out += "};\n";
+    }
+
+    d.materials = !mats.empty();
+    return d;
+}
+
+// The shader sources as C string literals, one line each.
+std::string shader_literal(const char* name, const std::string& src) {
+    std::string out = "static const char *" + std::string(name) + " =\n";
+    size_t pos = 0;
+    while (pos < src.size()) {
+        size_t end = src.find('\n', pos);
+        const bool nl = end != std::string::npos;
+        if (!nl) end = src.size();
+        out += "    " + c_string(src.substr(pos, end - pos) + (nl ? "\n" : "")) + "\n";
+        pos = end + (nl ? 1 : 0);
+    }
+    if (src.empty()) out += "    \"\"\n";
+    out.back() = ';';
+    return out + "\n";
+}
+
+}  // namespace gt::export_parts
