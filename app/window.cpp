@@ -11,7 +11,7 @@
 // waiting with a timeout, never by spinning: without vsync (Xvfb, VMs, software GL) a drag or
 // an orbiting light would otherwise draw as fast as the CPU allows. Input that arrives after a
 // pause is drawn at once. On software GL a frame draws, and presents, only the pixels that
-// changed (app/window_present.h, ui/damage.h).
+// changed (app/window_present.h, ui/frame/damage.h).
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>

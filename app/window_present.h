@@ -2,7 +2,7 @@
 //
 // On software GL (llvmpipe, softpipe) every pixel drawn and every pixel presented costs CPU:
 // there the back buffer is never swapped, so it keeps the last frame's pixels; a frame draws
-// only what changed (ui/damage.h) and glXCopySubBufferMESA copies just that to the window.
+// only what changed (ui/frame/damage.h) and glXCopySubBufferMESA copies just that to the window.
 // Elsewhere (a GPU: the work is not the CPU's, and vsync paces the swap) frames are drawn
 // whole and swapped. GLTUTOR_PRESENT=copy or =swap chooses either where it is available.
 #pragma once

@@ -1,11 +1,11 @@
-// test_damage.cpp: the rectangle arithmetic behind drawing only what changed (ui/damage.h).
+// test_damage.cpp: the rectangle arithmetic behind drawing only what changed (ui/frame/damage.h).
 // Each result is checked pixel by pixel against the rectangles it stands for.
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
 
-#include "ui/damage.h"
+#include "ui/frame/damage.h"
 
 using gt::ui::PixelRect;
 

@@ -1,4 +1,4 @@
-// test_ui_frames.cpp: the window draws only what changed (ui/view_cache.h, TutorApp::frame).
+// test_ui_frames.cpp: the window draws only what changed (ui/frame/compositor.h, ui/frame/view_cache.h, TutorApp::frame).
 // A cached view is bit for bit what a fresh render gives, after many random edits; a frame
 // that would draw what is already there draws nothing; a frame where only the UI changed does
 // not re-render the views; a window that appears is waited for (settling); and a press never

@@ -6,12 +6,14 @@
 // each triangle (its three vertices, its texture and its clip rectangle) is hashed into every
 // tile its clipped bounding box touches, in drawing order. A tile whose hash changed holds
 // pixels that differ; the others are the same pixels as on screen. The views' part is decided
-// by TutorApp from their keys (ui/view_cache.h).
+// by the compositor from their keys (ui/frame/compositor.h, ui/frame/view_cache.h).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include "core/render/views.h"
 
 struct ImDrawData;
 struct ImVec2;
@@ -28,6 +30,11 @@ struct PixelRect {
     long long area() const { return empty() ? 0 : static_cast<long long>(x1 - x0) * (y1 - y0); }
     bool operator==(const PixelRect&) const = default;
 };
+
+// The same pixels in GL window coordinates (origin bottom left) of a framebuffer fb_h tall,
+// and back.
+Viewport to_viewport(const PixelRect& r, int fb_h);
+PixelRect to_pixels(const Viewport& vp, int fb_h);
 
 // The parts of a that are not in b: up to four rectangles.
 std::vector<PixelRect> subtract(const PixelRect& a, const PixelRect& b);

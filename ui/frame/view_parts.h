@@ -13,8 +13,8 @@
 #include <glm/vec3.hpp>
 
 #include "core/models/mesh.h"
-#include "ui/damage.h"
-#include "ui/view_cache.h"
+#include "ui/frame/damage.h"
+#include "ui/frame/view_cache.h"
 
 namespace gt::ui {
 

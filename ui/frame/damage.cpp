@@ -10,6 +10,10 @@
 
 namespace gt::ui {
 
+Viewport to_viewport(const PixelRect& r, int fb_h) { return {r.x0, fb_h - r.y1, r.x1 - r.x0, r.y1 - r.y0}; }
+
+PixelRect to_pixels(const Viewport& vp, int fb_h) { return {vp.x, fb_h - vp.y - vp.height, vp.x + vp.width, fb_h - vp.y}; }
+
 PixelRect PixelRect::intersection(const PixelRect& o) const {
     return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
 }

@@ -1,0 +1,73 @@
+// layout_json.cpp: see layout_json.h.
+#include "layout_json.h"
+
+#include <imgui.h>
+
+#include <nlohmann/json.hpp>
+
+#include "ui/tutor_app.h"
+
+namespace gt::ui {
+
+namespace {
+
+nlohmann::json rect_json(const Rect& r) { return {r.x, r.y, r.w, r.h}; }
+
+}  // namespace
+
+std::string layout_json(const TutorApp& app) {
+    using nlohmann::json;
+    const ImGuiIO& io = ImGui::GetIO();
+    const Layout& layout = app.layout();
+    json j;
+    const FrameCounters& counters = app.compositor().counters();
+    j["frame"] = counters.frames_drawn;
+    j["view_renders"] = counters.view_renders;
+    j["partial_frames"] = counters.partial_frames;
+    j["view_parts"] = counters.view_parts;
+    j["dragging"] = app.command_window().dragging();
+    j["tutor"] = tutor_name(app.tutor());
+    const TutorState& ts = app.active();
+    j["page"] = page_title(ts.page);
+    j["screen_pipeline"] = app.screen_by_gl33() ? "gl33" : "fixed";
+    j["lecture"] = app.lecture();
+    j["content_scale"] = app.content_scale();
+    j["window"] = {io.DisplaySize.x, io.DisplaySize.y};
+    j["menu"] = rect_json(layout.menu);
+    j["screen"] = rect_json(layout.screen);
+    j["world"] = rect_json(layout.world);
+    j["command"] = rect_json(layout.command);
+    j["command_below"] = layout.command_below;
+    const CodeStyle st = app.code_style(layout.code_scale);
+    j["code_font_px"] = st.font_px;
+    j["code_line_height"] = st.line_height;
+    j["monospaced_ttf"] = app.fonts().monospaced_ttf;
+    j["tabs"] = {{"lightmaterial", rect_json(app.menu_bar().tutor_tab(0))},
+                 {"lightposition", rect_json(app.menu_bar().tutor_tab(1))}};
+    json spans = json::array();
+    for (const SpanHit& h : app.command_window().hits())
+        spans.push_back({{"path", h.param_path}, {"component", h.component}, {"bool", h.is_bool},
+                         {"text", h.text}, {"rect", rect_json(h.rect)}});
+    j["spans"] = spans;
+    j["code"] = app.command_panel().shown().text;
+    j["help"] = app.command_window().help();
+    j["undo_depth"] = ts.editor.undo_depth();
+    j["light"] = ts.light;
+    j["lecture_panel"] = rect_json(app.lecture_panel().panel_rect());
+    j["shader_window"] = rect_json(app.lecture_panel().shader_rect());
+    j["inspector"] = rect_json(app.inspector().panel_rect());
+    j["dialog"] = app.dialog_name();
+    j["status"] = app.status();
+    j["status_is_error"] = app.status_is_error();
+    j["session_path"] = app.session_path();
+    j["line_highlights"] = app.command_window().line_highlights();
+    json menus = json::array();
+    for (const MenuBar::MenuRect& m : app.menu_bar().menus())
+        menus.push_back({{"label", m.label}, {"rect", rect_json(m.rect)}, {"folded", m.folded}, {"open", m.open}});
+    j["menus"] = menus;
+    j["builds"] = app.frames_built();
+    j["text_input"] = io.WantTextInput;  // a text field has the keyboard
+    return j.dump();
+}
+
+}  // namespace gt::ui
