@@ -11,7 +11,7 @@
 // waiting with a timeout, never by spinning: without vsync (Xvfb, VMs, software GL) a drag or
 // an orbiting light would otherwise draw as fast as the CPU allows. Input that arrives after a
 // pause is drawn at once. On software GL a frame draws, and presents, only the pixels that
-// changed (app/window_present.h, ui/damage.h).
+// changed (app/window_present.h, ui/frame/damage.h).
 //
 // Nothing lost: the session is saved a second after each change (core/state/autosave.h) into
 // a file this window alone owns (core/state/session_store.h), and again when the loop ends,
@@ -266,7 +266,7 @@ int run_window(const WindowOptions& opt) {
                 if (fb_w <= 0 || fb_h <= 0) {  // minimised: nothing to draw until it comes back
                     quiet = 2;
                     if (autosave)
-                        if (const auto failed = autosave->save_if_due(glfwGetTime())) app.show_error(*failed);
+                        if (const auto failed = autosave->save_if_due(glfwGetTime())) app.set_status(*failed);
                     continue;
                 }
                 ImGui_ImplGlfw_NewFrame();
@@ -277,7 +277,7 @@ int run_window(const WindowOptions& opt) {
                 if (drew) ++frames;
                 if (autosave) {
                     autosave->observe(app.session(), glfwGetTime());
-                    if (const auto failed = autosave->save_if_due(glfwGetTime())) app.show_error(*failed);
+                    if (const auto failed = autosave->save_if_due(glfwGetTime())) app.set_status(*failed);
                 }
                 if (layout_file) {
                     std::string j = app.layout_json();
