@@ -147,6 +147,12 @@ public:
         const size_t p = st.rfind(')');
         return p == std::string::npos || p + 2 >= st.size() ? '?' : st[p + 2];
     }
+    // Esc with the inspector open closes it, and the window stays.
+    bool escape_closes_inspector() {
+        key("Escape");
+        return wait_layout([](const json& j) { return j["inspector"][2].get<float>() == 0; }) &&
+               ::waitpid(pid_, nullptr, WNOHANG) == 0;
+    }
     // Esc, then the exit status and the saved state.
     int quit() {
         key("Escape");

@@ -469,6 +469,7 @@ TEST(Window, LectureKeysAndTheInspectorClick) {
     t.xdo("mouseup 1");
     ASSERT_TRUE(t.wait_layout([](const json& j) { return j["inspector"][2].get<float>() > 100; }))
         << t.layout().dump();
+    EXPECT_TRUE(t.escape_closes_inspector()) << "Esc closes the inspector first; it does not quit";
     EXPECT_EQ(t.quit(), 0);
 }
 
@@ -496,6 +497,7 @@ TEST(Window, AClickOnTheModelShowsTheInspectorWithoutFurtherInput) {
     EXPECT_TRUE(shown) << "the inspector is drawn without the mouse moving again; layout: "
                        << t.layout()["inspector"];
     EXPECT_GT(t.layout()["inspector"][2].get<float>(), 100);
+    EXPECT_TRUE(t.escape_closes_inspector()) << "Esc closes the inspector first; it does not quit";
     EXPECT_EQ(t.quit(), 0);
 }
 
@@ -514,6 +516,7 @@ TEST(Window, ATapLeavesTheRotationAtZeroADragTurnsTheModel) {
         // The click opens the inspector: by then the press has been handled.
         ASSERT_TRUE(t.wait_layout([](const json& j) { return j["inspector"][2].get<float>() > 0; }, 30))
             << t.layout().dump();
+        EXPECT_TRUE(t.escape_closes_inspector()) << "Esc closes the inspector first; it does not quit";
         EXPECT_EQ(t.quit(), 0);
         const json st = t.saved_state();
         EXPECT_EQ(st["rotation"], json::parse("[0.0, 0.0, 0.0]")) << st["rotation"];
