@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/state/json_document.h"
 #include "core/state/params.h"
 #include "core/image/image.h"
 #include "core/code/printer.h"
@@ -546,5 +547,49 @@ Scene load_scene_file(const std::string& path, Tutor fallback_tutor) {
     }
     return scene_from_json(text, path, fallback_tutor);
 }
+
+}  // namespace gt
+
+// ---- documents that hold states (core/state/json_document.h) ---------------------------------
+
+namespace gt {
+
+int JsonDocument::line_of(const std::string& path) const {
+    Located loc{text, source, where, ""};
+    const auto it = where.find(path);
+    return it == where.end() ? 1 : loc.line_at(it->second > 0 ? it->second - 1 : 0);
+}
+
+void JsonDocument::fail(const std::string& path, const std::string& what) const {
+    Located{text, source, where, ""}.fail(path, what);
+}
+
+JsonDocument parse_json_document(std::string text, std::string source) {
+    JsonDocument doc;
+    doc.text = std::move(text);
+    doc.source = std::move(source);
+    doc.root = parse_located(doc.text, doc.source, doc.where);
+    return doc;
+}
+
+Scene scene_from_document(const JsonDocument& doc, const json& node, const std::string& path,
+                          const Scene& base) {
+    const Located loc{doc.text, doc.source, doc.where, path.empty() ? "" : path + "."};
+    if (!node.is_object()) loc.fail("", "expected a JSON object with the state's fields, got " + describe(node));
+    Scene s = base;
+    if (node.contains("tutor")) {
+        const json& t = node["tutor"];
+        Tutor tutor;
+        if (!t.is_string() || !parse_tutor(t.get<std::string>(), tutor))
+            loc.fail("tutor", describe(t) + " is not a tutor; legal: one of lightmaterial, lightposition");
+        if (tutor != base.tutor) s = default_scene(tutor);
+    }
+    static const std::set<std::string> containers = container_paths();
+    apply_node(s, node, "", loc, containers);
+    validate_scene(s, loc);
+    return s;
+}
+
+std::string describe_json(const json& v) { return describe(v); }
 
 }  // namespace gt

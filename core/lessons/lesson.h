@@ -1,0 +1,97 @@
+// lesson.h: a lesson, a file or a built-in of steps. Each step has a title, a few lines of text,
+// a starting state and optionally a target: then it is an exercise, where the student may change
+// only the step's free parameters, and it passes when their picture is within `pass` of the
+// target's (core/lessons/score.h). Reading checks every field with the state file's own rules
+// and limits (core/state/state_json.h). No GL, no UI.
+//
+// The format (JSON):
+//   { "gltutor_lesson": 1, "title": "Lecture 11: OpenGL lighting",
+//     "steps": [ { "title": "Make it gold", "text": "...",
+//                  "state": { a state as `gltutor state` prints it; omitted fields: the defaults },
+//                  "target": { the same form; omitted fields: the step's state },
+//                  "free": ["material.front.diffuse", "lights[0].position[3]"],
+//                  "pass": 3.0, "hints": ["..."] } ] }
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/state/param_lock.h"
+#include "core/state/params.h"
+#include "core/state/scene.h"
+#include "core/state/state_json.h"
+
+namespace gt {
+
+// A lesson or answers file that does not read: one line, "FILE:LINE: field PATH: what; legal: ...".
+struct LessonError : StateError {
+    using StateError::StateError;
+};
+
+// Limits beyond the state file's size and nesting (kMaxStateFileBytes, kMaxStateNesting).
+constexpr int kMaxLessonSteps = 500;        // a whole course; 100 000 is a broken file
+constexpr size_t kMaxLessonTextChars = 4000; // a step's text; a title or a hint: kMaxLessonLineChars
+constexpr size_t kMaxLessonLineChars = 400;
+constexpr int kMaxLessonHints = 16;
+
+// The default `pass`: the largest mean difference, in /255 over the pixels the model covers in
+// either picture, that still passes. Measured on the built-in exercises at 256x256 (README,
+// "Lessons"): a change a student barely sees (diffuse 0.02, shininess 10 -> 12) is about 1 to 3;
+// a change they clearly see (diffuse 0.1, shininess 10 -> 20) is 7 or more.
+constexpr float kDefaultPass = 3.0f;
+
+// One free parameter: a whole row of the table or one component of it.
+struct FreeParam {
+    const ParamDesc* param = nullptr;
+    int component = -1;  // -1: every component
+    std::string path;    // as written: "material.front.diffuse", "lights[0].position[3]"
+    bool covers(const ParamDesc& p, int c) const { return param == &p && (component < 0 || component == c); }
+};
+
+struct LessonStep {
+    std::string title;
+    std::string text;
+    Scene state;                 // where the step starts (and what Reset step returns to)
+    std::optional<Scene> target; // set: the step is an exercise
+    std::vector<FreeParam> free; // an exercise's free parameters; without a target, optional
+    float pass = kDefaultPass;
+    std::vector<std::string> hints;
+
+    bool is_exercise() const { return target.has_value(); }
+    // Whether (p, component) may change in this step. A step with no target and no `free`
+    // locks nothing.
+    bool is_free(const ParamDesc& p, int component) const;
+    bool locks_anything() const { return !free.empty(); }
+    // The Editor's lock for this step (nullopt when it locks nothing); its reason names the free
+    // parameters ("locked in this exercise: only the material may change").
+    std::optional<ParamLock> lock() const;
+    // The free components of `student` over the step's start: what grading renders, so that a
+    // hand-edited answer cannot change anything locked.
+    Scene apply_free(const Scene& student) const;
+};
+
+struct Lesson {
+    std::string title;
+    std::string source;  // the built-in's name or the file's path, as errors name it
+    std::vector<LessonStep> steps;
+
+    int exercises() const;
+};
+
+// Parses a lesson; `source` names it in errors. Throws LessonError.
+Lesson parse_lesson(const std::string& text, const std::string& source);
+
+// The built-in lessons, by name ("lecture11").
+const std::vector<std::string>& builtin_lesson_names();
+// A built-in lesson's JSON text (a lecturer's template), or nullopt.
+std::optional<std::string> builtin_lesson_text(const std::string& name);
+
+// A built-in's name or a lesson file's path. Throws LessonError (an unreadable file too).
+Lesson load_lesson(const std::string& name_or_path);
+
+// "material.front.diffuse" or "lights[0].position[3]" as a FreeParam; nullopt when the path is
+// no row of the table (or the component is out of range).
+std::optional<FreeParam> parse_free_path(const std::string& path);
+
+}  // namespace gt

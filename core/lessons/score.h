@@ -1,0 +1,86 @@
+// score.h: how close a student's picture is to an exercise's target, and which term of the
+// lighting equation differs most, in words a student understands ("the highlight is too wide:
+// the specular term differs most"). Two layers: functions of rendered images and coverage
+// masks (any renderer: the window's, the page's, OSMesa), and functions that render the screen
+// view with a Renderer into the current GL context (core/render/render.h).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/image/image.h"
+#include "core/lessons/lesson.h"
+#include "core/state/scene.h"
+
+namespace gt {
+
+class Renderer;
+
+// A rendered screen view and which of its pixels the model covers.
+struct ScoredView {
+    Image image;                   // RGBA, top row first
+    std::vector<uint8_t> covered;  // one per pixel, top row first: 1 where the model is drawn
+};
+
+// The mean absolute difference of R, G and B, in /255, over the pixels covered in either view
+// (the clear colour around the model does not dilute it). 0 when neither covers a pixel.
+// The views must have the same size.
+double mean_difference(const ScoredView& a, const ScoredView& b);
+
+enum class Term { Emission, Ambient, Diffuse, Specular };
+constexpr std::array<Term, 4> kAllTerms{Term::Emission, Term::Ambient, Term::Diffuse, Term::Specular};
+const char* term_name(Term t);  // "emission", "ambient", "diffuse", "specular"
+
+// The scene with only term `t` of the equation on, as term isolation draws it.
+Scene term_alone(const Scene& s, Term t);
+
+// Which term differs most, and how.
+struct Diagnosis {
+    std::optional<Term> term;         // none when the pictures match
+    std::array<double, 4> term_means{};  // mean_difference of each term alone, by Term
+    // "the highlight is too wide: the specular term differs most"; "" when there is no term.
+    std::string advice;
+};
+
+// From each term rendered alone for the student and for the target (index: Term).
+Diagnosis diagnose(const std::array<ScoredView, 4>& student, const std::array<ScoredView, 4>& target);
+
+struct StepScore {
+    double mean = 0;      // mean_difference of the two whole pictures
+    bool passed = false;  // mean <= the step's pass
+    Diagnosis diagnosis;  // filled unless the pictures are identical
+};
+
+// Scores from rendered views: the whole pictures and each term alone.
+StepScore score_views(const ScoredView& student, const ScoredView& target,
+                      const std::array<ScoredView, 4>& student_terms,
+                      const std::array<ScoredView, 4>& target_terms, float pass);
+
+// ---- rendering (a GL compatibility context must be current) --------------------------------
+
+// Draws the screen view of `s` into the current framebuffer's bottom-left width x height
+// pixels and reads back the colour and, from the depth buffer, the coverage. The framebuffer
+// must be at least that large and have a depth buffer (an OSMesa context, or an FBO in the
+// window); what was there is overwritten. Throws ModelError for a model that does not load.
+ScoredView render_scored(Renderer& r, const Scene& s, int width, int height);
+
+// The whole picture and the four terms alone.
+struct RenderedScene {
+    ScoredView whole;
+    std::array<ScoredView, 4> terms;
+};
+RenderedScene render_with_terms(Renderer& r, const Scene& s, int width, int height);
+
+// Scores a student's scene for an exercise: only its free components are taken (apply_free),
+// then it is rendered beside the target. `target` may be passed in when it was rendered before
+// (grading renders each target once); else it is rendered here. The step must be an exercise.
+StepScore score_step(Renderer& r, const LessonStep& step, const Scene& student, int width, int height,
+                     const RenderedScene* target = nullptr);
+
+// The size the command line grades at (the mean hardly depends on it; the time does).
+constexpr int kScoreSize = 256;
+
+}  // namespace gt
