@@ -1,6 +1,8 @@
 // cli.cpp: subcommands (CLI11). Errors are one line, "gltutor: error: ...", exit status 2.
 #include "cli.h"
 
+#include "app/lesson_commands.h"
+
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -183,6 +185,8 @@ int run_cli(int argc, char** argv) {
     std::string window_size;
     app.add_option("--window-size", window_size, "Initial window size WIDTHxHEIGHT (default 1280x800)");
     app.add_flag("--fresh", wo.fresh, "Do not restore the last session");
+    LessonCommands lessons;
+    add_window_lesson_options(app, lessons);
     bool version = false, verbose = false, headless_gl_info = false;
     app.add_flag("--version", version, "Print the version and exit");
     app.add_flag("--verbose", verbose,
@@ -205,6 +209,7 @@ int run_cli(int argc, char** argv) {
                        "fixed: fixed-function OpenGL; gl33: the same picture from the GLSL 3.30 shaders "
                        "of the Shader version page (an OpenGL 3.3 core context; screen view only)")
         ->capture_default_str();
+    add_render_lesson_options(*render, lessons);
 
     // state
     auto* state = app.add_subcommand("state", "Print the default state (or --state FILE, checked) as JSON");
@@ -249,6 +254,8 @@ int run_cli(int argc, char** argv) {
     inspect->add_option("--size", i_size, "The view's WIDTHxHEIGHT")->capture_default_str();
     inspect->add_option("--at", i_at, "The pixel X,Y (origin top left)")->required();
 
+    add_lesson_commands(app, lessons);  // lesson list|show, grade
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -280,6 +287,12 @@ int run_cli(int argc, char** argv) {
             std::cout << window_gl_report();
             exec_headless(argv[0], {"--headless-gl-info"});
 #endif
+        }
+        if (const auto status = run_lesson_commands(lessons)) {
+#ifndef GLTUTOR_HEADLESS
+            if (*status == kRunInHeadless) exec_headless(argc, argv);
+#endif
+            return *status;
         }
         if (*models) {
             for (const auto& n : model_names()) std::cout << n << "\n";
@@ -350,7 +363,13 @@ int run_cli(int argc, char** argv) {
         if (*render) {
 #ifdef GLTUTOR_HEADLESS
             RenderRequest rq;
-            rq.scene = r_scene.scene();
+            if (auto step = lesson_render_scene(lessons)) {
+                if (r_scene.tutor_named() || !r_scene.state_path.empty() || !r_scene.model.empty())
+                    throw BadInput("--lesson draws the step's own state; legal: no --tutor, --state or --model with it");
+                rq.scene = *step;
+            } else {
+                rq.scene = r_scene.scene();
+            }
             rq.world = r_scene.world_view();
             if (r_pipeline != "fixed" && r_pipeline != "gl33")
                 throw BadInput("--pipeline " + r_pipeline + ": legal: fixed, gl33");
@@ -377,6 +396,11 @@ int run_cli(int argc, char** argv) {
         if (!save_state.empty()) wo.save_state_on_exit = save_state;
         if (!window_size.empty()) parse_size(window_size, wo.width, wo.height);
         (void)window_scene.scene();  // a bad --state or --model fails before a window opens
+        check_window_lesson(lessons);  // and a bad --lesson or --step
+        if (!lessons.window_lesson.empty()) {
+            wo.lesson = lessons.window_lesson;
+            wo.lesson_step = lessons.window_step;
+        }
         return run_window(wo);
 #endif
     } catch (const std::exception& e) {

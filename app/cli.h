@@ -22,6 +22,8 @@ struct WindowOptions {
     std::optional<std::string> save_state_on_exit;
     int width = 1280, height = 800;
     bool fresh = false;
+    std::optional<std::string> lesson;  // --lesson: a built-in lesson's name or a lesson file
+    int lesson_step = 1;                // --step, 1-based
 };
 
 // Implemented by app/window.cpp in the windowed build; returns the exit status.

@@ -150,6 +150,7 @@ int run_window(const WindowOptions& opt) {
     }
     ao.model = opt.model;
     ao.lecture = opt.lecture;
+    if (opt.lesson) ao.lesson = LessonOpen{load_lesson(*opt.lesson), opt.lesson_step};
 
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);

@@ -25,6 +25,7 @@
 #include "ui/damage.h"
 #include "core/state/editor.h"
 #include "core/code/export.h"
+#include "core/lessons/lesson.h"
 #include "ui/edit.h"
 #include "ui/inspector_panel.h"
 #include "ui/layout.h"
@@ -91,6 +92,9 @@ struct AppOptions {
     // presents with glXCopySubBufferMESA, an offscreen context): a frame then draws only what
     // changed (ui/damage.h), and damage() says where.
     bool preserved_framebuffer = false;
+    // --lesson LESSON [--step N]: the lesson panel opens on that step (read and checked before
+    // the window opened; the step is within the lesson).
+    std::optional<LessonOpen> lesson;
 };
 
 // What the UI asks of the platform after a frame.

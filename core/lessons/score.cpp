@@ -1,13 +1,11 @@
 // score.cpp: the mean difference of two pictures over the model, and the term that differs most.
+// No GL: the web page compiles it too (the rendering half is score_gl.cpp).
 #include "core/lessons/score.h"
-
-#include <GL/gl.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
-#include "core/render/render.h"
 
 namespace gt {
 
@@ -161,53 +159,6 @@ StepScore score_views(const ScoredView& student, const ScoredView& target,
     sc.mean = mean_difference(student, target);
     sc.passed = sc.mean <= pass;
     if (sc.mean > 0) sc.diagnosis = diagnose(student_terms, target_terms);
-    return sc;
-}
-
-ScoredView render_scored(Renderer& r, const Scene& s, int width, int height) {
-    r.draw_screen_view(s, {0, 0, width, height});
-    ScoredView v;
-    v.image = read_gl_pixels(width, height);
-    std::vector<float> depth(static_cast<size_t>(width) * height);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
-    v.covered.resize(depth.size());
-    for (int y = 0; y < height; ++y) {  // GL's bottom row first; the image's top row first
-        const float* row = &depth[static_cast<size_t>(height - 1 - y) * width];
-        for (int x = 0; x < width; ++x) v.covered[static_cast<size_t>(y) * width + x] = row[x] < 1.0f ? 1 : 0;
-    }
-    return v;
-}
-
-RenderedScene render_with_terms(Renderer& r, const Scene& s, int width, int height) {
-    RenderedScene out;
-    out.whole = render_scored(r, s, width, height);
-    for (size_t i = 0; i < 4; ++i) out.terms[i] = render_scored(r, term_alone(s, kAllTerms[i]), width, height);
-    return out;
-}
-
-StepScore score_step(Renderer& r, const LessonStep& step, const Scene& student, int width, int height,
-                     const RenderedScene* target) {
-    StepScore sc;
-    if (!step.target) return sc;
-    const Scene graded = step.apply_free(student);
-    RenderedScene own_target;
-    if (!target) {
-        own_target = render_with_terms(r, *step.target, width, height);
-        target = &own_target;
-    }
-    if (graded == *step.target) {  // the very target: no need to draw it
-        sc.passed = true;
-        return sc;
-    }
-    const ScoredView whole = render_scored(r, graded, width, height);
-    sc.mean = mean_difference(whole, target->whole);
-    sc.passed = sc.mean <= step.pass;
-    if (sc.mean > 0) {
-        std::array<ScoredView, 4> terms;
-        for (size_t i = 0; i < 4; ++i) terms[i] = render_scored(r, term_alone(graded, kAllTerms[i]), width, height);
-        sc.diagnosis = diagnose(terms, target->terms);
-    }
     return sc;
 }
 
