@@ -10,3 +10,9 @@ if(TARGET gltutor_ui)
   add_executable(gltutor_ui_bench ui_bench.cpp)
   target_link_libraries(gltutor_ui_bench PRIVATE gltutor_ui PkgConfig::IMGUI PkgConfig::OSMESA)
 endif()
+
+# `gltutor grade` over a class of 200 answers files: the wall time of the real executable.
+add_executable(gltutor_grade_bench grade_bench.cpp)
+target_link_libraries(gltutor_grade_bench PRIVATE gltutor_core)
+target_compile_definitions(gltutor_grade_bench PRIVATE GLTUTOR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(gltutor_grade_bench gltutor gltutor-headless)

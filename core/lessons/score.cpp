@@ -158,7 +158,7 @@ StepScore score_views(const ScoredView& student, const ScoredView& target,
     StepScore sc;
     sc.mean = mean_difference(student, target);
     sc.passed = sc.mean <= pass;
-    if (sc.mean > 0) sc.diagnosis = diagnose(student_terms, target_terms);
+    if (!sc.passed) sc.diagnosis = diagnose(student_terms, target_terms);
     return sc;
 }
 

@@ -51,10 +51,11 @@ Diagnosis diagnose(const std::array<ScoredView, 4>& student, const std::array<Sc
 struct StepScore {
     double mean = 0;      // mean_difference of the two whole pictures
     bool passed = false;  // mean <= the step's pass
-    Diagnosis diagnosis;  // filled unless the pictures are identical
+    Diagnosis diagnosis;  // filled when the step fails (a passed step needs no advice)
 };
 
-// Scores from rendered views: the whole pictures and each term alone.
+// Scores from rendered views: the whole pictures and each term alone (the terms are looked at
+// only when the step fails).
 StepScore score_views(const ScoredView& student, const ScoredView& target,
                       const std::array<ScoredView, 4>& student_terms,
                       const std::array<ScoredView, 4>& target_terms, float pass);
@@ -76,7 +77,8 @@ RenderedScene render_with_terms(Renderer& r, const Scene& s, int width, int heig
 
 // Scores a student's scene for an exercise: only its free components are taken (apply_free),
 // then it is rendered beside the target. `target` may be passed in when it was rendered before
-// (grading renders each target once); else it is rendered here. The step must be an exercise.
+// (grading renders each target once); else it is rendered here. Only a failed step has each term
+// drawn alone, and only the terms its free parameters can change. The step must be an exercise.
 StepScore score_step(Renderer& r, const LessonStep& step, const Scene& student, int width, int height,
                      const RenderedScene* target = nullptr);
 

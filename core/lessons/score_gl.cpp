@@ -29,28 +29,47 @@ RenderedScene render_with_terms(Renderer& r, const Scene& s, int width, int heig
     return out;
 }
 
+namespace {
+
+// Whether term t alone draws the same picture for both scenes, without drawing either: the
+// scenes that are lowered are equal once what cannot show is set aside (with the specular term
+// off, the shininess).
+bool same_term_picture(const Scene& a, const Scene& b, Term t) {
+    Scene x = isolate_terms(term_alone(a, t)), y = isolate_terms(term_alone(b, t));
+    if (t != Term::Specular) {
+        x.front.shininess = y.front.shininess = 0;
+        x.back.shininess = y.back.shininess = 0;
+    }
+    return x == y;
+}
+
+}  // namespace
+
 StepScore score_step(Renderer& r, const LessonStep& step, const Scene& student, int width, int height,
                      const RenderedScene* target) {
     StepScore sc;
     if (!step.target) return sc;
     const Scene graded = step.apply_free(student);
+    if (graded == *step.target) {  // the very target: no need to draw anything
+        sc.passed = true;
+        return sc;
+    }
     RenderedScene own_target;
     if (!target) {
         own_target = render_with_terms(r, *step.target, width, height);
         target = &own_target;
     }
-    if (graded == *step.target) {  // the very target: no need to draw it
-        sc.passed = true;
-        return sc;
-    }
     const ScoredView whole = render_scored(r, graded, width, height);
     sc.mean = mean_difference(whole, target->whole);
     sc.passed = sc.mean <= step.pass;
-    if (sc.mean > 0) {
-        std::array<ScoredView, 4> terms;
-        for (size_t i = 0; i < 4; ++i) terms[i] = render_scored(r, term_alone(graded, kAllTerms[i]), width, height);
-        sc.diagnosis = diagnose(terms, target->terms);
-    }
+    if (sc.passed || sc.mean == 0) return sc;
+    // Which term: each alone, drawn only where the free parameters can change it.
+    std::array<ScoredView, 4> terms;
+    for (size_t i = 0; i < 4; ++i)
+        terms[i] = same_term_picture(graded, *step.target, kAllTerms[i])
+                       ? target->terms[i]
+                       : render_scored(r, term_alone(graded, kAllTerms[i]), width, height);
+    sc.diagnosis = diagnose(terms, target->terms);
     return sc;
 }
 
