@@ -25,7 +25,7 @@ std::optional<FreeParam> parse_free_path(const std::string& path) {
         return std::nullopt;
     const ParamDesc* p = find_param(path.substr(0, b));
     const int c = std::stoi(idx);
-    if (!p || p->kind != ParamKind::Float || c >= p->count) return std::nullopt;
+    if (!p || p->kind != ParamKind::Float || p->count < 2 || c >= p->count) return std::nullopt;
     return FreeParam{p, c, path};
 }
 

@@ -561,6 +561,7 @@ int JsonDocument::line_of(const std::string& path) const {
 }
 
 void JsonDocument::fail(const std::string& path, const std::string& what) const {
+    if (path.empty()) throw StateError(source + ":1: " + what);  // the document as a whole
     Located{text, source, where, ""}.fail(path, what);
 }
 
