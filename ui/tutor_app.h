@@ -29,6 +29,7 @@
 #include "ui/command_window.h"
 #include "ui/file_dialogs.h"
 #include "ui/frame/compositor.h"
+#include "core/lessons/lesson.h"
 #include "ui/inspector_panel.h"
 #include "ui/layout.h"
 #include "ui/lecture_panel.h"
@@ -65,6 +66,9 @@ struct AppOptions {
     // presents with glXCopySubBufferMESA, an offscreen context): a frame then draws only what
     // changed (ui/frame/compositor.h), and damage() says where.
     bool preserved_framebuffer = false;
+    // --lesson LESSON [--step N]: the lesson panel opens on that step (read and checked before
+    // the window opened; the step is within the lesson).
+    std::optional<LessonOpen> lesson;
 };
 
 // What the UI asks of the platform after a frame.
