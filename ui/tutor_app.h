@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/code/export.h"
+#include "core/lessons/lesson.h"
 #include "core/state/editor.h"
 #include "core/state/scene.h"
 #include "core/state/state_json.h"
@@ -29,7 +30,6 @@
 #include "ui/command_window.h"
 #include "ui/file_dialogs.h"
 #include "ui/frame/compositor.h"
-#include "core/lessons/lesson.h"
 #include "ui/inspector_panel.h"
 #include "ui/layout.h"
 #include "ui/lecture_panel.h"
