@@ -180,6 +180,7 @@ int run_window(const WindowOptions& opt) {
     for (const std::string& n : notes) ao.startup_note += (ao.startup_note.empty() ? "" : " ") + n;
     ao.model = opt.model;
     ao.lecture = opt.lecture;
+    if (opt.lesson) ao.lesson = LessonOpen{load_lesson(*opt.lesson), opt.lesson_step};
 
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);

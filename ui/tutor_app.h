@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/code/export.h"
+#include "core/lessons/lesson.h"
 #include "core/state/editor.h"
 #include "core/state/scene.h"
 #include "core/state/state_json.h"
@@ -65,6 +66,9 @@ struct AppOptions {
     // presents with glXCopySubBufferMESA, an offscreen context): a frame then draws only what
     // changed (ui/frame/compositor.h), and damage() says where.
     bool preserved_framebuffer = false;
+    // --lesson LESSON [--step N]: the lesson panel opens on that step (read and checked before
+    // the window opened; the step is within the lesson).
+    std::optional<LessonOpen> lesson;
 };
 
 // What the UI asks of the platform after a frame.
