@@ -1,23 +1,29 @@
 // web_main.cpp: gltutor as a web page: emscripten's GLFW (a canvas and WebGL 2) around the
 // same gt::ui::TutorApp the desktop window runs.
 //
-// The browser calls tick() once per display refresh (requestAnimationFrame). As on the desktop,
-// a frame is built only after input or while the UI settles or animates, and a build that
-// would draw what is on screen draws nothing (the canvas keeps its picture). What a desktop
-// does with paths and the clipboard, the page does the browser's way (AppOptions' hooks):
-// a saved session, an export or a PNG is written into the page's memory file system and
-// offered as a download; Copy code goes to the system clipboard (ImGui's clipboard functions
-// are the page's); Open shows the browser's file chooser. The session is kept in the browser's storage as it changes, and comes back on the
-// next visit.
+// Frames follow the desktop's rules: the page asks the browser for an animation frame only
+// when something may have changed (input, a resize, a file opened, a PNG or a pixel to read
+// back) and, after one, only while the UI settles or animates; with nothing to do it asks for
+// none and costs what a blank page costs. All input since the last frame goes into the next
+// one, at most one frame per animation frame. A build that would draw what is on screen draws
+// nothing (the canvas keeps its picture), and one that draws, draws only what changed
+// (ui/damage.h), into a canvas that keeps its pixels (WebGL's preserveDrawingBuffer; see
+// Present). What a desktop does with paths and the clipboard, the page does the browser's way
+// (AppOptions' hooks): a saved session, an export or a PNG is written into the page's memory
+// file system and offered as a download; Copy code goes to the system clipboard (ImGui's
+// clipboard functions are the page's); Open shows the browser's file chooser. The session is
+// kept in the browser's storage as it changes, and comes back on the next visit.
 //
 // The page's script (app/web/gltutor.html) and the tests reach the app through the
 // gltutor_* functions below.
+#include <GLES3/gl3.h>
 #include <GLFW/glfw3.h>
 #include <emscripten.h>
 #include <emscripten/html5.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -97,6 +103,24 @@ EM_JS(void, js_keep_broken_session, (), {
     }
 });
 
+// The canvas's WebGL 2 context, made before GLFW asks for one (a canvas has one context: GLFW's
+// getContext then returns this one), for the one attribute GLFW cannot ask for: whether the
+// canvas keeps its pixels after the browser shows them. Opaque, no stencil, no antialiasing,
+// a depth buffer: what GLFW asks for.
+EM_JS(bool, js_make_context, (bool preserve_drawing_buffer), {
+    const c = Module.canvas;
+    return !!(c && c.getContext('webgl2', {alpha : false, depth : true, stencil : false, antialias : false,
+                                            preserveDrawingBuffer : preserve_drawing_buffer}));
+});
+
+// Emscripten's GLFW listens for gamepads, and a page that does makes the browser poll them
+// 60 times a second for as long as it is open (about 0.02 cores here, more than the rest of
+// an idle page). The tutor takes no gamepad input: the listeners go.
+EM_JS(void, js_stop_gamepad_polling, (), {
+    window.removeEventListener('gamepadconnected', GLFW.onGamepadConnected, true);
+    window.removeEventListener('gamepaddisconnected', GLFW.onGamepadDisconnected, true);
+});
+
 EM_JS(void, js_first_frame, (), {
     const loading = document.getElementById('gltutor-loading');
     if (loading) loading.remove();
@@ -107,12 +131,29 @@ EM_JS(void, js_first_frame, (), {
 namespace gt {
 namespace {
 
+// How a frame reaches the screen. WebGL shows the canvas after each animation frame that drew
+// into it and, unless told to preserve it, then discards its pixels; a frame that draws only
+// what changed needs them kept.
+//   Preserve: the canvas keeps its pixels (preserveDrawingBuffer); frames draw into it what
+//     changed. The browser then copies the canvas to show it instead of swapping buffers.
+//   Blit: frames draw what changed into a framebuffer object the page keeps, which is copied
+//     whole into the canvas (glBlitFramebuffer) after each frame that drew.
+//   Whole: every frame drawn whole into the canvas (what the page did first).
+// Chosen with ?present=preserve|blit|whole (for measuring); preserve is the default, the
+// cheapest on software WebGL (SwiftShader) as measured by page_test.mjs --measure.
+enum class Present { Preserve, Blit, Whole };
+
 struct Page {
     GLFWwindow* win = nullptr;
     std::unique_ptr<ui::TutorApp> app;
+    Present present = Present::Preserve;
+    GLuint framebuffer = 0, colour = 0, depth = 0;  // Present::Blit's
+    int framebuffer_w = 0, framebuffer_h = 0;
+    bool frame_requested = false;  // an animation frame is asked for
     bool input = true;  // an event since the last build
     int quiet = 0;      // builds in a row that drew nothing
     int frames = 0;     // frames drawn
+    int builds = 0;     // frames built
     int builds_since_session_check = 0;
     std::string stored_session;
     std::string layout;     // gltutor_layout_json's answer
@@ -125,7 +166,26 @@ Page& page() {
     return p;
 }
 
-void note_input() { page().input = true; }
+void tick();
+
+EM_BOOL on_animation_frame(double, void*) {
+    page().frame_requested = false;
+    tick();
+    return EM_FALSE;  // one frame; tick() asks for the next if it needs one
+}
+
+// The next animation frame builds a frame; asked for once however many events come first.
+void request_frame() {
+    Page& p = page();
+    if (p.frame_requested) return;
+    p.frame_requested = true;
+    emscripten_request_animation_frame(on_animation_frame, nullptr);
+}
+
+void note_input() {
+    page().input = true;
+    request_frame();
+}
 
 // The input goes to ImGui through its GLFW backend's callbacks, called from ours. Dear ImGui
 // 1.86 reads a key as down or up once per frame, so a key pressed and released between two
@@ -204,22 +264,67 @@ void keep_session(bool now) {
     p.stored_session = std::move(json);
 }
 
+// Present::Blit's framebuffer, of the canvas's size, bound for the frame to draw into.
+void bind_kept_framebuffer(int w, int h) {
+    Page& p = page();
+    if (!p.framebuffer) {
+        glGenFramebuffers(1, &p.framebuffer);
+        glGenRenderbuffers(1, &p.colour);
+        glGenRenderbuffers(1, &p.depth);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, p.framebuffer);
+    if (w == p.framebuffer_w && h == p.framebuffer_h) return;
+    // RGB, as the canvas: the view cache copies from it and a PNG reads it back opaque.
+    glBindRenderbuffer(GL_RENDERBUFFER, p.colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGB8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, p.depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, p.colour);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, p.depth);
+    p.framebuffer_w = w;
+    p.framebuffer_h = h;
+    p.app->invalidate();  // its pixels are new
+}
+
+void blit_to_canvas(int w, int h) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glDisable(GL_SCISSOR_TEST);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, page().framebuffer);
+}
+
 void tick() {
     Page& p = page();
     fit_canvas();
     const bool busy = p.input || p.quiet < 2 || p.app->settling() || p.app->animating();
-    if (!busy) return;
+    if (!busy) return;  // settled: no more animation frames until something happens
     p.input = false;
     int fb_w = 1, fb_h = 1;
     glfwGetFramebufferSize(p.win, &fb_w, &fb_h);
-    ImGui_ImplGlfw_NewFrame();
+    if (p.present == Present::Blit) bind_kept_framebuffer(fb_w, fb_h);
     bool drew = false;
-    try {
-        drew = p.app->frame(fb_w, fb_h);
-    } catch (const std::exception& e) {
-        // What the desktop reports on its terminal and exits for: the page can only say so.
-        emscripten_log(EM_LOG_ERROR, "gltutor: error: %s", e.what());
+    // A build whose input changed the scene (a drag, a key) drew the new views beside the
+    // code as it was before the change (ImGui lays out a frame before it learns the edit):
+    // it is built again at once, so that one animation frame shows the edit whole, code and
+    // views, instead of two. So too while a window appears (measured unseen first).
+    for (int build = 0; build < 3; ++build) {
+        const Tutor tutor = p.app->tutor();
+        const Scene scene = p.app->active().scene();
+        ImGui_ImplGlfw_NewFrame();
+        ImGuiIO& io = ImGui::GetIO();
+        io.DeltaTime = std::max(io.DeltaTime, 1e-4f);  // ImGui needs time to pass between builds
+        try {
+            drew = p.app->frame(fb_w, fb_h) || drew;
+        } catch (const std::exception& e) {
+            // What the desktop reports on its terminal and exits for: the page can only say so.
+            emscripten_log(EM_LOG_ERROR, "gltutor: error: %s", e.what());
+            break;
+        }
+        ++p.builds;
+        if (p.app->tutor() == tutor && p.app->active().scene() == scene && !p.app->settling()) break;
     }
+    if (drew && p.present == Present::Blit) blit_to_canvas(fb_w, fb_h);
     release_held_keys();
     p.quiet = drew ? 0 : p.quiet + 1;
     if (drew && ++p.frames == 1) js_first_frame();
@@ -227,6 +332,7 @@ void tick() {
     if (rq.toggle_fullscreen) js_toggle_fullscreen();
     // rq.quit: a page cannot close its tab; Esc has done its other work (closing a dialog).
     keep_session(false);
+    if (p.input || p.quiet < 2 || p.app->settling() || p.app->animating()) request_frame();
 }
 
 const char* clipboard_get(void*) { return page().clipboard.c_str(); }
@@ -280,6 +386,10 @@ ui::AppOptions options_from_page(int argc, char** argv) {
             fresh = v == "1";
         } else if (k == "model") {
             ao.model = v;
+        } else if (k == "present") {
+            if (v == "preserve") page().present = Present::Preserve;
+            if (v == "blit") page().present = Present::Blit;
+            if (v == "whole") page().present = Present::Whole;
         }
     }
     if (!fresh) {
@@ -296,6 +406,7 @@ ui::AppOptions options_from_page(int argc, char** argv) {
         }
     }
     ao.skip_unchanged_frames = true;
+    ao.preserved_framebuffer = page().present != Present::Whole;
     ao.file_written = [](const std::string& path) {
         if (!page().quiet_saves.erase(path)) js_download(path.c_str());
     };
@@ -338,6 +449,9 @@ EMSCRIPTEN_KEEPALIVE void gltutor_save_png(const char* path, int whole_window) {
 // Text pasted into the page (the browser's paste event): what ImGui's Ctrl+V pastes.
 EMSCRIPTEN_KEEPALIVE void gltutor_paste(const char* text) { gt::page().clipboard = text; }
 
+// Frames built so far (drawn or found unchanged): a page that sleeps builds none.
+EMSCRIPTEN_KEEPALIVE int gltutor_builds() { return gt::page().builds; }
+
 // The page is being hidden or closed: keep the session now.
 EMSCRIPTEN_KEEPALIVE void gltutor_page_hidden() { gt::keep_session(true); }
 
@@ -350,6 +464,7 @@ int main(int argc, char** argv) {
         emscripten_log(EM_LOG_ERROR, "gltutor: error: GLFW did not start");
         return 1;
     }
+    js_stop_gamepad_polling();
     Page& p = page();
     ui::AppOptions ao = options_from_page(argc, argv);
     glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
@@ -357,6 +472,10 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
     glfwWindowHint(GLFW_ALPHA_BITS, 0);  // an opaque canvas: ImGui's blending must not show the page
     glfwWindowHint(GLFW_STENCIL_BITS, 0);
+    if (!js_make_context(p.present == Present::Preserve)) {
+        emscripten_log(EM_LOG_ERROR, "gltutor: error: this browser offers no WebGL 2");
+        return 1;
+    }
     double css_w = 1280, css_h = 800;
     emscripten_get_element_css_size("#canvas", &css_w, &css_h);
     p.win = glfwCreateWindow(static_cast<int>(css_w), static_cast<int>(css_h), "gltutor", nullptr, nullptr);
@@ -381,7 +500,14 @@ int main(int argc, char** argv) {
     io.GetClipboardTextFn = clipboard_get;  // emscripten's GLFW has no clipboard
     io.SetClipboardTextFn = clipboard_set;
 
+    // A resize of the page (or fullscreen) changes the canvas's size: the next frame fits it.
+    emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, false,
+                                   [](int, const EmscriptenUiEvent*, void*) -> EM_BOOL {
+                                       note_input();
+                                       return EM_FALSE;
+                                   });
+
     p.app = std::make_unique<ui::TutorApp>(ao);
-    emscripten_set_main_loop(tick, 0, false);
+    request_frame();
     return 0;
 }

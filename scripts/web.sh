@@ -61,5 +61,5 @@ werror=OFF
 [[ -n ${CI:-} ]] && werror=ON  # as scripts/build.sh: CI treats the page's warnings as errors too
 emcmake cmake -S . -B build-web -DCMAKE_BUILD_TYPE=Release -DGLTUTOR_IMGUI_SOURCE_DIR="$imgui" \
   -DGLTUTOR_WERROR=$werror >/dev/null
-cmake --build build-web -j"$(nproc)"
+cmake --build build-web -j"${GLTUTOR_WEB_JOBS:-$(nproc)}"
 ls -l build-web/gltutor.{html,js,wasm,data} | awk '{print $5, $9}'

@@ -35,11 +35,13 @@ void ViewCache::store(const ViewKey& key) {
 
 void ViewCache::draw() {
     const Viewport& vp = key_.viewport;
+    GLint drawing_from = 0;  // the frame's framebuffer: the canvas's, or one the page keeps
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &drawing_from);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
     glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
     glBlitFramebuffer(0, 0, vp.width, vp.height, vp.x, vp.y, vp.x + vp.width, vp.y + vp.height, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(drawing_from));
     ++reuses;
 }
 
