@@ -253,6 +253,29 @@ TEST(UiShaderVersion, CommentsAreDrawnInTheirOwnColourInBothModes) {
     }
 }
 
+// A drag holds the fade: between two moves (a slow machine, a pause) the dragged line stays lit
+// and the tutor asks for no frames; after the release it fades.
+TEST(UiAllCode, DragHoldsTheChangedLinesFade) {
+    UiHarness ui(1280, 800);
+    ui.frames(70);
+    const ui::SpanHit se = ui.span("material.front.shininess", 0);
+    const ImVec2 at = UiHarness::centre(se.rect);
+    ui.move(at);
+    ui.button(true);
+    ui.move(ImVec2(at.x, at.y - 8));
+    ui.move(ImVec2(at.x, at.y - 16));
+    const size_t se_line = line_of(layout(ui)["code"], "GLfloat material_Se");
+    ASSERT_NE(se_line, std::string::npos);
+    EXPECT_FALSE(ui.app().wants_more_frames()) << "a drag holding still needs no frames";
+    ui.frames(90);  // well over the second a fade lasts
+    EXPECT_EQ(layout(ui)["line_highlights"][se_line].get<float>(), 1.0f) << "the fade holds during the drag";
+    ui.button(false);
+    EXPECT_TRUE(ui.app().wants_more_frames()) << "the fade starts at the release";
+    ui.frames(90);
+    EXPECT_EQ(layout(ui)["line_highlights"][se_line].get<float>(), 0.0f);
+    EXPECT_FALSE(ui.app().wants_more_frames());
+}
+
 TEST(UiAllCode, ChangedLinesAreHighlightedAndFadeWithinASecond) {
     UiHarness ui(1280, 800);
     ui.frames(70);

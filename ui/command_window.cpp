@@ -86,6 +86,10 @@ void CommandWindow::cancel(Editor& ed) {
 // inserted line from marking every line below it.
 void CommandWindow::track_changed_lines(const std::string& text, const std::string& context, double now) {
     constexpr double kNever = -1e30;
+    // The fade holds while a number is dragged: the dragged line stays lit (each move changes
+    // it anyway), and the frames between two moves have nothing to draw; it fades after.
+    if (dragging())
+        for (double& t : changed_at_) t += now - now_;
     std::vector<std::string> lines;
     for (const Line& l : split_lines(text)) lines.push_back(text.substr(l.begin, l.end - l.begin));
     std::vector<double> changed(lines.size(), kNever);
@@ -125,7 +129,7 @@ std::vector<float> CommandWindow::line_highlights() const {
 }
 
 bool CommandWindow::highlighting() const {
-    return std::any_of(changed_at_.begin(), changed_at_.end(),
+    return !dragging() && std::any_of(changed_at_.begin(), changed_at_.end(),
                        [&](double t) { return now_ - t < kHighlightSeconds; });
 }
 

@@ -62,12 +62,14 @@ public:
     // Ends any drag, typing or picker (tutor switch, reset).
     void cancel(Editor& ed);
 
-    // Lines whose text changed recently fade from highlighted to plain over this long.
+    // Lines whose text changed recently fade from highlighted to plain over this long (the
+    // fade holds while a number is dragged).
     static constexpr double kHighlightSeconds = 1.0;
     static constexpr double kHighlightSteps = 16;
     // The highlight strength of each line drawn last frame, 0 (none) to 1 (just changed).
     std::vector<float> line_highlights() const;
     // True while a highlight is fading: the platform must keep drawing frames until it is gone.
+    // False during a drag, whose fade holds.
     bool highlighting() const;
 
 private:
