@@ -293,6 +293,15 @@ struct Gl33Renderer::MeshBuffers {
 struct Gl33Renderer::Gpu {
     GLuint program = 0;
     std::unique_ptr<Locations> u;
+    // The same program with per_pixel a constant false, drawn whenever per_pixel is off (see
+    // ready()); 0 when the sources do not declare it as gl33_lighting_source() does.
+    GLuint per_vertex = 0;
+    std::unique_ptr<Locations> per_vertex_u;
+    void drop_per_vertex() {
+        if (per_vertex) glDeleteProgram(per_vertex);
+        per_vertex = 0;
+        per_vertex_u.reset();
+    }
     std::map<std::string, MeshBuffers> meshes;
     // The overlay's program and its one streamed buffer; built with the main program.
     GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
@@ -320,6 +329,7 @@ void delete_programs(GLuint& program, GLuint& overlay) {
 
 void Gl33Renderer::set_sources(std::string vertex, std::string fragment) {
     delete_programs(gpu_->program, gpu_->overlay);
+    gpu_->drop_per_vertex();
     gpu_->u.reset();
     tried_ = false;
     vs_ = std::move(vertex);
@@ -335,6 +345,7 @@ void Gl33Renderer::clear_cache() {
     }
     gpu_->meshes.clear();
     delete_programs(gpu_->program, gpu_->overlay);
+    gpu_->drop_per_vertex();
     if (gpu_->overlay_vao) glDeleteVertexArrays(1, &gpu_->overlay_vao);
     if (gpu_->overlay_vbo) glDeleteBuffers(1, &gpu_->overlay_vbo);
     gpu_->overlay_vao = gpu_->overlay_vbo = 0;
@@ -350,6 +361,21 @@ bool Gl33Renderer::ready() {
         log_ = b.log;
         gpu_->program = b.program;
         if (b.program) gpu_->u = std::make_unique<Locations>(b.program);
+        // Software GL (SwiftShader, the browser's WebGL without a GPU) runs both sides of a
+        // branch on a uniform for every vertex and pixel, so a program that can light per pixel
+        // pays for the per-pixel equation at every pixel even when per_pixel is off (a drag on
+        // the web page: 67 ms of its GPU process per move, 7 ms without). The same sources with
+        // per_pixel declared a constant false draw the Gouraud pictures; one line differs.
+        const std::string decl = "uniform bool  per_pixel;", constant = "const bool    per_pixel = false;";
+        std::string pv_vs = vs_, pv_fs = fs_;
+        const size_t at_vs = pv_vs.find(decl), at_fs = pv_fs.find(decl);
+        if (b.program && at_vs != std::string::npos && at_fs != std::string::npos) {
+            pv_vs.replace(at_vs, decl.size(), constant);
+            pv_fs.replace(at_fs, decl.size(), constant);
+            const ShaderBuild pv = build_program(pv_vs, pv_fs);
+            gpu_->per_vertex = pv.program;  // else the full program draws everything
+            if (pv.program) gpu_->per_vertex_u = std::make_unique<Locations>(pv.program);
+        }
         // The overlay takes the main program's version line (and precision statements).
         const std::string header = vs_.substr(0, vs_.find(gl33_lighting_source()));
         const ShaderBuild o = build_program(header + overlay_vertex_main(), header + overlay_fragment_main());
@@ -401,9 +427,10 @@ const Mesh& Gl33Renderer::mesh(const ModelChoice& m) { return buffers(m).mesh; }
 void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuffers& mb,
                        std::optional<glm::mat4> modelview_base, const glm::mat4* projection, bool draw_model) {
     const bool obj_materials = draws_obj_materials(s);
-    glUseProgram(gpu_->program);
+    GLuint in_use = gpu_->program;
+    glUseProgram(in_use);
     glBindVertexArray(mb.vao);
-    const Locations& u = *gpu_->u;
+    const Locations* u = gpu_->u.get();
     GLenum polygon_mode = GL_FILL;
     GlStateTracker t(modelview_base);
     if (projection) t.load_projection(*projection);
@@ -431,7 +458,13 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
             break;
         case GlFn::DrawModel: {
             if (!draw_model) break;
-            upload(u, t.state());
+            // Every uniform is uploaded at each draw, so either program can draw it.
+            const bool per_vertex = !t.state().per_pixel && gpu_->per_vertex;
+            if (const GLuint p = per_vertex ? gpu_->per_vertex : gpu_->program; p != in_use) {
+                glUseProgram(in_use = p);
+                u = per_vertex ? gpu_->per_vertex_u.get() : gpu_->u.get();
+            }
+            upload(*u, t.state());
             const bool edges = !polygon_mode_ && polygon_mode == GL_LINE;
             if (edges && !mb.edges) {
                 std::vector<uint32_t> e;
@@ -451,7 +484,7 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
                 // An OBJ group's material changes the current material, as glMaterialfv would.
                 if (obj_materials && g.material) {
                     t.set_material(GL_FRONT_AND_BACK, *g.material);
-                    upload_materials(u, t.state());
+                    upload_materials(*u, t.state());
                 }
                 const size_t first = edges ? 2 * size_t{g.first_index} : g.first_index;
                 const GLsizei count = static_cast<GLsizei>(edges ? 2 * g.index_count : g.index_count);
