@@ -2,14 +2,21 @@
 // and writes what it saw for the C++ test (tests/test_web.cpp) to check against `gltutor render`
 // and `gltutor export`.
 //
-//   node page_test.mjs BUILD_WEB_DIR WORK_DIR [--measure] [--screenshots]
+//   node page_test.mjs BUILD_WEB_DIR WORK_DIR [--measure] [--screenshots] [--measure-only]
+//                      [--baseline=OTHER_BUILD_WEB_DIR] [--variant=LABEL:QUERY]... [--rounds=N]
 //
 // WORK_DIR/states/*.json: states to open in the page (as the file chooser does); for each, the
 // page's screen view is saved as a PNG (as F12 does) into WORK_DIR/page/NAME.png, with the
 // layout it was drawn in (NAME.layout.json). Then, on the default lightmaterial state: a drag on
 // a number (drag.json, drag_before.png, drag_after.png) and Ctrl+C (copied.c, what reached the
-// system clipboard). --measure: time to first frame and CPU per drag event (measure.json).
-// --screenshots: both tutors, normal and lecture mode (WORK_DIR/screenshots/).
+// system clipboard). --measure: at 1280x800, the CPU of every Chromium process while the page
+// is idle, per pointer move over the command window's empty part (a hover) and per move of a
+// drag on material_Kd[0], each move followed by one animation frame, and frames drawn per move,
+// beside a blank page and an empty requestAnimationFrame loop (measure.json, and a table on
+// standard output). --baseline=DIR measures another build of the page in the same run, rounds
+// alternating (the "before" of a change); --variant=LABEL:QUERY this build again with more of
+// the address (say present=blit); --measure-only skips the tests. --screenshots: both tutors,
+// normal and lecture mode (WORK_DIR/screenshots/).
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -19,13 +26,33 @@ const [buildDir, workDir, ...flags] = process.argv.slice(2);
 const here = path.dirname(new URL(import.meta.url).pathname);
 const badObj = path.join(here, '../data/bad_obj/index-out-of-range.obj');
 const goodObj = ['al.obj', 'al.mtl'].map((f) => path.join(here, '../../data/models', f));
-const measure = flags.includes('--measure');
+const measureOnly = flags.includes('--measure-only');
+const measure = measureOnly || flags.includes('--measure');
+const flagValue = (name) => flags.filter((f) => f.startsWith(name + '=')).map((f) => f.slice(name.length + 1));
+const baselineDir = flagValue('--baseline')[0];
+const rounds = Number(flagValue('--rounds')[0] || 3);
 const screenshots = flags.includes('--screenshots');
 const deadline = 120000;  // generous: CI's machine is busy; every wait is for an event
 
 const types = {'.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm'};
+// The measurements' references: a blank page, and one that does nothing in every animation frame.
+const referencePages = {
+  '/blank.html': '<!doctype html><title>blank</title>',
+  '/raf.html': '<!doctype html><title>raf</title><script>const f = () => requestAnimationFrame(f); f();</script>',
+};
 const server = http.createServer((req, res) => {
-  const file = path.join(buildDir, path.normalize(new URL(req.url, 'http://page').pathname));
+  let url = path.normalize(new URL(req.url, 'http://page').pathname);
+  if (referencePages[url]) {
+    res.writeHead(200, {'Content-Type': 'text/html'});
+    res.end(referencePages[url]);
+    return;
+  }
+  let root = buildDir;
+  if (baselineDir && url.startsWith('/baseline/')) {  // the other build measured beside this one
+    root = baselineDir;
+    url = url.slice('/baseline'.length);
+  }
+  const file = path.join(root, url);
   fs.readFile(file, (err, data) => {
     if (err) {
       res.writeHead(404);
@@ -68,9 +95,9 @@ const fail = (what) => {
   process.exit(1);
 };
 
-async function load(query) {
+async function load(query, dir = '') {
   const t0 = Date.now();
-  await page.goto(`${origin}/gltutor.html?${query}`);
+  await page.goto(`${origin}${dir}/gltutor.html?${query}`);
   await page.waitForFunction(() => window.Module && Module.firstFrameTime, {timeout: deadline})
       .catch(() => fail('no first frame'));
   return {wall_ms: Date.now() - t0, page_ms: await page.evaluate(() => Module.firstFrameTime)};
@@ -104,177 +131,277 @@ async function save_screen(name) {
 const span = (l, p, c) => l.spans.find((s) => s.path === p && s.component === c);
 const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
 
-const first = await load('fresh=1');
-await settled();
-
-// ---- states opened as the file chooser opens them -------------------------------------------
-const statesDir = path.join(workDir, 'states');
-for (const f of fs.existsSync(statesDir) ? fs.readdirSync(statesDir).sort() : []) {
-  const name = path.basename(f, '.json');
-  const text = fs.readFileSync(path.join(statesDir, f), 'utf8');
-  await page.evaluate((n, t) => {
-    try { Module.FS.mkdir('/uploads'); } catch (e) {}
-    Module.FS.writeFile('/uploads/' + n + '.json', t);
-    Module.ccall('gltutor_open', null, ['string'], ['/uploads/' + n + '.json']);
-  }, name, text);
+if (!measureOnly) {
+  await load('fresh=1');
   await settled();
-  const l = await layout();
-  if (l.status_is_error) fail(`${name}: ${l.status}`);
-  await save_screen(name);
-}
 
-// ---- a drag on a number, and Ctrl+C -------------------------------------------------------
-await load('fresh=1');
-await settled();
-let l = await layout();
-const kd = span(l, 'material.front.diffuse', 0);
-if (!kd) fail('no material.front.diffuse span: ' + JSON.stringify(l.spans.slice(0, 3)));
-await save_screen('drag_before');
-const [x, y] = centre(kd.rect);
-await page.mouse.move(x, y);
-await settled();
-await page.mouse.down();
-await settled();  // the frame that sees the press starts the drag
-for (let d = 10; d <= 60; d += 10) {
-  await page.mouse.move(x + d, y);
-  await settled();
-}
-await page.mouse.up();
-await settled();
-l = await layout();
-const after = span(l, 'material.front.diffuse', 0);
-await save_screen('drag_after');
-fs.writeFileSync(path.join(out, 'drag.json'), JSON.stringify({
-  before: kd.text, after: after.text, undo_depth: l.undo_depth, state: await state(),
-}));
-
-await page.keyboard.down('Control');
-await page.keyboard.press('c');
-await page.keyboard.up('Control');
-await page.waitForFunction(() => Module.lastCopied, {timeout: deadline}).catch(() => fail('Ctrl+C copied nothing'));
-const copied = await page.evaluate(() => navigator.clipboard.readText());
-fs.writeFileSync(path.join(out, 'copied.c'), copied);
-fs.writeFileSync(path.join(out, 'copied.json'), JSON.stringify({screen: (await layout()).screen, state: await state()}));
-
-// ---- downloads: what F12, Ctrl+E and Ctrl+S save, each after its dialog -------------------
-const downloaded = async (re) => {
-  const start = Date.now();
-  for (;;) {
-    const f = fs.readdirSync(downloads).find((n) => re.test(n) && !n.endsWith('.crdownload'));
-    if (f) return f;
-    if (Date.now() - start > deadline) fail('no download like ' + re + '; the page says: ' + (await layout()).status);
-    await new Promise((r) => setTimeout(r, 200));
+  // ---- states opened as the file chooser opens them -------------------------------------------
+  const statesDir = path.join(workDir, 'states');
+  for (const f of fs.existsSync(statesDir) ? fs.readdirSync(statesDir).sort() : []) {
+    const name = path.basename(f, '.json');
+    const text = fs.readFileSync(path.join(statesDir, f), 'utf8');
+    await page.evaluate((n, t) => {
+      try { Module.FS.mkdir('/uploads'); } catch (e) {}
+      Module.FS.writeFile('/uploads/' + n + '.json', t);
+      Module.ccall('gltutor_open', null, ['string'], ['/uploads/' + n + '.json']);
+    }, name, text);
+    await settled();
+    const l = await layout();
+    if (l.status_is_error) fail(`${name}: ${l.status}`);
+    await save_screen(name);
   }
-};
-const chord = async (mod, key) => {
-  if (mod) await page.keyboard.down(mod);
-  await page.keyboard.press(key);
-  if (mod) await page.keyboard.up(mod);
-};
-const saved = {};
-for (const [mod, key, title, re] of [[null, 'F12', 'Save screen view', /^gltutor-screen-\d+\.png$/],
-                                     ['Control', 'e', 'Export', /\.c$/], ['Control', 's', 'Save session', /\.json$/]]) {
-  await chord(mod, key);
-  // The dialog, with its file name field taking the keys (as the desktop's test waits).
-  await page.waitForFunction((t) => {
-    const j = JSON.parse(Module.ccall('gltutor_layout_json', 'string', [], []));
-    return j.dialog.startsWith(t) && j.text_input;
-  }, {timeout: deadline}, title).catch(() => fail(key + ' opened no dialog'));
+
+  // ---- a drag on a number, and Ctrl+C -------------------------------------------------------
+  await load('fresh=1');
   await settled();
-  await page.keyboard.press('Enter');
-  saved[key] = await downloaded(re);
+  let l = await layout();
+  const kd = span(l, 'material.front.diffuse', 0);
+  if (!kd) fail('no material.front.diffuse span: ' + JSON.stringify(l.spans.slice(0, 3)));
+  await save_screen('drag_before');
+  const [x, y] = centre(kd.rect);
+  await page.mouse.move(x, y);
   await settled();
+  await page.mouse.down();
+  await settled();  // the frame that sees the press starts the drag
+  for (let d = 10; d <= 60; d += 10) {
+    await page.mouse.move(x + d, y);
+    await settled();
+  }
+  await page.mouse.up();
+  await settled();
+  l = await layout();
+  const after = span(l, 'material.front.diffuse', 0);
+  await save_screen('drag_after');
+  fs.writeFileSync(path.join(out, 'drag.json'), JSON.stringify({
+    before: kd.text, after: after.text, undo_depth: l.undo_depth, state: await state(),
+  }));
+
+  await page.keyboard.down('Control');
+  await page.keyboard.press('c');
+  await page.keyboard.up('Control');
+  await page.waitForFunction(() => Module.lastCopied, {timeout: deadline}).catch(() => fail('Ctrl+C copied nothing'));
+  const copied = await page.evaluate(() => navigator.clipboard.readText());
+  fs.writeFileSync(path.join(out, 'copied.c'), copied);
+  fs.writeFileSync(path.join(out, 'copied.json'), JSON.stringify({screen: (await layout()).screen, state: await state()}));
+
+  // ---- downloads: what F12, Ctrl+E and Ctrl+S save, each after its dialog -------------------
+  const downloaded = async (re) => {
+    const start = Date.now();
+    for (;;) {
+      const f = fs.readdirSync(downloads).find((n) => re.test(n) && !n.endsWith('.crdownload'));
+      if (f) return f;
+      if (Date.now() - start > deadline) fail('no download like ' + re + '; the page says: ' + (await layout()).status);
+      await new Promise((r) => setTimeout(r, 200));
+    }
+  };
+  const chord = async (mod, key) => {
+    if (mod) await page.keyboard.down(mod);
+    await page.keyboard.press(key);
+    if (mod) await page.keyboard.up(mod);
+  };
+  const saved = {};
+  for (const [mod, key, title, re] of [[null, 'F12', 'Save screen view', /^gltutor-screen-\d+\.png$/],
+                                       ['Control', 'e', 'Export', /\.c$/], ['Control', 's', 'Save session', /\.json$/]]) {
+    await chord(mod, key);
+    // The dialog, with its file name field taking the keys (as the desktop's test waits).
+    await page.waitForFunction((t) => {
+      const j = JSON.parse(Module.ccall('gltutor_layout_json', 'string', [], []));
+      return j.dialog.startsWith(t) && j.text_input;
+    }, {timeout: deadline}, title).catch(() => fail(key + ' opened no dialog'));
+    await settled();
+    await page.keyboard.press('Enter');
+    saved[key] = await downloaded(re);
+    await settled();
+  }
+  fs.writeFileSync(path.join(out, 'downloads.json'), JSON.stringify(saved));
+
+  // ---- bad input and the file chooser ----------------------------------------------------------
+  const before = JSON.stringify(await state());
+  await page.evaluate(() => {
+    try { Module.FS.mkdir('/uploads'); } catch (e) {}
+    Module.FS.writeFile('/uploads/broken.json', '{"tutor": "lightmaterial", "material": {"front": {"diffuse": [0.5, 2');
+    Module.ccall('gltutor_open', null, ['string'], ['/uploads/broken.json']);
+  });
+  await settled();
+  l = await layout();
+  const bad_state = {status: l.status, error: l.status_is_error, unchanged: JSON.stringify(await state()) === before};
+  // The file chooser reads the file, then opens it: wait for what it says.
+  const status_after = async (prev) => {
+    await page.waitForFunction((p) => JSON.parse(Module.ccall('gltutor_layout_json', 'string', [], [])).status !== p,
+                               {timeout: deadline}, prev).catch(() => fail('the file chooser opened nothing'));
+    await settled();
+  };
+  let prev = l.status;
+  await (await page.$('#gltutor-open')).uploadFile(badObj);
+  await status_after(prev);
+  l = await layout();
+  const bad_obj = {status: l.status, error: l.status_is_error, unchanged: JSON.stringify(await state()) === before};
+  fs.writeFileSync(path.join(out, 'bad_input.json'), JSON.stringify({bad_state, bad_obj}));
+
+  // ---- the session comes back on the next visit ------------------------------------------------
+  await page.evaluate(() => Module.ccall('gltutor_page_hidden', null, [], []));
+  const kept = await state();
+  await load('');
+  await settled();
+  fs.writeFileSync(path.join(out, 'restored.json'), JSON.stringify({kept, restored: await state()}));
+
+  // ---- an OBJ with its MTL, chosen with the browser's file chooser -----------------------------
+  await (await page.$('#gltutor-open')).uploadFile(...goodObj);
+  await page.waitForFunction(() => JSON.parse(Module.ccall('gltutor_state_json', 'string', [], [])).model.name.includes('uploads'),
+                             {timeout: deadline}).catch(() => fail('the chosen OBJ did not open'));
+  await settled();
+  l = await layout();
+  const good_obj = {status: l.status, error: l.status_is_error, model: (await state()).model};
+  fs.writeFileSync(path.join(out, 'good_obj.json'), JSON.stringify(good_obj));
 }
-fs.writeFileSync(path.join(out, 'downloads.json'), JSON.stringify(saved));
-
-// ---- bad input and the file chooser ----------------------------------------------------------
-const before = JSON.stringify(await state());
-await page.evaluate(() => {
-  try { Module.FS.mkdir('/uploads'); } catch (e) {}
-  Module.FS.writeFile('/uploads/broken.json', '{"tutor": "lightmaterial", "material": {"front": {"diffuse": [0.5, 2');
-  Module.ccall('gltutor_open', null, ['string'], ['/uploads/broken.json']);
-});
-await settled();
-l = await layout();
-const bad_state = {status: l.status, error: l.status_is_error, unchanged: JSON.stringify(await state()) === before};
-// The file chooser reads the file, then opens it: wait for what it says.
-const status_after = async (prev) => {
-  await page.waitForFunction((p) => JSON.parse(Module.ccall('gltutor_layout_json', 'string', [], [])).status !== p,
-                             {timeout: deadline}, prev).catch(() => fail('the file chooser opened nothing'));
-  await settled();
-};
-let prev = l.status;
-await (await page.$('#gltutor-open')).uploadFile(badObj);
-await status_after(prev);
-l = await layout();
-const bad_obj = {status: l.status, error: l.status_is_error, unchanged: JSON.stringify(await state()) === before};
-fs.writeFileSync(path.join(out, 'bad_input.json'), JSON.stringify({bad_state, bad_obj}));
-
-// ---- the session comes back on the next visit ------------------------------------------------
-await page.evaluate(() => Module.ccall('gltutor_page_hidden', null, [], []));
-const kept = await state();
-await load('');
-await settled();
-fs.writeFileSync(path.join(out, 'restored.json'), JSON.stringify({kept, restored: await state()}));
-
-// ---- an OBJ with its MTL, chosen with the browser's file chooser -----------------------------
-await (await page.$('#gltutor-open')).uploadFile(...goodObj);
-await page.waitForFunction(() => JSON.parse(Module.ccall('gltutor_state_json', 'string', [], [])).model.name.includes('uploads'),
-                           {timeout: deadline}).catch(() => fail('the chosen OBJ did not open'));
-await settled();
-l = await layout();
-const good_obj = {status: l.status, error: l.status_is_error, model: (await state()).model};
-fs.writeFileSync(path.join(out, 'good_obj.json'), JSON.stringify(good_obj));
 
 // ---- measurements ---------------------------------------------------------------------------
 if (measure) {
-  // CPU per drag event, as the desktop's is measured: every Chromium process's CPU time
-  // (renderer, GPU and browser, from /proc) over a drag of many small moves, each followed by
-  // the frame it causes.
-  const pids = () => {
-    const root = browser.process().pid;
+  // The CPU of every Chromium process (browser, renderer, GPU: software WebGL runs in the last),
+  // from /proc, in ms, by process type.
+  const processes = () => {
+    const root = String(browser.process().pid);
     const all = fs.readdirSync('/proc').filter((p) => /^\d+$/.test(p));
     const parent = {};
     for (const p of all) {
       try { parent[p] = fs.readFileSync(`/proc/${p}/stat`, 'utf8').split(') ')[1].split(' ')[1]; } catch (e) {}
     }
-    const mine = new Set([String(root)]);
+    const mine = new Set([root]);
     for (let grew = true; grew;) {
       grew = false;
       for (const p of all) if (!mine.has(p) && mine.has(parent[p])) { mine.add(p); grew = true; }
     }
     return [...mine];
   };
-  const cpu_ms = () => pids().reduce((sum, p) => {
+  const kind = (p) => {
     try {
-      const f = fs.readFileSync(`/proc/${p}/stat`, 'utf8').split(') ')[1].split(' ');
-      return sum + (Number(f[11]) + Number(f[12])) * 10;  // utime + stime, in 10 ms ticks
-    } catch (e) { return sum; }
-  }, 0);
-  const runs = [];
-  for (let run = 0; run < 3; ++run) {
-    await load('fresh=1');
+      const m = fs.readFileSync(`/proc/${p}/cmdline`, 'utf8').match(/--type=([a-z-]+)/);
+      return m ? (m[1] === 'gpu-process' ? 'gpu' : m[1]) : 'browser';
+    } catch (e) { return 'gone'; }
+  };
+  const cpu = () => {
+    const by = {all: 0};
+    for (const p of processes()) {
+      try {
+        const f = fs.readFileSync(`/proc/${p}/stat`, 'utf8').split(') ')[1].split(' ');
+        const ms = (Number(f[11]) + Number(f[12])) * 10;  // utime + stime, in 10 ms ticks
+        const k = kind(p);
+        by[k] = (by[k] || 0) + ms;
+        by.all += ms;
+      } catch (e) {}
+    }
+    return by;
+  };
+  const diff = (a, b, per) => {
+    const d = {};
+    for (const k of new Set([...Object.keys(a), ...Object.keys(b)])) d[k] = ((b[k] || 0) - (a[k] || 0)) / per;
+    return d;
+  };
+  const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+  const animationFrame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+  const idleSeconds = 6, moves = 150;
+
+  // Cores used while nothing happens, after the page has settled.
+  async function idle(reference = false) {
+    const count = () => (reference ? 0 : frames());
+    await sleep(1000);
+    const c0 = cpu(), f0 = await count(), t0 = Date.now();
+    await sleep(idleSeconds * 1000);
+    const c1 = cpu(), f1 = await count(), t1 = Date.now();
+    return {cores: diff(c0, c1, t1 - t0), frames: f1 - f0};
+  }
+  // Pointer moves to x +- 20 px, each followed by one animation frame: the CPU per move.
+  async function moveCost(x, y) {
+    const c0 = cpu(), f0 = await frames(), t0 = Date.now();
+    for (let i = 1; i <= moves; ++i) {
+      await page.mouse.move(x + (i % 40) - 20, y);
+      await animationFrame();
+    }
+    const c1 = cpu(), f1 = await frames(), t1 = Date.now();
+    return {ms_per_move: diff(c0, c1, moves), frames_per_move: (f1 - f0) / moves, wall_ms_per_move: (t1 - t0) / moves};
+  }
+  async function measurePage(dir, query) {
+    const first_frame = await load('fresh=1' + query, dir);
     await settled();
-    l = await layout();
+    const idle_cost = await idle();
+    const l = await layout();
+    // The command window's empty part: below its last line of code, clear of the help line.
+    const c = l.command;
+    const codeBottom = Math.max(...l.spans.filter((s) => s.rect[0] >= c[0] && s.rect[0] < c[0] + c[2])
+                                        .map((s) => s.rect[1] + s.rect[3]));
+    const hy = Math.min(codeBottom + 60, codeBottom + (c[1] + c[3] - codeBottom) / 2);
+    const hover = await moveCost(c[0] + c[2] / 2, hy);
+    await settled();
     const s = span(l, 'material.front.diffuse', 0);
     const [sx, sy] = centre(s.rect);
     await page.mouse.move(sx, sy);
+    await settled();
     await page.mouse.down();
     await settled();
-    const events = 200;
-    const c0 = cpu_ms(), f0 = await frames(), t0 = Date.now();
-    for (let i = 1; i <= events; ++i) {
-      await page.mouse.move(sx + (i % 40) - 20, sy);
-      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
-    }
-    const c1 = cpu_ms(), f1 = await frames(), t1 = Date.now();
+    const drag = await moveCost(sx, sy);
     await page.mouse.up();
-    runs.push({cpu_ms_per_event: (c1 - c0) / events, frames: f1 - f0, events, seconds: (t1 - t0) / 1000});
+    await settled();
+    return {first_frame, idle: idle_cost, hover, drag};
   }
+  async function measureReference(file) {
+    await page.goto(`${origin}/${file}`);
+    return (await idle(true)).cores.all;
+  }
+
+  const pages = [];
+  if (baselineDir) pages.push({label: 'before', dir: '/baseline', query: ''});
+  pages.push({label: baselineDir ? 'after' : 'page', dir: '', query: ''});
+  for (const v of flagValue('--variant')) {
+    const [label, query] = [v.slice(0, v.indexOf(':')), v.slice(v.indexOf(':') + 1)];
+    pages.push({label, dir: '', query: '&' + query});
+  }
+  const results = Object.fromEntries(pages.map((p) => [p.label, []]));
+  const reference = {blank: [], raf: []};
+  for (let round = 0; round < rounds; ++round) {
+    reference.blank.push(await measureReference('blank.html'));
+    reference.raf.push(await measureReference('raf.html'));
+    for (const p of pages) results[p.label].push(await measurePage(p.dir, p.query));
+  }
+  const median = (xs) => {
+    const s = [...xs].sort((a, b) => a - b);
+    return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+  };
+  const rows = [
+    ['idle, cores', (r) => r.idle.cores.all, 3],
+    ['  of which renderer', (r) => r.idle.cores.renderer || 0, 3],
+    ['  of which gpu', (r) => r.idle.cores.gpu || 0, 3],
+    ['idle, frames drawn', (r) => r.idle.frames, 0],
+    ['hover, ms per move', (r) => r.hover.ms_per_move.all, 1],
+    ['hover, frames per move', (r) => r.hover.frames_per_move, 2],
+    ['drag, ms per move', (r) => r.drag.ms_per_move.all, 1],
+    ['  of which renderer', (r) => r.drag.ms_per_move.renderer || 0, 1],
+    ['  of which gpu', (r) => r.drag.ms_per_move.gpu || 0, 1],
+    ['  of which browser', (r) => r.drag.ms_per_move.browser || 0, 1],
+    ['drag, frames per move', (r) => r.drag.frames_per_move, 2],
+    ['drag / hover', (r) => r.drag.ms_per_move.all / Math.max(r.hover.ms_per_move.all, 0.01), 2],
+    ['first frame, ms', (r) => r.first_frame.page_ms, 0],
+  ];
+  const medians = {};
+  let table = `page_test: measured at 1280x800, medians of ${rounds} rounds` +
+              (pages.length > 1 ? ' (the pages alternate in each round)' : '') + '\n';
+  table += 'page_test:   ' + ''.padEnd(24) + pages.map((p) => p.label.padStart(10)).join('') + '\n';
+  for (const [name, get, digits] of rows) {
+    table += 'page_test:   ' + name.padEnd(24);
+    for (const p of pages) {
+      const m = median(results[p.label].map(get));
+      (medians[p.label] = medians[p.label] || {})[name.trim()] = m;
+      table += m.toFixed(digits).padStart(10);
+    }
+    table += '\n';
+  }
+  table += `page_test:   references: a blank page idles at ${median(reference.blank).toFixed(3)} cores, ` +
+           `an empty requestAnimationFrame loop at ${median(reference.raf).toFixed(3)}\n`;
+  process.stdout.write(table);
   const sizes = {};
   for (const f of ['gltutor.html', 'gltutor.js', 'gltutor.wasm', 'gltutor.data'])
     sizes[f] = fs.statSync(path.join(buildDir, f)).size;
-  fs.writeFileSync(path.join(out, 'measure.json'), JSON.stringify({first_frame: first, drag: runs, sizes}, null, 1));
+  fs.writeFileSync(path.join(out, 'measure.json'),
+                   JSON.stringify({medians, runs: results, reference, sizes}, null, 1));
 }
 
 if (screenshots) {
