@@ -158,6 +158,14 @@ list(TRANSFORM GLTUTOR_MODEL_FILES PREPEND data/models/ OUTPUT_VARIABLE GLTUTOR_
 install(FILES ${GLTUTOR_MODEL_SOURCES} DESTINATION ${CMAKE_INSTALL_DATADIR}/gltutor/models)
 install(FILES data/gltutor.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES ${GLTUTOR_ICON} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
+# The web page, when one is built (scripts/package.sh builds it and names it here): its four
+# files, all a static web host needs, in share/gltutor/web.
+set(GLTUTOR_WEB_PAGE_DIR "" CACHE PATH "A built web page (scripts/web.sh's build-web/) to install in share/gltutor/web")
+if(GLTUTOR_WEB_PAGE_DIR)
+  set(GLTUTOR_WEB_PAGE_FILES gltutor.html gltutor.js gltutor.wasm gltutor.data)
+  list(TRANSFORM GLTUTOR_WEB_PAGE_FILES PREPEND ${GLTUTOR_WEB_PAGE_DIR}/)
+  install(FILES ${GLTUTOR_WEB_PAGE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/gltutor/web)
+endif()
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME gltutor)
