@@ -3,7 +3,7 @@
 // and `gltutor export`.
 //
 //   node page_test.mjs BUILD_WEB_DIR WORK_DIR [--measure] [--screenshots] [--measure-only]
-//                      [--baseline=OTHER_BUILD_WEB_DIR] [--variant=LABEL:QUERY]... [--rounds=N]
+//                      [--no-tests] [--baseline=OTHER_BUILD_WEB_DIR] [--variant=LABEL:QUERY]... [--rounds=N]
 //
 // WORK_DIR/states/*.json: states to open in the page (as the file chooser does); for each, the
 // page's screen view is saved as a PNG (as F12 does) into WORK_DIR/page/NAME.png, with the
@@ -15,7 +15,7 @@
 // beside a blank page and an empty requestAnimationFrame loop (measure.json, and a table on
 // standard output). --baseline=DIR measures another build of the page in the same run, rounds
 // alternating (the "before" of a change); --variant=LABEL:QUERY this build again with more of
-// the address (say present=blit); --measure-only skips the tests. --screenshots: both tutors,
+// the address (say present=blit); --no-tests skips the tests, --measure-only is both. --screenshots: both tutors,
 // normal and lecture mode (WORK_DIR/screenshots/).
 import fs from 'node:fs';
 import http from 'node:http';
@@ -27,6 +27,7 @@ const here = path.dirname(new URL(import.meta.url).pathname);
 const badObj = path.join(here, '../data/bad_obj/index-out-of-range.obj');
 const goodObj = ['al.obj', 'al.mtl'].map((f) => path.join(here, '../../data/models', f));
 const measureOnly = flags.includes('--measure-only');
+const noTests = measureOnly || flags.includes('--no-tests');
 const measure = measureOnly || flags.includes('--measure');
 const flagValue = (name) => flags.filter((f) => f.startsWith(name + '=')).map((f) => f.slice(name.length + 1));
 const baselineDir = flagValue('--baseline')[0];
@@ -131,7 +132,7 @@ async function save_screen(name) {
 const span = (l, p, c) => l.spans.find((s) => s.path === p && s.component === c);
 const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
 
-if (!measureOnly) {
+if (!noTests) {
   await load('fresh=1');
   await settled();
 
@@ -310,8 +311,15 @@ if (measure) {
     const c1 = cpu(), f1 = await count(), t1 = Date.now();
     return {cores: diff(c0, c1, t1 - t0), frames: f1 - f0};
   }
-  // Pointer moves to x +- 20 px, each followed by one animation frame: the CPU per move.
+  // Pointer moves to x +- 20 px, each followed by one animation frame: the CPU per move. The
+  // same moves first, unmeasured: V8 compiles the hot wasm functions again, optimised, in the
+  // background during their first calls (10 ms a move of a first drag here), once per visit.
   async function moveCost(x, y) {
+    for (let i = 1; i <= 40; ++i) {
+      await page.mouse.move(x + (i % 40) - 20, y);
+      await animationFrame();
+    }
+    await sleep(500);
     const c0 = cpu(), f0 = await frames(), t0 = Date.now();
     for (let i = 1; i <= moves; ++i) {
       await page.mouse.move(x + (i % 40) - 20, y);
