@@ -2,6 +2,7 @@
 // `render` and of the window. Bad input throws (app/cli.cpp prints it, exit status 2).
 #include "app/lesson_commands.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -145,7 +146,7 @@ std::string grade_text(const Lesson& l, const std::vector<FileGrade>& grades) {
                " exercises passed\n";
         for (const auto& s : fg.steps) {
             char line[160];
-            std::snprintf(line, sizeof line, "  step %2d  %-34.34s %7.2f  %-6s", s.step, s.title.c_str(), s.mean,
+            std::snprintf(line, sizeof line, "  step %2d  %-44.44s %7.2f  %-6s", s.step, s.title.c_str(), s.mean,
                           s.passed ? "passed" : "failed");
             out += line;
             if (!s.answered) out += "  (not answered)";
@@ -179,6 +180,10 @@ int grade(const LessonCommands& lc) {
     GradeRequest rq;
     parse_grade_size(lc.grade_size, rq.width, rq.height);
     const Lesson l = load_lesson(lc.grade_lesson);  // the one error that stops grading (exit 2)
+    // Each picture scored is a few fresh buffers of 256 KB; glibc would map and unmap each one
+    // (a page fault per 4 KB, a sixth of the run). Kept in the heap, they are reused.
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     rq.files = lc.grade_files;
     rq.threads = lc.grade_jobs > 0 ? lc.grade_jobs
                                    : static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));

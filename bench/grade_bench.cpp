@@ -4,7 +4,7 @@
 // be. Runs the real executable several times and prints the median, and the verdicts' totals.
 // Goal: under 30 s on a 2-core machine.
 //
-//   build/bench/gltutor_grade_bench [--files N] [--runs R] [--lesson LESSON]
+//   build/bench/gltutor_grade_bench [--files N] [--runs R] [--lesson LESSON] [--size WxH]
 #include <sys/resource.h>
 #include <sys/wait.h>
 
@@ -62,12 +62,13 @@ Scene between(const Scene& start, const Scene& target, float f) {
 
 int main(int argc, char** argv) {
     int files = 200, runs = 3;
-    std::string lesson_name = "lecture11";
+    std::string lesson_name = "lecture11", size = "256x256";
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string a = argv[i];
         if (a == "--files") files = std::max(1, std::atoi(argv[i + 1]));
         else if (a == "--runs") runs = std::max(1, std::atoi(argv[i + 1]));
         else if (a == "--lesson") lesson_name = argv[i + 1];
+        else if (a == "--size") size = argv[i + 1];
     }
     const Lesson lesson = load_lesson(lesson_name);
     const auto dir = std::filesystem::temp_directory_path() / ("gltutor-grade-bench-" + std::to_string(::getpid()));
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
         list += " " + path.string();
     }
     const std::string out = (dir / "grades.json").string();
-    const std::string cmd = std::string(GLTUTOR_BINARY_DIR) + "/gltutor grade --format json --lesson " + lesson_name +
+    const std::string cmd = std::string(GLTUTOR_BINARY_DIR) + "/gltutor grade --format json --size " + size + " --lesson " + lesson_name +
                             list + " > " + out;
     // The CPU time too: on a shared machine the wall time says as much about the neighbours.
     auto child_cpu = [] {
@@ -124,6 +125,6 @@ int main(int argc, char** argv) {
                 "(min %.2f, max %.2f), median %.2f s CPU; %d of %d exercises passed\n",
                 files, lesson_name.c_str(), lesson.exercises(), seconds[seconds.size() / 2], runs, seconds.front(),
                 seconds.back(), cpu[cpu.size() / 2], passed, exercises);
-    std::filesystem::remove_all(dir);
+    if (!std::getenv("GLTUTOR_BENCH_KEEP")) std::filesystem::remove_all(dir);
     return 0;
 }
