@@ -230,6 +230,7 @@ const char* lecture11_json() {
       "text": "Everything so far, fixed function did for you. Since OpenGL 3.1 core there is no fixed function: you write the equation yourself, in GLSL. Press v for the Shader version: the same program as OpenGL 3.3 core code, every fixed-function call shown above the code that replaces it, the numbers still draggable, and below it the GLSL that evaluates emission, ambient, diffuse and specular from uniforms named after the arrays you dragged.\n\nHere the left half is Gouraud (per vertex) and the right half per-pixel Phong, on the same coarse teapot.",
       "state": {
         "model": { "name": "teapot", "tessellation": 6 }, "rotation": [15, -25, 0], "shading": "split",
+        "lights": [ { "position": [0, 1, 3, 1] } ],
         "material": { "front": { "ambient": [0.1, 0.1, 0.2, 1], "diffuse": [0.3, 0.3, 0.6, 1], "specular": [1, 1, 1, 1], "shininess": 60 } }
       }
     }

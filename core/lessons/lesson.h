@@ -11,6 +11,13 @@
 //                  "target": { the same form; omitted fields: the step's state },
 //                  "free": ["material.front.diffuse", "lights[0].position[3]"],
 //                  "pass": 3.0, "hints": ["..."] } ] }
+//
+// A panel opening step N (1-based) of a lesson:
+//   editor.set_lock(std::nullopt); editor.replace(step.state, "lesson step N");
+//   editor.set_lock(step.lock());          // only the free components change from now on
+//   ... is_free(p, c) / editor.locked_reason(p, c) to dim a number and say why ...
+//   score_step(renderer, step, editor.scene(), w, h)   // core/lessons/score.h, after each edit
+// and Save answers writes an answers file (core/lessons/answers.h).
 #pragma once
 
 #include <optional>
