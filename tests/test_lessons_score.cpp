@@ -149,6 +149,8 @@ TEST(Lecture11, TheTermNamedAtTheStartIsTheExercisesOwn) {
         {"Exercise: diffuse, N dot L", {Term::Diffuse, "the light falls from another direction"}},
         {"Exercise: shininess", {Term::Specular, "the highlight is too wide"}},
         {"Exercise: attenuation", {Term::Diffuse, "the lit side is too bright"}},
+        {"Exercise: a spotlight", {Term::Diffuse, "the lit area is too large"}},
+        {"Exercise: smooth the teapot", {Term::Diffuse, "the lit side differs in shape"}},
     };
     int seen = 0;
     for (const auto& st : l.steps) {

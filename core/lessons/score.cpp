@@ -124,6 +124,10 @@ std::string describe_difference(Term term, const TermLook& s, const TermLook& t)
         }
     if (std::abs(most_diff) > 0.05)
         return subject + " has the wrong colour (" + (most_diff > 0 ? "too much " : "too little ") + channel[most] + ")";
+    // A spotlight's pool, or a light that reaches too much of the model: the lit area, before where
+    // the light is and how bright.
+    if (term == Term::Diffuse && t.area > 0 && s.area > 1.6 * t.area) return "the lit area is too large";
+    if (term == Term::Diffuse && t.area > 0 && s.area < 0.625 * t.area) return "the lit area is too small";
     if (std::hypot(s.cx - t.cx, s.cy - t.cy) > 0.04) return w.moved;
     if (term == Term::Specular && t.area > 0 && s.area > 1.25 * t.area) return subject + " is too wide";
     if (term == Term::Specular && t.area > 0 && s.area < 0.8 * t.area) return subject + " is too narrow";
