@@ -550,20 +550,9 @@ Scene load_scene_file(const std::string& path, Tutor fallback_tutor) {
 
 }  // namespace gt
 
-// ---- documents that hold states (core/state/json_document.h) ---------------------------------
+// ---- documents that hold states (core/state/json_document.h; the rest in json_document.cpp) ---
 
 namespace gt {
-
-int JsonDocument::line_of(const std::string& path) const {
-    Located loc{text, source, where, ""};
-    const auto it = where.find(path);
-    return it == where.end() ? 1 : loc.line_at(it->second > 0 ? it->second - 1 : 0);
-}
-
-void JsonDocument::fail(const std::string& path, const std::string& what) const {
-    if (path.empty()) throw StateError(source + ":1: " + what);  // the document as a whole
-    Located{text, source, where, ""}.fail(path, what);
-}
 
 JsonDocument parse_json_document(std::string text, std::string source) {
     JsonDocument doc;
@@ -590,7 +579,5 @@ Scene scene_from_document(const JsonDocument& doc, const json& node, const std::
     validate_scene(s, loc);
     return s;
 }
-
-std::string describe_json(const json& v) { return describe(v); }
 
 }  // namespace gt
