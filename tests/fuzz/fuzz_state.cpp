@@ -1,9 +1,11 @@
-// fuzz_state.cpp: libFuzzer target for the state and session loaders. Any input must either
-// parse into a legal scene or throw StateError with one line; nothing else.
+// fuzz_state.cpp: libFuzzer target for the state, session, lesson and answers loaders. Any input
+// must either parse into a legal scene (or lesson) or throw StateError with one line; nothing else.
 #include <cmath>
 #include <cstdint>
 #include <string>
 
+#include "core/lessons/answers.h"
+#include "core/lessons/lesson.h"
 #include "core/state/params.h"
 #include "core/state/state_json.h"
 
@@ -24,6 +26,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
         (void)gt::session_from_json(text, "fuzz-session.json");
     } catch (const gt::StateError&) {
+    }
+    // A lesson reads into steps whose targets differ from their starts only where they are free;
+    // answers read against the built-in lesson.
+    try {
+        const gt::Lesson l = gt::parse_lesson(text, "fuzz-lesson.json");
+        for (const auto& st : l.steps)
+            if (st.target && !(st.apply_free(*st.target) == *st.target)) __builtin_trap();
+    } catch (const gt::StateError& e) {
+        if (std::string(e.what()).find('\n') != std::string::npos) __builtin_trap();
+    }
+    static const gt::Lesson lecture = gt::load_lesson("lecture11");
+    try {
+        (void)gt::parse_answers(text, "fuzz-answers.json", lecture);
+    } catch (const gt::StateError& e) {
+        if (std::string(e.what()).find('\n') != std::string::npos) __builtin_trap();
     }
     return 0;
 }
