@@ -131,7 +131,7 @@ TEST(LessonBadInput, TooManyStepsAndTooLargeAFile) {
     EXPECT_EQ(lesson_error(steps(kMaxLessonSteps)), "");
     EXPECT_TRUE(says(lesson_error(steps(kMaxLessonSteps + 1)), "field steps: 501 steps; legal: 1..500"));
     // 100 000 steps do not even fit the state file's size limit: refused before parsing.
-    EXPECT_TRUE(says(lesson_error(steps(100000)), "bytes is too large"));
+    EXPECT_TRUE(says(lesson_error(steps(100000)), "bad.json: 1500050 bytes is too large for a lesson file; legal: at most 262144 bytes"));
     EXPECT_TRUE(says(lesson_error(steps(0)), "field steps: 0 steps; legal: 1..500"));
 }
 

@@ -30,6 +30,9 @@ std::string answers_to_json(const Answers& a) {
 }
 
 Answers parse_answers(const std::string& text, const std::string& source, const Lesson& lesson) {
+    if (text.size() > kMaxStateFileBytes)  // the state file's limit, named for this file
+        throw LessonError(source + ": " + std::to_string(text.size()) + " bytes is too large for a answers file; legal: at most " +
+                          std::to_string(kMaxStateFileBytes) + " bytes");
     try {
         const JsonDocument doc = parse_json_document(text, source);
         const json& root = doc.root;

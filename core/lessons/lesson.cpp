@@ -171,6 +171,9 @@ LessonStep step_from(const JsonDocument& doc, const json& node, const std::strin
 }  // namespace
 
 Lesson parse_lesson(const std::string& text, const std::string& source) {
+    if (text.size() > kMaxStateFileBytes)  // the state file's limit, named for this file
+        throw LessonError(source + ": " + std::to_string(text.size()) + " bytes is too large for a lesson file; legal: at most " +
+                          std::to_string(kMaxStateFileBytes) + " bytes");
     try {
         const JsonDocument doc = parse_json_document(text, source);
         const json& root = doc.root;
