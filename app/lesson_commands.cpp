@@ -135,7 +135,7 @@ void parse_grade_size(const std::string& s, int& w, int& h) {
     h = b;
 }
 
-std::string grade_text(const Lesson& l, const std::vector<FileGrade>& grades) {
+std::string grade_text(const std::vector<FileGrade>& grades) {
     std::string out;
     for (const auto& fg : grades) {
         if (!fg.error.empty()) {
@@ -154,7 +154,6 @@ std::string grade_text(const Lesson& l, const std::vector<FileGrade>& grades) {
             out += "\n";
         }
     }
-    (void)l;
     return out;
 }
 
@@ -195,7 +194,7 @@ int grade(const LessonCommands& lc) {
         };
     const auto grades = grade_answers(l, rq);
     if (terminal) std::fprintf(stderr, "\r\033[K");
-    write_output("-", lc.grade_format == "json" ? grade_json(l, grades) : grade_text(l, grades));
+    write_output("-", lc.grade_format == "json" ? grade_json(l, grades) : grade_text(grades));
     return 0;
 }
 #endif

@@ -123,8 +123,7 @@ TEST(Lecture11, EveryExercisePassesAtItsTargetAndFailsAtItsStart) {
         if (!st.is_exercise()) continue;
         SCOPED_TRACE("step " + std::to_string(i + 1) + ": " + st.title);
         // The target's values for the free parameters, over the start: drawn, not assumed.
-        Scene student = st.state;
-        student = st.apply_free(*st.target);
+        const Scene student = st.apply_free(*st.target);
         const RenderedScene target = render_with_terms(gl.r, *st.target, kSize, kSize);
         const ScoredView solved = render_scored(gl.r, student, kSize, kSize);
         EXPECT_EQ(mean_difference(solved, target.whole), 0);
