@@ -7,7 +7,7 @@
 // none and costs what a blank page costs. All input since the last frame goes into the next
 // one, at most one frame per animation frame. A build that would draw what is on screen draws
 // nothing (the canvas keeps its picture), and one that draws, draws only what changed
-// (ui/damage.h), into a canvas that keeps its pixels (WebGL's preserveDrawingBuffer; see
+// (ui/frame/damage.h), into a canvas that keeps its pixels (WebGL's preserveDrawingBuffer; see
 // Present). What a desktop does with paths and the clipboard, the page does the browser's way
 // (AppOptions' hooks): a saved session, an export or a PNG is written into the page's memory
 // file system and offered as a download; Copy code goes to the system clipboard (ImGui's
