@@ -48,6 +48,8 @@ std::optional<ui::Key> tutor_key(int key, int action, int mods) {
     case GLFW_KEY_G: return Key::Shader;
     case GLFW_KEY_F6: return Key::LecturePanel;
     case GLFW_KEY_F1: return Key::Help;
+    case GLFW_KEY_PAGE_UP: return Key::PageUp;  // presenter remotes send these
+    case GLFW_KEY_PAGE_DOWN: return Key::PageDown;
     default:
         if (key >= GLFW_KEY_0 && key <= GLFW_KEY_7)
             return static_cast<Key>(static_cast<int>(Key::Light0) + key - GLFW_KEY_0);

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/lessons/lesson.h"
 #include "core/render/offscreen.h"
 #include "ui/tutor_app.h"
 
@@ -115,6 +116,55 @@ Result run(int w, int h, int frames, bool lecture, bool whole) {
     return {stats(full), stats(views), stats(ui_only), view_renders};
 }
 
+// An exercise whose free number is the one dragged: the material's diffuse red.
+const char *kExercise = R"json({ "gltutor_lesson": 1, "title": "bench", "steps": [
+  { "title": "Orange", "text": "Match the target.",
+    "state": { "material": { "front": { "diffuse": [0.1, 0.2, 0.9, 1] } } },
+    "target": { "material": { "front": { "diffuse": [0.9, 0.5, 0.1, 1] } } },
+    "free": ["material.front.diffuse"] } ] })json";
+
+// The median frame of a drag of the diffuse red, with the exercise open in a compare mode or
+// (mode < 0) the same start state without it.
+double exercise_drag_ms(int w, int h, int frames, int mode) {
+    OffscreenContext ctx(w, h);
+    ImGui::CreateContext();
+    ImGuiIO &io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+    io.DeltaTime = 1.0f / 60;
+    std::vector<double> ms;
+    {
+        const Lesson lesson = parse_lesson(kExercise, "bench");
+        ui::AppOptions ao;
+        ao.preserved_framebuffer = true;
+        if (mode < 0)
+            ao.state = lesson.steps[0].state;
+        else
+            ao.lesson = LessonOpen{lesson, 1};
+        ui::TutorApp app(ao);
+        if (mode >= 0) app.lesson_panel().set_mode(static_cast<ui::CompareMode>(mode));
+        for (int i = 0; i < 5; ++i)
+            app.frame(w, h);
+        ImVec2 at(0, 0);
+        for (const auto &hit : app.command_window().hits())
+            if (hit.param_path == "material.front.diffuse" && hit.component == 0)
+                at = ImVec2(hit.rect.x + hit.rect.w / 2, hit.rect.y + hit.rect.h / 2);
+        io.MousePos = at;
+        io.MouseDown[0] = true;
+        app.frame(w, h);
+        for (int i = 0; i < frames; ++i) {
+            io.MousePos.x = at.x + static_cast<float>((i / 20) % 2 ? 20 - i % 20 : i % 20);
+            const double t0 = now_ms();
+            app.frame(w, h);
+            glFinish();
+            ms.push_back(now_ms() - t0);
+        }
+        io.MouseDown[0] = false;
+        app.frame(w, h);
+    }
+    ImGui::DestroyContext();
+    return stats(ms).median;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -152,6 +202,16 @@ int main(int argc, char **argv) {
             "meanwhile: %d\n",
             sz[0], sz[1], mode.c_str(), r.ui_only.median, r.ui_only.p95, r.ui_only.median / r.full.median,
             r.ui_only.median / r.views.median, r.view_renders);
+        // The same drag with an exercise open (the target compared beside the student's
+        // picture, the live score on each edit) and without it, in this run.
+        const double plain = exercise_drag_ms(sz[0], sz[1], frames, -1);
+        for (int mode = 0; mode < ui::kCompareModes; ++mode) {
+            const double ex = exercise_drag_ms(sz[0], sz[1], frames, mode);
+            std::printf("ui-bench %dx%d: drag of the diffuse red, exercise open (%s) median %.2f ms, "
+                        "without %.2f ms; ratio %.2f\n",
+                        sz[0], sz[1], ui::compare_mode_name(static_cast<ui::CompareMode>(mode)), ex, plain,
+                        ex / plain);
+        }
     }
     return 0;
 }

@@ -170,6 +170,17 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
                          t.substr(sp.begin, sp.end - sp.begin)});
         if (!p) continue;  // printed but not a parameter (the viewport's aspect ratio)
         const std::string key = span_key(sp);
+        if (const auto why = ed.locked_reason(*p, sp.component)) {
+            // Locked in an exercise: drawn dimmed below; a press on it says why instead of editing.
+            hits_.back().locked = true;
+            ImGui::SetCursorScreenPos(a);
+            ImGui::PushID(key.c_str());
+            ImGui::InvisibleButton("##locked", ImVec2(b.x - a.x, b.y - a.y));
+            if (ImGui::IsItemActivated()) error_ = *why;
+            if (ImGui::IsItemHovered() && drag_path_.empty()) help_ = *why;
+            ImGui::PopID();
+            continue;
+        }
 
         if (type_path_ == key) {
             // Typing a value in place of the number.
@@ -288,8 +299,12 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
         ImGui::PushID(("sw" + sp.param_path).c_str());
         if (ImGui::InvisibleButton("##swatch", ImVec2(b.x - a.x, b.y - a.y),
                                    ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight)) {
-            picker_path_ = sp.param_path;
-            picker_open_requested_ = true;
+            if (const auto why = ed.locked_reason(*p, 0)) {
+                error_ = *why;  // a locked colour: no picker
+            } else {
+                picker_path_ = sp.param_path;
+                picker_open_requested_ = true;
+            }
         }
         if (ImGui::IsItemHovered()) {
             ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
@@ -351,7 +366,8 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
         while (si < code.spans.size() && code.spans[si].begin < ln.end) {
             const NumberSpan& sp = code.spans[si];
             put_plain(pos, sp.begin);
-            put(sp.begin, sp.end, sp.is_bool ? pal.bool_word : pal.number);
+            const bool locked = si < hits_.size() && hits_[si].locked;
+            put(sp.begin, sp.end, locked ? with_alpha(pal.text, 0.38f) : sp.is_bool ? pal.bool_word : pal.number);
             pos = sp.end;
             ++si;
         }

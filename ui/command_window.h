@@ -26,6 +26,7 @@ struct SpanHit {
     int component = 0;
     bool is_bool = false;
     std::string text;  // as printed
+    bool locked = false;  // the Editor's lock refuses it (an exercise): dimmed, not draggable
 };
 
 struct CodeStyle {

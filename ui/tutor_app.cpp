@@ -101,9 +101,18 @@ TutorApp::TutorApp(const AppOptions& opt)
         tutors_[static_cast<int>(t)] = std::move(ts);
     }
     if (!opt.startup_note.empty()) set_status(opt.startup_note);
+    lesson_panel_.attach({[this](Tutor t) -> TutorState& { return state(t); }, [this](Tutor t) { set_tutor(t); },
+                          [this](const std::string& s) { set_status(s); }, [this](const std::string& s) { set_note(s); },
+                          [this] { command_.cancel(active().editor); },
+                          [this](bool save) { open_dialog(save ? FileDialog::SaveAnswers : FileDialog::OpenLesson); }});
+    if (opt.lesson)
+        lesson_panel_.open(opt.lesson->lesson, opt.lesson->step);
+    else if (opt.session && opt.session->lesson)
+        lesson_panel_.restore(*opt.session->lesson);
 }
 
 TutorApp::~TutorApp() {
+    lesson_panel_.release();
     for (ViewCache& c : view_cache_) c.release();
     renderer_.clear_cache();
     imgui_gl_shutdown();
@@ -224,7 +233,7 @@ void TutorApp::key(Key k) {
     case Key::SaveWindowPng: open_dialog(FileDialog::WindowPng); break;
     default: {
         PanelContext pc = panel_context();  // the lecture's keys (ui/lecture_panel.h)
-        if (!lecture_panel_.key(k, pc)) inspector_.key(k);
+        if (!lesson_panel_.key(k, pc) && !lecture_panel_.key(k, pc)) inspector_.key(k);
         break;
     }
     }
@@ -675,6 +684,7 @@ ViewKey TutorApp::view_key(bool world, int fb_w, int fb_h) {
     k.line_width = lecture_ ? 2.5f * content_scale_ : content_scale_;
     k.renderer_generation = renderer_.generation();
     k.gl33 = !world && screen_by_gl33();
+    if (!world && !k.gl33) k.compare = lesson_panel_.compare_key();  // an exercise: the target beside
     if (world) {
         const Viewport screen = to_gl(layout_.screen, fb_w, fb_h);
         k.camera = ts.world_camera;
@@ -720,6 +730,9 @@ void TutorApp::draw_views_cached(const std::array<ViewKey, 2>& keys, std::array<
         }
         if (world)
             renderer_.draw_world_view(key.scene, key.viewport, key.camera, key.screen_aspect, key.show_model);
+        else if (key.compare)
+            lesson_panel_.compare_view().draw(renderer_, key.scene, *key.compare, key.viewport,
+                                              part ? std::optional(to_viewport(*part, fb_height_)) : std::nullopt);
         else if (!drawn_by_gl33)
             renderer_.draw_screen_view(key.scene, key.viewport);
         renderer_.set_scissor(std::nullopt);
@@ -776,6 +789,7 @@ void TutorApp::build_ui() {
     {
         PanelContext pc = panel_context();
         lecture_panel_.update(pc, io.DeltaTime);  // the orbit's step, before the code is printed
+        lesson_panel_.update(pc);                 // the live score, a refused edit's reason
     }
 
     // Measure the command window from the code of every page of this tutor, so switching
@@ -830,6 +844,7 @@ void TutorApp::build_ui() {
     {
         PanelContext pc = panel_context();
         lecture_panel_.draw(pc);
+        lesson_panel_.draw(pc);
         inspector_.draw(pc);
         if (const std::string n = lecture_panel_.fallback_note(pc); !n.empty() && status_.empty()) set_status(n);
     }
@@ -920,6 +935,10 @@ void TutorApp::menu_bar() {
         {"Lecture", [&] {
              PanelContext pc = panel_context();
              lecture_panel_.lecture_menu_items(pc);
+         }},
+        {"Lesson", [&] {
+             PanelContext pc = panel_context();
+             lesson_panel_.menu_items(pc);
          }},
         {"View", [&] {
              if (ImGui::MenuItem("Lecture mode", "F5", lecture_)) set_lecture(!lecture_);
@@ -1195,10 +1214,11 @@ std::string TutorApp::layout_json() const {
     json spans = json::array();
     for (const SpanHit& h : command_.hits())
         spans.push_back({{"path", h.param_path}, {"component", h.component}, {"bool", h.is_bool},
-                         {"text", h.text}, {"rect", rect_json(h.rect)}});
+                         {"text", h.text}, {"rect", rect_json(h.rect)}, {"locked", h.locked}});
     j["spans"] = spans;
     j["code"] = shown_code_.text;
     j["help"] = command_.help();
+    j["error"] = command_.error();
     j["undo_depth"] = ts.editor.undo_depth();
     j["light"] = ts.light;
     j["lecture_panel"] = rect_json(lecture_panel_.panel_rect());
@@ -1214,6 +1234,14 @@ std::string TutorApp::layout_json() const {
         menus.push_back({{"label", m.label}, {"rect", rect_json(m.rect)}, {"folded", m.folded}, {"open", m.open}});
     j["menus"] = menus;
     j["builds"] = build_count_;
+    if (const LessonPanel& lp = lesson_panel_; lp.is_open()) {  // the lesson's step, score and widgets
+        json items = json::object();
+        for (const auto& [id, r] : lp.items()) items[id] = rect_json(r);
+        j["lesson"] = {{"step", lp.step()}, {"steps", lp.steps()}, {"panel", rect_json(lp.panel_rect())},
+                       {"items", items}, {"verdict", lp.verdict()}, {"live_scores", lp.live_scores()},
+                       {"passed", lp.last_check() && lp.last_check()->passed}};
+        if (lp.live_mean()) j["lesson"]["live_mean"] = *lp.live_mean();
+    }
     j["text_input"] = io.WantTextInput;  // a text field has the keyboard
     return j.dump();
 }
@@ -1245,6 +1273,7 @@ void TutorApp::shortcuts_window() {
         {"f  w  p", "flat or smooth, wireframe, Gouraud / Phong / split"},
         {"a  i  g  F6", "orbit the light, inspector mode, shader source, lecture panel"},
         {"F5  /  F11", "lecture mode / fullscreen"},
+        {"PageDown  /  PageUp", "a lesson's next / previous step"},
         {"F1  /  Esc", "this list / close it (Esc otherwise quits)"},
     };
     // Centred on the window: the command window alone is too narrow for the table.

@@ -25,10 +25,12 @@
 #include "ui/damage.h"
 #include "core/state/editor.h"
 #include "core/code/export.h"
+#include "core/lessons/lesson.h"
 #include "ui/edit.h"
 #include "ui/inspector_panel.h"
 #include "ui/layout.h"
 #include "ui/lecture_panel.h"
+#include "ui/lessons/lesson_panel.h"
 #include "ui/pages.h"
 #include "ui/theme.h"
 #include "ui/view_cache.h"
@@ -61,10 +63,11 @@ enum class Key {
     LecturePanel,   // F6: the lecture controls as a panel
     Light0, Light1, Light2, Light3, Light4, Light5, Light6, Light7,  // 0..7: select a light
     Help,           // F1: the keyboard shortcuts
+    PageUp, PageDown,  // the lesson's previous and next step (presenter remotes send these)
 };
 
 // The in-window dialogs that ask for a path (ui/tutor_app_files.cpp).
-enum class FileDialog { None, SaveSession, OpenFile, Export, ScreenPng, WindowPng };
+enum class FileDialog { None, SaveSession, OpenFile, Export, ScreenPng, WindowPng, OpenLesson, SaveAnswers };
 
 struct AppOptions {
     std::optional<Tutor> tutor;         // the tab to show, else the state's, the session's, lightmaterial
@@ -91,6 +94,9 @@ struct AppOptions {
     // presents with glXCopySubBufferMESA, an offscreen context): a frame then draws only what
     // changed (ui/damage.h), and damage() says where.
     bool preserved_framebuffer = false;
+    // --lesson LESSON [--step N]: the lesson panel opens on that step (read and checked before
+    // the window opened; the step is within the lesson).
+    std::optional<LessonOpen> lesson;
 };
 
 // What the UI asks of the platform after a frame.
@@ -172,6 +178,7 @@ public:
     const CommandWindow& command_window() const { return command_; }
     LecturePanel& lecture_panel() { return lecture_panel_; }
     InspectorPanel& inspector() { return inspector_; }
+    LessonPanel& lesson_panel() { return lesson_panel_; }
     // The active tutor, renderer and views, as the panels (and tests of them) act on them.
     PanelContext panel_context();
     const std::string& status() const { return status_; }
@@ -256,6 +263,7 @@ private:
     CommandWindow command_;
     LecturePanel lecture_panel_;
     InspectorPanel inspector_;
+    LessonPanel lesson_panel_;
     Layout layout_;
     Requests requests_;
     int extra_frames_ = 2;

@@ -28,6 +28,8 @@ const char* dialog_title(FileDialog kind) {
     case FileDialog::Export: return "Export C file###file_dialog";
     case FileDialog::ScreenPng: return "Save screen view as PNG###file_dialog";
     case FileDialog::WindowPng: return "Save window as PNG###file_dialog";
+    case FileDialog::OpenLesson: return "Open lesson###file_dialog";
+    case FileDialog::SaveAnswers: return "Save answers###file_dialog";
     default: return "###file_dialog";
     }
 }
@@ -70,6 +72,7 @@ Session TutorApp::session() const {
         ses.selected_lights[static_cast<size_t>(t)] = ts.light;
     }
     ses.lecture_panel = lecture_panel_.panel_open;
+    ses.lesson = lesson_panel_.progress();
     return ses;
 }
 
@@ -91,6 +94,7 @@ bool TutorApp::save_session(const std::string& path) {
 }
 
 void TutorApp::apply_session(const Session& ses, const std::string& label) {
+    if (ses.lesson != lesson_panel_.progress()) lesson_panel_.close();  // another lesson, or none
     command_.cancel(active().editor);
     active().editor.end();
     for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
@@ -104,6 +108,7 @@ void TutorApp::apply_session(const Session& ses, const std::string& label) {
     lecture_panel_.panel_open = ses.lecture_panel;
     set_lecture(ses.lecture);
     set_tutor(ses.active);
+    if (ses.lesson && !lesson_panel_.is_open()) lesson_panel_.restore(*ses.lesson);
     extra_frames_ = 2;
 }
 
@@ -292,6 +297,8 @@ void TutorApp::open_dialog(FileDialog kind) {
         break;
     case FileDialog::ScreenPng: dialog_default_ = next_png_name(false); break;
     case FileDialog::WindowPng: dialog_default_ = next_png_name(true); break;
+    case FileDialog::OpenLesson: dialog_default_ = "lesson.json"; break;
+    case FileDialog::SaveAnswers: dialog_default_ = "gltutor-answers.json"; break;
     default: break;
     }
     extra_frames_ = 2;
@@ -352,6 +359,8 @@ void TutorApp::file_dialog() {
                     screen_viewport_.height);
         break;
     case FileDialog::WindowPng: ImGui::Text("The whole window, %dx%d pixels:", fb_width_, fb_height_); break;
+    case FileDialog::OpenLesson: ImGui::TextUnformatted("A lesson file (gltutor lesson show lecture11 describes one):"); break;
+    case FileDialog::SaveAnswers: ImGui::TextUnformatted("Your state in each exercise, for the lecturer's gltutor grade:"); break;
     default: break;
     }
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
@@ -374,7 +383,7 @@ void TutorApp::file_dialog() {
         ImGui::TextWrapped("%s", dialog_error_.c_str());
         ImGui::PopStyleColor();
     }
-    const char* verb = kind == FileDialog::OpenFile ? "Open" : kind == FileDialog::Export ? "Export" : "Save";
+    const char* verb = kind == FileDialog::OpenFile || kind == FileDialog::OpenLesson ? "Open" : kind == FileDialog::Export ? "Export" : "Save";
     bool done = false;
     if (ImGui::Button(verb) || enter) {
         const std::string path = dialog_path_;
@@ -388,6 +397,8 @@ void TutorApp::file_dialog() {
             break;
         case FileDialog::ScreenPng:
         case FileDialog::WindowPng: save_png(path, kind == FileDialog::WindowPng); break;
+        case FileDialog::OpenLesson: ok = lesson_panel_.open_named(path); break;
+        case FileDialog::SaveAnswers: ok = lesson_panel_.save_answers(path); break;
         default: break;
         }
         if (ok)

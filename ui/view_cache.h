@@ -9,8 +9,11 @@
 // bit for bit).
 #pragma once
 
+#include <optional>
+
 #include "core/render/render.h"
 #include "core/state/scene.h"
+#include "ui/lessons/compare_key.h"
 
 namespace gt::ui {
 
@@ -22,6 +25,7 @@ struct ViewKey {
     float line_width = 1;
     unsigned renderer_generation = 0;  // Renderer::generation(): its programs and geometry
     bool gl33 = false;                 // the screen view drawn by the GLSL 3.30 emulator
+    std::optional<CompareKey> compare; // the screen view of an exercise: the target beside it
     // The world view only.
     WorldCamera camera{};
     float screen_aspect = 1;

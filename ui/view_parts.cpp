@@ -94,6 +94,10 @@ std::optional<PixelRect> changed_view_part(const ViewKey& now, const Box& now_bo
     if (now.world != before.world || now.gl33 || before.gl33 || now.viewport != before.viewport ||
         now.line_width != before.line_width || now.scene.clear_color != before.scene.clear_color)
         return std::nullopt;
+    // An exercise's picture beside the target changes as the student's does, unless the
+    // comparison changed or the student's picture is not at the view's own size (side by side).
+    if (now.compare != before.compare || (now.compare && now.compare->mode == CompareMode::SideBySide))
+        return std::nullopt;
     // The split view scissors its halves itself; the world view draws the fixed-function half.
     if (!now.world && (now.scene.shading == Shading::Split || before.scene.shading == Shading::Split))
         return std::nullopt;

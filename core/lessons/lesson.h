@@ -79,6 +79,12 @@ struct Lesson {
     int exercises() const;
 };
 
+// A lesson opened at a step (1-based, as the panel counts): `gltutor --lesson LESSON --step N`.
+struct LessonOpen {
+    Lesson lesson;
+    int step = 1;
+};
+
 // Parses a lesson; `source` names it in errors. Throws LessonError.
 Lesson parse_lesson(const std::string& text, const std::string& source);
 

@@ -421,6 +421,52 @@ Scene scene_from_json(const std::string& text, const std::string& source, Tutor 
     return scene_from_node(root, loc, fallback_tutor);
 }
 
+namespace {
+
+// A session's "lesson": {"source": NAME, "step": N, "passed": [N...], "states": [{"step": N, "state": {...}}]}.
+LessonProgress lesson_progress_from_node(const json& node, const Located& top) {
+    constexpr int64_t kMaxStep = 100000;
+    const std::string legal_step = "legal: 1.." + std::to_string(kMaxStep);
+    auto step_of = [&](const json& v, const std::string& path) {
+        if (!v.is_number_integer() || v.get<int64_t>() < 1 || v.get<int64_t>() > kMaxStep)
+            top.fail(path, describe(v) + " is not a step; " + legal_step);
+        return static_cast<int>(v.get<int64_t>());
+    };
+    if (!node.is_object()) top.fail("lesson", "expected an object with \"source\", \"step\", \"passed\", \"states\"");
+    LessonProgress p;
+    for (auto f = node.begin(); f != node.end(); ++f) {
+        const std::string path = "lesson." + f.key();
+        if (f.key() == "source") {
+            if (!f->is_string() || f->get<std::string>().empty()) top.fail(path, "expected a lesson's name or file, got " + describe(*f));
+            p.lesson = f->get<std::string>();
+        } else if (f.key() == "step") {
+            p.step = step_of(*f, path);
+        } else if (f.key() == "passed") {
+            if (!f->is_array()) top.fail(path, "expected an array of steps, got " + describe(*f));
+            for (size_t i = 0; i < f->size(); ++i) p.passed.push_back(step_of((*f)[i], path + "[" + std::to_string(i) + "]"));
+            std::sort(p.passed.begin(), p.passed.end());
+            p.passed.erase(std::unique(p.passed.begin(), p.passed.end()), p.passed.end());
+        } else if (f.key() == "states") {
+            if (!f->is_array()) top.fail(path, "expected an array of {\"step\", \"state\"}, got " + describe(*f));
+            for (size_t i = 0; i < f->size(); ++i) {
+                const json& e = (*f)[i];
+                const std::string at = path + "[" + std::to_string(i) + "]";
+                if (!e.is_object() || !e.contains("step") || !e.contains("state") || e.size() != 2)
+                    top.fail(at, "expected {\"step\": N, \"state\": {...}}");
+                const int step = step_of(e["step"], at + ".step");
+                Located loc{top.text, top.source, top.where, at + ".state."};
+                p.states[step] = scene_from_node(e["state"], loc, Tutor::LightMaterial);
+            }
+        } else {
+            top.fail(path, "unknown field");
+        }
+    }
+    if (p.lesson.empty()) top.fail("lesson", "no \"source\": the lesson's name or file");
+    return p;
+}
+
+}  // namespace
+
 std::string session_to_json(const Session& ses) {
     json root = json::object();
     root["gltutor_session"] = 1;
@@ -433,6 +479,17 @@ std::string session_to_json(const Session& ses) {
         part["light"] = ses.selected_lights[static_cast<size_t>(t)];
         part["state"] = json::parse(scene_to_json(ses.scenes[static_cast<size_t>(t)]));
         root[tutor_name(t)] = std::move(part);
+    }
+    if (ses.lesson) {
+        json l = json::object();
+        l["source"] = ses.lesson->lesson;
+        l["step"] = ses.lesson->step;
+        l["passed"] = ses.lesson->passed;
+        json states = json::array();
+        for (const auto& [step, scene] : ses.lesson->states)
+            states.push_back({{"step", step}, {"state", json::parse(scene_to_json(scene))}});
+        l["states"] = std::move(states);
+        root["lesson"] = std::move(l);
     }
     std::string out;
     write_value(out, root, 0);
@@ -461,6 +518,8 @@ Session session_from_json(const std::string& text, const std::string& source) {
         } else if (k == "lecture_panel") {
             if (!it->is_boolean()) top.fail(k, "expected true or false, got " + describe(*it));
             ses.lecture_panel = it->get<bool>();
+        } else if (k == "lesson") {
+            ses.lesson = lesson_progress_from_node(*it, Located{text, source, where, ""});
         } else if (Tutor t; parse_tutor(k, t)) {
             const json& part = *it;
             if (!part.is_object()) top.fail(k, "expected an object with \"page\" and \"state\"");

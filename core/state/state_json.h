@@ -3,8 +3,11 @@
 #pragma once
 
 #include <array>
+#include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/state/scene.h"
 
@@ -30,6 +33,16 @@ std::string scene_to_json(const Scene& s);
 Scene scene_from_json(const std::string& text, const std::string& source, Tutor fallback_tutor);
 
 // A whole session: both tutors' states, the page each shows, the lecture setting.
+// A lesson open in the window (ui/lessons/lesson_panel.h): which one (a built-in's name or a
+// lesson file's path), the step shown, the steps passed and each step's last state.
+struct LessonProgress {
+    std::string lesson;
+    int step = 1;                  // 1-based
+    std::vector<int> passed;       // 1-based, ascending
+    std::map<int, Scene> states;   // step -> its last state
+    bool operator==(const LessonProgress&) const = default;
+};
+
 struct Session {
     Tutor active = Tutor::LightMaterial;
     bool lecture = false;
@@ -37,6 +50,7 @@ struct Session {
     std::array<std::string, 2> pages{"material", "position"};
     std::array<int, 2> selected_lights{0, 0};  // the light each tutor's pages show, 0..7
     bool lecture_panel = false;                // the lecture controls panel (F6) open
+    std::optional<LessonProgress> lesson;      // a lesson open (older sessions have none)
     bool operator==(const Session&) const = default;
 };
 std::string session_to_json(const Session& s);

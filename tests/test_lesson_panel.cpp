@@ -1,0 +1,320 @@
+// test_lesson_panel.cpp: the lesson panel in the window (ImGui over OSMesa), driven as a student
+// drives it: Next/Prev and PageDown, a locked number that does not move when dragged (and the
+// status saying why), each compare mode's pixels, the live score falling toward the target and
+// Check passing with the target's values, a failed Check naming the term, progress through a
+// session save and load, Save answers read back by core/lessons/answers.h. It also writes
+// screenshots (build dir, lesson-shots/) to be looked at.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/image/image.h"
+#include "core/lessons/answers.h"
+#include "core/lessons/lesson.h"
+#include "core/state/params.h"
+#include "ui/lessons/lesson_panel.h"
+#include "ui_harness.h"
+
+using namespace gt;
+using namespace gt::test;
+
+namespace {
+
+// Step 1 tells, step 2 asks for a diffuse colour (blue to orange), step 3 for a tighter highlight.
+const char* kLesson = R"json({
+  "gltutor_lesson": 1,
+  "title": "Test lesson",
+  "steps": [
+    { "title": "Look", "text": "A lit torus.", "state": { "model": { "name": "torus" } } },
+    { "title": "Make it orange", "text": "Drag the diffuse colour until your torus looks like the target.",
+      "state":  { "model": { "name": "torus" }, "material": { "front": { "diffuse": [0.1, 0.2, 0.9, 1] } } },
+      "target": { "material": { "front": { "diffuse": [0.9, 0.5, 0.1, 1] } } },
+      "free": ["material.front.diffuse"],
+      "hints": ["Orange is much red, some green, hardly any blue.", "Try 0.9, 0.5, 0.1."] },
+    { "title": "A smaller highlight", "text": "Make the highlight as small as the target's.",
+      "state":  { "model": { "name": "torus" }, "material": { "front": { "shininess": 5 } } },
+      "target": { "material": { "front": { "shininess": 90 } } },
+      "free": ["material.front.shininess"] }
+  ]
+})json";
+
+Lesson test_lesson() { return parse_lesson(kLesson, "test-lesson.json"); }
+
+ui::AppOptions lesson_options(int step) {
+    ui::AppOptions o;
+    o.lesson = LessonOpen{test_lesson(), step};
+    return o;
+}
+
+ui::LessonPanel& panel(UiHarness& ui) { return ui.app().lesson_panel(); }
+
+nlohmann::json layout(UiHarness& ui) { return nlohmann::json::parse(ui.app().layout_json()); }
+
+const ui::Rect& item(UiHarness& ui, const std::string& id) {
+    const auto& items = panel(ui).items();
+    const auto it = items.find(id);
+    if (it == items.end()) throw std::runtime_error("the lesson panel drew no " + id);
+    return it->second;
+}
+
+const ParamDesc& param(const char* path) { return *find_param(path); }
+
+void shot(UiHarness& ui, const std::string& name) {
+    const std::string dir = std::string(GLTUTOR_BINARY_DIR) + "/lesson-shots";
+    std::filesystem::create_directories(dir);
+    write_png(dir + "/" + name + ".png", ui.pixels());
+}
+
+// The mean colour of a rectangle's pixels that are not the clear colour (0.2 grey: 51).
+std::array<double, 3> model_colour(const Image& img, const ui::Rect& r) {
+    std::array<double, 3> sum{};
+    int n = 0;
+    for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.h); ++y)
+        for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.w); ++x) {
+            const uint8_t* p = img.at(x, y);
+            if (std::abs(p[0] - 51) + std::abs(p[1] - 51) + std::abs(p[2] - 51) < 12) continue;
+            for (int c = 0; c < 3; ++c) sum[static_cast<size_t>(c)] += p[c];
+            ++n;
+        }
+    if (n) for (double& s : sum) s /= n;
+    return sum;
+}
+
+ui::Rect left_half(const ui::Rect& r) { return {r.x + 2, r.y + 24, r.w / 2 - 4, r.h - 48}; }
+ui::Rect right_half(const ui::Rect& r) { return {r.x + r.w / 2 + 2, r.y + 24, r.w / 2 - 4, r.h - 48}; }
+
+bool bluish(const std::array<double, 3>& c) { return c[2] > c[0] + 20; }
+bool orange(const std::array<double, 3>& c) { return c[0] > c[2] + 20; }
+
+// Sets the diffuse colour as a drag would, through the Editor.
+void set_diffuse(UiHarness& ui, float r, float g, float b) {
+    Editor& ed = ui.app().active().editor;
+    ed.begin("test diffuse");
+    ed.set(param("material.front.diffuse"), 0, r);
+    ed.set(param("material.front.diffuse"), 1, g);
+    ed.set(param("material.front.diffuse"), 2, b);
+    ed.end();
+    ui.frames(2);
+}
+
+}  // namespace
+
+TEST(LessonPanel, NextPrevAndPageDown) {
+    UiHarness ui(1280, 800, lesson_options(1));
+    EXPECT_EQ(panel(ui).step(), 1);
+    EXPECT_EQ(layout(ui)["lesson"]["steps"], 3);
+    ui.click(UiHarness::centre(item(ui, "next")));
+    ui.frames(2);
+    EXPECT_EQ(panel(ui).step(), 2);
+    EXPECT_TRUE(panel(ui).in_exercise());
+    EXPECT_FLOAT_EQ(ui.scene().front.diffuse[2], 0.9f);  // the step's start
+    ui.app().key(ui::Key::PageDown);
+    ui.frames(2);
+    EXPECT_EQ(panel(ui).step(), 3);
+    ui.app().key(ui::Key::PageDown);  // the last step: stays
+    ui.frames(2);
+    EXPECT_EQ(panel(ui).step(), 3);
+    ui.app().key(ui::Key::PageUp);
+    ui.frames(2);
+    EXPECT_EQ(panel(ui).step(), 2);
+    ui.click(UiHarness::centre(item(ui, "prev")));
+    ui.frames(2);
+    EXPECT_EQ(panel(ui).step(), 1);
+    EXPECT_EQ(layout(ui)["lesson"]["step"], 1);
+}
+
+TEST(LessonPanel, LockedNumberDoesNotMoveAndSaysWhy) {
+    UiHarness ui(1280, 800, lesson_options(2));
+    const Scene before = ui.scene();
+    const ui::SpanHit locked = ui.span("material.front.ambient", 0);
+    EXPECT_TRUE(locked.locked);
+    EXPECT_FALSE(ui.span("material.front.diffuse", 0).locked);
+    ui.drag(UiHarness::centre(locked.rect), 120, 0);
+    ui.frames(2);
+    EXPECT_EQ(ui.scene(), before);
+    const std::string status = ui.app().command_window().error();
+    EXPECT_NE(status.find("locked in this exercise"), std::string::npos) << status;
+    EXPECT_NE(status.find("material.front.ambient"), std::string::npos) << status;
+    // A key on a locked thing (f: flat shading) says so in the status line and changes nothing.
+    ui.app().key(ui::Key::Flat);
+    ui.frames(2);
+    EXPECT_EQ(ui.scene(), before);
+    EXPECT_NE(ui.app().status().find("locked"), std::string::npos) << ui.app().status();
+    // The free number does move.
+    ui.drag(UiHarness::centre(ui.span("material.front.diffuse", 0).rect), 60, 0);
+    ui.frames(2);
+    EXPECT_GT(ui.scene().front.diffuse[0], before.front.diffuse[0]);
+    shot(ui, "locked");
+}
+
+TEST(LessonPanel, CompareModesDrawWhatTheyShould) {
+    UiHarness ui(1280, 800, lesson_options(2));
+    ui::LessonPanel& lp = panel(ui);
+    const ui::Rect screen = ui.app().layout().screen;
+    // Side by side: the student's blue torus on the left half, the target's orange on the right.
+    lp.set_mode(ui::CompareMode::SideBySide);
+    ui.frames(3);
+    Image img = ui.pixels();
+    EXPECT_TRUE(bluish(model_colour(img, left_half(screen))));
+    EXPECT_TRUE(orange(model_colour(img, right_half(screen))));
+    shot(ui, "compare-side-by-side");
+    // The slider dragged to 45%: left of it the student's, right of it the target's (the torus,
+    // in the middle, spans both).
+    lp.set_mode(ui::CompareMode::Slider);
+    ui.frames(3);
+    const ui::Rect handle = item(ui, "slider");
+    ui.drag(UiHarness::centre(handle), -0.05f * screen.w, 0);
+    ui.frames(2);
+    img = ui.pixels();
+    const float split = screen.x + 0.45f * screen.w;
+    EXPECT_NEAR(lp.compare_key()->slider, 0.45, 0.02);
+    EXPECT_TRUE(bluish(model_colour(img, {screen.x, screen.y + 24, split - screen.x - 8, screen.h - 48})));
+    EXPECT_TRUE(orange(model_colour(img, {split + 8, screen.y + 24, screen.x + screen.w - split - 8, screen.h - 48})));
+    shot(ui, "compare-slider");
+    // Onion skin at 50%: between the two everywhere.
+    lp.set_mode(ui::CompareMode::Onion);
+    lp.set_blend(0.5f);
+    ui.frames(3);
+    img = ui.pixels();
+    const auto onion = model_colour(img, screen);
+    EXPECT_NEAR(onion[0], onion[2], 60);  // neither blue nor orange
+    shot(ui, "compare-onion");
+    lp.set_blend(1.0f);
+    ui.frames(3);
+    EXPECT_TRUE(orange(model_colour(ui.pixels(), screen)));
+    // Difference: bright where the pictures differ, black once they match.
+    lp.set_mode(ui::CompareMode::Difference);
+    ui.frames(3);
+    img = ui.pixels();
+    int differing = 0;  // red and blue differ most (0.1 -> 0.9, 0.9 -> 0.1): bright magenta
+    for (int y = static_cast<int>(screen.y + 24); y < static_cast<int>(screen.y + screen.h - 30); ++y)
+        for (int x = static_cast<int>(screen.x); x < static_cast<int>(screen.x + screen.w); ++x)
+            differing += img.at(x, y)[0] > 150 && img.at(x, y)[2] > 150;
+    EXPECT_GT(differing, 5000);
+    shot(ui, "compare-difference");
+    set_diffuse(ui, 0.9f, 0.5f, 0.1f);
+    img = ui.pixels();
+    int bright = 0;
+    for (int y = static_cast<int>(screen.y + 24); y < static_cast<int>(screen.y + screen.h - 30); ++y)
+        for (int x = static_cast<int>(screen.x); x < static_cast<int>(screen.x + screen.w); ++x)
+            bright += img.at(x, y)[0] > 40 || img.at(x, y)[2] > 40;
+    EXPECT_EQ(bright, 0);
+    // The target was rendered once per size (side by side draws it at half the width), not per frame.
+    EXPECT_LE(lp.compare_view().target_renders(), 2);
+}
+
+TEST(LessonPanel, LiveScoreFallsAndCheckPasses) {
+    UiHarness ui(1280, 800, lesson_options(2));
+    ui::LessonPanel& lp = panel(ui);
+    ASSERT_TRUE(lp.live_mean());
+    double last = *lp.live_mean();
+    const int scores = lp.live_scores();
+    ui.frames(5);
+    EXPECT_EQ(lp.live_scores(), scores);  // each edit, not each frame
+    for (float t : {0.25f, 0.5f, 0.75f, 1.0f}) {
+        set_diffuse(ui, 0.1f + 0.8f * t, 0.2f + 0.3f * t, 0.9f - 0.8f * t);
+        ASSERT_TRUE(lp.live_mean());
+        EXPECT_LT(*lp.live_mean(), last) << t;
+        last = *lp.live_mean();
+    }
+    EXPECT_LT(last, 0.5);
+    ui.click(UiHarness::centre(item(ui, "check")));
+    ui.frames(2);
+    ASSERT_TRUE(lp.last_check());
+    EXPECT_TRUE(lp.last_check()->passed);
+    EXPECT_TRUE(lp.passed(2));
+    EXPECT_NE(lp.verdict().find("Passed"), std::string::npos);
+}
+
+TEST(LessonPanel, FailedCheckNamesTheTermThenHints) {
+    UiHarness ui(1280, 800, lesson_options(2));
+    ui::LessonPanel& lp = panel(ui);
+    ui.click(UiHarness::centre(item(ui, "check")));
+    ui.frames(2);
+    ASSERT_TRUE(lp.last_check());
+    EXPECT_FALSE(lp.last_check()->passed);
+    ASSERT_TRUE(lp.last_check()->diagnosis.term);
+    EXPECT_EQ(*lp.last_check()->diagnosis.term, Term::Diffuse);
+    EXPECT_NE(lp.verdict().find("diffuse"), std::string::npos) << lp.verdict();
+    EXPECT_FALSE(lp.passed(2));
+    EXPECT_EQ(lp.hints_shown(), 0);
+    ui.click(UiHarness::centre(item(ui, "hint")));
+    ui.frames(2);
+    EXPECT_EQ(lp.hints_shown(), 1);
+    ui.click(UiHarness::centre(item(ui, "hint")));
+    ui.frames(2);
+    EXPECT_EQ(lp.hints_shown(), 2);
+    EXPECT_EQ(panel(ui).items().count("hint"), 0u);  // no more hints
+    shot(ui, "check-failed");
+}
+
+TEST(LessonPanel, ProgressSurvivesASession) {
+    const std::string path = std::string(GLTUTOR_BINARY_DIR) + "/lesson-session-test.json";
+    Scene kept;
+    {
+        UiHarness ui(1280, 800, lesson_options(2));
+        set_diffuse(ui, 0.9f, 0.5f, 0.1f);
+        ui::PanelContext pc = ui.app().panel_context();
+        panel(ui).check(pc);
+        ASSERT_TRUE(panel(ui).passed(2));
+        panel(ui).next();
+        ui.frames(2);
+        Editor& ed = ui.app().active().editor;
+        ed.set(param("material.front.shininess"), 0, 40);
+        ui.frames(2);
+        kept = ui.scene();
+        ASSERT_TRUE(ui.app().save_session(path));
+    }
+    const Session ses = load_session_file(path);
+    ASSERT_TRUE(ses.lesson);
+    EXPECT_EQ(ses.lesson->step, 3);
+    ui::AppOptions o;
+    o.session = ses;
+    // The lesson is a file the test wrote: the session names it by path.
+    EXPECT_EQ(ses.lesson->lesson, "test-lesson.json");
+    const std::string lesson_path = std::string(GLTUTOR_BINARY_DIR) + "/test-lesson.json";
+    {
+        std::ofstream(lesson_path) << kLesson;
+    }
+    o.session->lesson->lesson = lesson_path;
+    UiHarness ui(1280, 800, o);
+    EXPECT_EQ(panel(ui).step(), 3);
+    EXPECT_TRUE(panel(ui).passed(2));
+    EXPECT_FALSE(panel(ui).passed(3));
+    EXPECT_FLOAT_EQ(ui.scene().front.shininess, 40);
+    panel(ui).prev();
+    ui.frames(2);
+    EXPECT_FLOAT_EQ(ui.scene().front.diffuse[0], 0.9f);  // step 2 as it was left
+    // An old session without a lesson still reads.
+    Session old = ses;
+    old.lesson.reset();
+    EXPECT_FALSE(session_from_json(session_to_json(old), "old.json").lesson);
+    std::filesystem::remove(path);
+    std::filesystem::remove(lesson_path);
+}
+
+TEST(LessonPanel, SaveAnswersReadsBack) {
+    const std::string path = std::string(GLTUTOR_BINARY_DIR) + "/lesson-answers-test.json";
+    UiHarness ui(1280, 800, lesson_options(2));
+    set_diffuse(ui, 0.8f, 0.5f, 0.2f);
+    ASSERT_TRUE(panel(ui).save_answers(path));
+    const Answers a = load_answers(path, test_lesson());
+    EXPECT_EQ(a.lesson, "Test lesson");
+    ASSERT_EQ(a.states.count(2), 1u);
+    EXPECT_FLOAT_EQ(a.states.at(2).front.diffuse[0], 0.8f);
+    EXPECT_EQ(a.states.count(1), 0u);  // not an exercise
+    std::filesystem::remove(path);
+}
+
+TEST(LessonPanel, LectureModeShot) {
+    ui::AppOptions o = lesson_options(2);
+    o.lecture = true;
+    UiHarness ui(1920, 1080, o);
+    ui.frames(3);
+    const ui::Rect r = panel(ui).panel_rect();
+    EXPECT_GT(r.w, 0);
+    shot(ui, "lecture-1920x1080");
+}

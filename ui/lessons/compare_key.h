@@ -1,0 +1,26 @@
+// compare_key.h: what an exercise's screen view shows besides the student's own picture: the
+// target, and how the two are compared (side by side, a slider, onion skin, the difference).
+// Part of the screen view's ViewKey (ui/view_cache.h), so the compositor re-renders the view
+// when the mode, the slider or the target changes. Plain data: no GL, no ImGui.
+#pragma once
+
+#include "core/state/scene.h"
+
+namespace gt::ui {
+
+enum class CompareMode { SideBySide, Slider, Onion, Difference };
+constexpr int kCompareModes = 4;
+const char* compare_mode_name(CompareMode m);  // "side by side", "slider", "onion skin", "difference"
+
+// The difference mode multiplies |student - target| by this, so small errors show.
+constexpr float kDifferenceGain = 4;
+
+struct CompareKey {
+    CompareMode mode = CompareMode::SideBySide;
+    float slider = 0.5f;  // Slider: the fraction of the view, from the left, that is the student's
+    float blend = 0.5f;   // Onion: how much of the target shows over the student's picture
+    Scene target;
+    bool operator==(const CompareKey&) const = default;
+};
+
+}  // namespace gt::ui

@@ -1,0 +1,235 @@
+// compare_view.cpp: see compare_view.h.
+#include "ui/lessons/compare_view.h"
+
+#ifdef __EMSCRIPTEN__
+#include <GLES3/gl3.h>
+#else
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace gt::ui {
+
+const char* compare_mode_name(CompareMode m) {
+    switch (m) {
+    case CompareMode::SideBySide: return "side by side";
+    case CompareMode::Slider: return "slider";
+    case CompareMode::Onion: return "onion skin";
+    case CompareMode::Difference: return "difference";
+    }
+    return "";
+}
+
+// ---- PictureTexture -------------------------------------------------------------------------
+
+PictureTexture::~PictureTexture() { release(); }
+
+void PictureTexture::release() {
+    if (texture_) glDeleteTextures(1, &texture_);
+    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    texture_ = framebuffer_ = depth_ = 0;
+    width_ = height_ = 0;
+}
+
+void PictureTexture::ensure(int width, int height) {
+    if (texture_ && width == width_ && height == height_) return;
+    if (!texture_) glGenTextures(1, &texture_);
+    GLint was = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &was);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(was));
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    depth_ = 0;
+    width_ = width;
+    height_ = height;
+}
+
+void PictureTexture::bind(int width, int height) {
+    ensure(width, height);
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &bound_from_);
+    if (!framebuffer_) glGenFramebuffers(1, &framebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    if (!depth_) {
+        glGenRenderbuffers(1, &depth_);
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    }
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+}
+
+void PictureTexture::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(bound_from_)); }
+
+void PictureTexture::upload(const std::vector<uint8_t>& rgba, int width, int height) {
+    ensure(width, height);
+    GLint was = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &was);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(was));
+}
+
+// ---- CompareView ----------------------------------------------------------------------------
+
+Viewport CompareView::student_part(const CompareKey& key, const Viewport& vp) {
+    if (key.mode != CompareMode::SideBySide) return vp;
+    return {vp.x, vp.y, std::max(1, vp.width / 2), vp.height};
+}
+
+Viewport CompareView::target_part(const CompareKey& key, const Viewport& vp) {
+    if (key.mode != CompareMode::SideBySide) return vp;
+    const int left = std::max(1, vp.width / 2);
+    return {vp.x + left, vp.y, std::max(1, vp.width - left), vp.height};
+}
+
+void CompareView::release() {
+    target_.release();
+    scratch_.release();
+    target_scene_.reset();
+}
+
+const PictureTexture& CompareView::target_picture(ViewRenderer& r, const Scene& target, int width, int height) {
+    if (target_scene_ && *target_scene_ == target && target_.width() == width && target_.height() == height &&
+        target_generation_ == r.generation())
+        return target_;
+    target_.bind(width, height);
+    r.set_scissor(std::nullopt);
+    r.draw_screen_view(target, {0, 0, width, height});
+    target_pixels_.resize(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, target_pixels_.data());
+    target_.unbind();
+    target_scene_ = target;
+    target_generation_ = r.generation();
+    ++target_renders_;
+    return target_;
+}
+
+#ifdef __EMSCRIPTEN__
+
+// WebGL 2 has no fixed function to draw the target's texture with: the page shows the
+// student's picture alone.
+void CompareView::draw(ViewRenderer& r, const Scene& student, const CompareKey&, const Viewport& vp,
+                       const std::optional<Viewport>& scissor) {
+    r.set_scissor(scissor);
+    r.draw_screen_view(student, vp);
+    r.set_scissor(std::nullopt);
+}
+
+#else
+
+namespace {
+
+// Draws a texture over `vp`, texel for pixel, inside `clip`; with alpha < 1 blended over what
+// is there (the onion skin).
+void draw_texture(unsigned texture, const Viewport& vp, const Viewport& clip, float alpha) {
+    if (clip.width <= 0 || clip.height <= 0) return;
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_FOG);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_COLOR_LOGIC_OP);
+    glDisable(GL_DITHER);
+    glUseProgram(0);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (alpha < 1) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+        glDisable(GL_BLEND);
+    }
+    glViewport(vp.x, vp.y, vp.width, vp.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(clip.x, clip.y, clip.width, clip.height);
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glColor4f(1, 1, 1, alpha);
+    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
+        glMatrixMode(m);
+        glPushMatrix();
+        glLoadIdentity();
+    }
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0);
+    glVertex2f(-1, -1);
+    glTexCoord2f(1, 0);
+    glVertex2f(1, -1);
+    glTexCoord2f(1, 1);
+    glVertex2f(1, 1);
+    glTexCoord2f(0, 1);
+    glVertex2f(-1, 1);
+    glEnd();
+    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
+        glMatrixMode(m);
+        glPopMatrix();
+    }
+    glPopAttrib();
+}
+
+Viewport intersect(const Viewport& a, const Viewport& b) {
+    const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+    const int x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+    return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+}  // namespace
+
+void CompareView::draw(ViewRenderer& r, const Scene& student, const CompareKey& key, const Viewport& vp,
+                       const std::optional<Viewport>& scissor) {
+    const Viewport own = student_part(key, vp), theirs = target_part(key, vp);
+    const Viewport clip = scissor ? intersect(*scissor, vp) : vp;
+    const PictureTexture& target = target_picture(r, key.target, theirs.width, theirs.height);
+    r.set_scissor(scissor);
+    r.draw_screen_view(student, own);
+    r.set_scissor(std::nullopt);
+    switch (key.mode) {
+    case CompareMode::SideBySide: draw_texture(target.texture(), theirs, intersect(clip, theirs), 1); break;
+    case CompareMode::Slider: {
+        // The student's picture left of the slider, the target's right of it.
+        const int split = vp.x + static_cast<int>(std::lround(std::clamp(key.slider, 0.0f, 1.0f) * vp.width));
+        draw_texture(target.texture(), vp, intersect(clip, {split, vp.y, vp.x + vp.width - split, vp.height}), 1);
+        break;
+    }
+    case CompareMode::Onion:
+        draw_texture(target.texture(), vp, clip, std::clamp(key.blend, 0.0f, 1.0f));
+        break;
+    case CompareMode::Difference: {
+        // |student - target| amplified, per channel, computed where the view is drawn.
+        if (clip.width <= 0 || clip.height <= 0) break;
+        std::vector<uint8_t> own_px(static_cast<size_t>(vp.width) * static_cast<size_t>(vp.height) * 4);
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        glReadPixels(vp.x, vp.y, vp.width, vp.height, GL_RGBA, GL_UNSIGNED_BYTE, own_px.data());
+        for (size_t i = 0; i < own_px.size(); i += 4) {
+            for (size_t c = 0; c < 3; ++c) {
+                const int d = std::abs(static_cast<int>(own_px[i + c]) - static_cast<int>(target_pixels_[i + c]));
+                own_px[i + c] = static_cast<uint8_t>(std::min(255.0f, static_cast<float>(d) * kDifferenceGain));
+            }
+            own_px[i + 3] = 255;
+        }
+        scratch_.upload(own_px, vp.width, vp.height);
+        draw_texture(scratch_.texture(), vp, clip, 1);
+        break;
+    }
+    }
+}
+
+#endif
+
+}  // namespace gt::ui
