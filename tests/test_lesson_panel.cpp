@@ -203,7 +203,7 @@ TEST(LessonPanel, CompareModesDrawWhatTheyShould) {
             bright += img.at(x, y)[0] > 40 || img.at(x, y)[2] > 40;
     EXPECT_EQ(bright, 0);
     // The target was rendered once per size (side by side draws it at half the width), not per frame.
-    EXPECT_LE(lp.compare_view().target_renders(), 2);
+    EXPECT_LE(ui.app().views().compare_view().target_renders(), 2);
 }
 
 TEST(LessonPanel, LiveScoreFallsAndCheckPasses) {

@@ -1,6 +1,6 @@
 // compare_key.h: what an exercise's screen view shows besides the student's own picture: the
 // target, and how the two are compared (side by side, a slider, onion skin, the difference).
-// Part of the screen view's ViewKey (ui/view_cache.h), so the compositor re-renders the view
+// Part of the screen view's ViewKey (ui/frame/view_cache.h), so the compositor re-renders the view
 // when the mode, the slider or the target changes. Plain data: no GL, no ImGui.
 #pragma once
 

@@ -196,7 +196,6 @@ bool LessonPanel::restore(const LessonProgress& p) {
 }
 
 void LessonPanel::release() {
-    compare_.release();
     scorer_.release();
 }
 

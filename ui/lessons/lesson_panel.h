@@ -22,7 +22,6 @@
 #include "core/state/state_json.h"
 #include "ui/layout.h"
 #include "ui/lessons/compare_key.h"
-#include "ui/lessons/compare_view.h"
 #include "ui/lessons/lesson_scorer.h"
 
 namespace gt::ui {
@@ -75,7 +74,6 @@ public:
 
     // What the screen view compares with (set in an exercise, else nullopt).
     std::optional<CompareKey> compare_key() const;
-    CompareView& compare_view() { return compare_; }
 
     // The live score of the state on screen (nullopt outside an exercise or before a frame).
     std::optional<double> live_mean() const { return live_mean_; }
@@ -122,7 +120,6 @@ private:
 
     CompareMode mode_ = CompareMode::SideBySide;
     float slider_ = 0.5f, blend_ = 0.5f;
-    CompareView compare_;
     LessonScorer scorer_;
     std::optional<Scene> scored_for_;  // the state the live score is of
     std::optional<double> live_mean_;

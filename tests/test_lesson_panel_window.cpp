@@ -1,0 +1,185 @@
+// test_lesson_panel_window.cpp: an exercise in the real window (GLFW, GLX) under a virtual X
+// server, driven with xdotool: the session opens the lesson on its exercise, the student drags
+// the free numbers toward the target, watching the code, then clicks Check until it passes.
+// A locked number does not move. Every wait is for the event itself (the layout file the
+// tutor writes each frame, GLTUTOR_LAYOUT_FILE, saying so) with a generous deadline.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/state/state_json.h"
+#include "test_helpers.h"
+#include "x_server.h"
+
+using namespace gt;
+using namespace gt::test;
+using nlohmann::json;
+
+namespace {
+
+const char* kLesson = R"json({
+  "gltutor_lesson": 1,
+  "title": "Window lesson",
+  "steps": [
+    { "title": "Look", "text": "A lit torus.", "state": { "model": { "name": "torus" } } },
+    { "title": "Make it orange", "text": "Drag the diffuse colour until your torus looks like the target.",
+      "state":  { "model": { "name": "torus" }, "material": { "front": { "diffuse": [0.1, 0.2, 0.9, 1] } } },
+      "target": { "material": { "front": { "diffuse": [0.9, 0.5, 0.1, 1] } } },
+      "free": ["material.front.diffuse"] }
+  ]
+})json";
+
+// The tutor in the virtual server, restoring a session that has the lesson open on step 2.
+class LessonTutor {
+public:
+    LessonTutor(const XServer& x, const std::string& name) : x_(x) {
+        dir_ = temp_dir() + "/" + name;
+        std::filesystem::remove_all(dir_);
+        std::filesystem::create_directories(dir_ + "/xdg-config/gltutor");
+        const std::string lesson = dir_ + "/lesson.json";
+        std::ofstream(lesson) << kLesson;
+        Session ses;
+        ses.lesson = LessonProgress{lesson, 2, {}, {}};
+        save_session_file(dir_ + "/xdg-config/gltutor/session.json", ses);
+        layout_path_ = dir_ + "/layout.json";
+        const std::string cmd = "exec env DISPLAY=" + x.display() + " XDG_CONFIG_HOME=" + dir_ +
+                                "/xdg-config GLTUTOR_LAYOUT_FILE=" + layout_path_ + " " + gltutor() + " >" + dir_ +
+                                "/out.txt 2>" + dir_ + "/err.txt";
+        pid_ = ::fork();
+        if (pid_ == 0) {
+            ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+            ::_exit(127);
+        }
+    }
+    ~LessonTutor() {
+        if (pid_ > 0) {
+            ::kill(pid_, SIGTERM);
+            ::waitpid(pid_, nullptr, 0);
+        }
+    }
+    json layout() {
+        try {
+            return json::parse(slurp(layout_path_));
+        } catch (...) {
+            return json::object();
+        }
+    }
+    bool wait_layout(const std::function<bool(const json&)>& pred, double seconds = kEventDeadlineSeconds) {
+        return wait_until([&] {
+            const json j = layout();
+            return !j.empty() && pred(j);
+        }, seconds);
+    }
+    std::string window() {
+        if (window_.empty()) {
+            const RunResult r = run("DISPLAY=" + x_.display() + " xdotool search --name '^gltutor$'");
+            if (r.status == 0 && !r.out.empty()) window_ = r.out.substr(0, r.out.find('\n'));
+        }
+        return window_;
+    }
+    void xdo(const std::string& args) {
+        const RunResult r = run("DISPLAY=" + x_.display() + " xdotool " + args);
+        EXPECT_EQ(r.status, 0) << "xdotool " << args << ": " << r.err;
+    }
+    void mouse(float x, float y) {
+        xdo("mousemove --window " + window() + " " + std::to_string(static_cast<int>(x)) + " " +
+            std::to_string(static_cast<int>(y)));
+    }
+    std::string err() { return slurp(dir_ + "/err.txt"); }
+
+private:
+    const XServer& x_;
+    pid_t pid_ = -1;
+    std::string dir_, layout_path_, window_;
+};
+
+json span_of(const json& layout, const std::string& path, int component) {
+    for (const json& s : layout.value("spans", json::array()))
+        if (s["path"] == path && s["component"] == component) return s;
+    return json::object();
+}
+float cx(const json& r) { return r[0].get<float>() + r[2].get<float>() / 2; }
+float cy(const json& r) { return r[1].get<float>() + r[3].get<float>() / 2; }
+float value_of(const json& span) { return span.empty() ? NAN : std::stof(span["text"].get<std::string>()); }
+
+// Drags one number toward `target` until the code shows it within `tol`: each step moves by what
+// is left (a drag is 0.005 a pixel), then waits for the frame that shows the new value.
+// Waits for the frame that sees the press before moving, and for the release before going on.
+bool drag_toward(LessonTutor& t, const std::string& path, int component, float target, float tol) {
+    json span = span_of(t.layout(), path, component);
+    if (span.empty()) return false;
+    const float x = cx(span["rect"]), y = cy(span["rect"]);
+    t.mouse(x, y);
+    if (!t.wait_layout([](const json& j) { return !j["help"].get<std::string>().empty(); })) return false;
+    t.xdo("mousedown 1");
+    if (!t.wait_layout([](const json& j) { return j["dragging"] == true; })) return false;
+    float dx = 0;
+    bool reached = false;
+    for (int i = 0; i < 40 && !reached; ++i) {
+        const float v = value_of(span_of(t.layout(), path, component));
+        if (std::fabs(v - target) <= tol) {
+            reached = true;
+            break;
+        }
+        dx += std::clamp((target - v) / 0.005f, -200.0f, 200.0f);
+        t.mouse(x + dx, y);
+        const std::string before = span_of(t.layout(), path, component)["text"];
+        t.wait_layout([&](const json& j) { return span_of(j, path, component)["text"] != before; });
+    }
+    t.xdo("mouseup 1");
+    return t.wait_layout([](const json& j) { return j["dragging"] == false; }) && reached;
+}
+
+#define REQUIRE_X()                                                                          \
+    if (!on_path("Xvfb") || !on_path("xdotool"))                                              \
+        GTEST_SKIP() << "needs Xvfb and xdotool (apt-get install xvfb xdotool)";             \
+    XServer xserver;                                                                          \
+    ASSERT_TRUE(xserver.ok()) << "Xvfb did not start"
+
+}  // namespace
+
+TEST(LessonPanelWindow, DraggingTowardTheTargetUntilCheckPasses) {
+    REQUIRE_X();
+    LessonTutor t(xserver, "lesson-window");
+    ASSERT_TRUE(wait_until([&] { return !t.window().empty(); })) << t.err();
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j.contains("lesson") && j["lesson"]["step"] == 2; }))
+        << t.layout().dump() << t.err();
+    // A locked number does not move, and the status says why.
+    const json ambient = span_of(t.layout(), "material.front.ambient", 0);
+    ASSERT_FALSE(ambient.empty());
+    EXPECT_TRUE(ambient["locked"].get<bool>());
+    const std::string ambient_text = ambient["text"];
+    t.mouse(cx(ambient["rect"]), cy(ambient["rect"]));
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["help"].get<std::string>().find("locked") != std::string::npos; }));
+    t.xdo("mousedown 1");
+    for (int d = 10; d <= 60; d += 10) t.mouse(cx(ambient["rect"]) + static_cast<float>(d), cy(ambient["rect"]));
+    t.xdo("mouseup 1");
+    EXPECT_TRUE(t.wait_layout([](const json& j) { return j["error"].get<std::string>().find("locked") != std::string::npos; }))
+        << t.layout()["error"];
+    EXPECT_EQ(span_of(t.layout(), "material.front.ambient", 0)["text"], ambient_text);
+
+    const double start = t.layout()["lesson"]["live_mean"];
+    ASSERT_TRUE(drag_toward(t, "material.front.diffuse", 0, 0.9f, 0.03f)) << t.layout()["code"];
+    ASSERT_TRUE(drag_toward(t, "material.front.diffuse", 1, 0.5f, 0.03f)) << t.layout()["code"];
+    ASSERT_TRUE(drag_toward(t, "material.front.diffuse", 2, 0.1f, 0.03f)) << t.layout()["code"];
+    ASSERT_TRUE(t.wait_layout([&](const json& j) { return j["lesson"]["live_mean"].get<double>() < start / 4; }))
+        << t.layout()["lesson"].dump();
+    // Check, clicked until the frame that handles the click says it passed.
+    const json check = t.layout()["lesson"]["items"]["check"];
+    ASSERT_TRUE(check.is_array());
+    t.mouse(cx(check), cy(check));
+    const bool passed = wait_until([&] {
+        t.xdo("click 1");
+        return t.wait_layout([](const json& j) { return j["lesson"]["passed"] == true; }, 3);
+    });
+    EXPECT_TRUE(passed) << t.layout()["lesson"].dump();
+    EXPECT_NE(t.layout()["lesson"]["verdict"].get<std::string>().find("Passed"), std::string::npos);
+}
