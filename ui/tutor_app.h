@@ -27,6 +27,7 @@
 #include "core/state/state_json.h"
 #include "ui/command_panel.h"
 #include "ui/command_window.h"
+#include "core/lessons/lesson.h"
 #include "ui/file_dialogs.h"
 #include "ui/frame/compositor.h"
 #include "ui/inspector_panel.h"
