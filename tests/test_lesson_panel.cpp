@@ -318,3 +318,27 @@ TEST(LessonPanel, LectureModeShot) {
     EXPECT_GT(r.w, 0);
     shot(ui, "lecture-1920x1080");
 }
+
+// While a free number is dragged, the compared screen view is drawn only where the student's
+// picture changes (the model's part; side by side, of the left half), and that frame is the
+// same, pixel for pixel, as the frame drawn whole.
+TEST(LessonPanel, ADragInAnExerciseDrawsInPartAndEqualsAWholeFrame) {
+    for (int mode = 0; mode < ui::kCompareModes; ++mode) {
+        ui::AppOptions o = lesson_options(2);
+        o.preserved_framebuffer = true;
+        UiHarness ui(1280, 800, o);
+        panel(ui).set_mode(static_cast<ui::CompareMode>(mode));
+        ui.frames(3);
+        const int parts = ui.app().compositor().counters().view_parts;
+        const ImVec2 at = UiHarness::centre(ui.span("material.front.diffuse", 0).rect);
+        ui.move(at);
+        ui.button(true);
+        for (int i = 1; i <= 6; ++i) ui.move(ImVec2(at.x + 10.0f * static_cast<float>(i), at.y));
+        const Image part = ui.pixels();
+        EXPECT_GT(ui.app().compositor().counters().view_parts, parts) << "mode " << mode;
+        ui.app().redraw_whole();
+        const Image whole = ui.pixels();
+        EXPECT_EQ(pixels_changed(part, whole, {0, 0, 1280, 800}), 0) << "mode " << mode;
+        ui.button(false);
+    }
+}

@@ -96,8 +96,16 @@ std::optional<PixelRect> changed_view_part(const ViewKey& now, const Box& now_bo
         return std::nullopt;
     // An exercise's picture beside the target changes as the student's does, unless the
     // comparison changed or the student's picture is not at the view's own size (side by side).
-    if (now.compare != before.compare || (now.compare && now.compare->mode == CompareMode::SideBySide))
-        return std::nullopt;
+    if (now.compare != before.compare) return std::nullopt;
+    if (now.compare && now.compare->mode == CompareMode::SideBySide && !now.world) {
+        // Side by side: the student's picture is a view of its own in the left half; the
+        // target's half does not change.
+        ViewKey a = now, b = before;
+        a.compare.reset();
+        b.compare.reset();
+        a.viewport = b.viewport = compare_student_part(*now.compare, now.viewport);
+        return changed_view_part(a, now_box, b, before_box, fb_h);
+    }
     // The split view scissors its halves itself; the world view draws the fixed-function half.
     if (!now.world && (now.scene.shading == Shading::Split || before.scene.shading == Shading::Split))
         return std::nullopt;

@@ -4,6 +4,7 @@
 // when the mode, the slider or the target changes. Plain data: no GL, no ImGui.
 #pragma once
 
+#include "core/render/views.h"
 #include "core/state/scene.h"
 
 namespace gt::ui {
@@ -22,5 +23,10 @@ struct CompareKey {
     Scene target;
     bool operator==(const CompareKey&) const = default;
 };
+
+// The rectangles of a view of `vp` holding the student's picture and the target's (side by
+// side: the two halves; else both the whole view). GL window coordinates.
+Viewport compare_student_part(const CompareKey& key, const Viewport& vp);
+Viewport compare_target_part(const CompareKey& key, const Viewport& vp);
 
 }  // namespace gt::ui

@@ -84,12 +84,12 @@ void PictureTexture::upload(const std::vector<uint8_t>& rgba, int width, int hei
 
 // ---- CompareView ----------------------------------------------------------------------------
 
-Viewport CompareView::student_part(const CompareKey& key, const Viewport& vp) {
+Viewport compare_student_part(const CompareKey& key, const Viewport& vp) {
     if (key.mode != CompareMode::SideBySide) return vp;
     return {vp.x, vp.y, std::max(1, vp.width / 2), vp.height};
 }
 
-Viewport CompareView::target_part(const CompareKey& key, const Viewport& vp) {
+Viewport compare_target_part(const CompareKey& key, const Viewport& vp) {
     if (key.mode != CompareMode::SideBySide) return vp;
     const int left = std::max(1, vp.width / 2);
     return {vp.x + left, vp.y, std::max(1, vp.width - left), vp.height};
@@ -193,7 +193,7 @@ Viewport intersect(const Viewport& a, const Viewport& b) {
 
 void CompareView::draw(ViewRenderer& r, const Scene& student, const CompareKey& key, const Viewport& vp,
                        const std::optional<Viewport>& scissor) {
-    const Viewport own = student_part(key, vp), theirs = target_part(key, vp);
+    const Viewport own = compare_student_part(key, vp), theirs = compare_target_part(key, vp);
     const Viewport clip = scissor ? intersect(*scissor, vp) : vp;
     const PictureTexture& target = target_picture(r, key.target, theirs.width, theirs.height);
     r.set_scissor(scissor);
@@ -213,18 +213,23 @@ void CompareView::draw(ViewRenderer& r, const Scene& student, const CompareKey& 
     case CompareMode::Difference: {
         // |student - target| amplified, per channel, computed where the view is drawn.
         if (clip.width <= 0 || clip.height <= 0) break;
-        std::vector<uint8_t> own_px(static_cast<size_t>(vp.width) * static_cast<size_t>(vp.height) * 4);
+        // Only where the view is drawn this frame (a drag: the model's part of it).
+        std::vector<uint8_t> own_px(static_cast<size_t>(clip.width) * static_cast<size_t>(clip.height) * 4);
         glPixelStorei(GL_PACK_ALIGNMENT, 4);
-        glReadPixels(vp.x, vp.y, vp.width, vp.height, GL_RGBA, GL_UNSIGNED_BYTE, own_px.data());
-        for (size_t i = 0; i < own_px.size(); i += 4) {
-            for (size_t c = 0; c < 3; ++c) {
-                const int d = std::abs(static_cast<int>(own_px[i + c]) - static_cast<int>(target_pixels_[i + c]));
-                own_px[i + c] = static_cast<uint8_t>(std::min(255.0f, static_cast<float>(d) * kDifferenceGain));
+        glReadPixels(clip.x, clip.y, clip.width, clip.height, GL_RGBA, GL_UNSIGNED_BYTE, own_px.data());
+        for (int y = 0; y < clip.height; ++y)
+            for (int x = 0; x < clip.width; ++x) {
+                uint8_t* p = &own_px[(static_cast<size_t>(y) * static_cast<size_t>(clip.width) + static_cast<size_t>(x)) * 4];
+                const uint8_t* t = &target_pixels_[(static_cast<size_t>(y + clip.y - vp.y) * static_cast<size_t>(vp.width) +
+                                                    static_cast<size_t>(x + clip.x - vp.x)) * 4];
+                for (size_t c = 0; c < 3; ++c) {
+                    const int d = std::abs(static_cast<int>(p[c]) - static_cast<int>(t[c]));
+                    p[c] = static_cast<uint8_t>(std::min(255.0f, static_cast<float>(d) * kDifferenceGain));
+                }
+                p[3] = 255;
             }
-            own_px[i + 3] = 255;
-        }
-        scratch_.upload(own_px, vp.width, vp.height);
-        draw_texture(scratch_.texture(), vp, clip, 1);
+        scratch_.upload(own_px, clip.width, clip.height);
+        draw_texture(scratch_.texture(), clip, clip, 1);
         break;
     }
     }

@@ -48,10 +48,6 @@ public:
     // current framebuffer (only inside `scissor` when set, GL window coordinates).
     void draw(ViewRenderer& r, const Scene& student, const CompareKey& key, const Viewport& vp,
               const std::optional<Viewport>& scissor);
-    // The rectangles of the view holding the student's picture and the target's (side by
-    // side: the two halves; else both the whole view). GL window coordinates.
-    static Viewport student_part(const CompareKey& key, const Viewport& vp);
-    static Viewport target_part(const CompareKey& key, const Viewport& vp);
     int target_renders() const { return target_renders_; }  // for tests: once per step and size
     void release();
 

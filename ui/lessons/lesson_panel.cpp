@@ -25,8 +25,10 @@ void LessonPanel::update(PanelContext& c) {
     // The live score: on each edit, not each frame.
     const LessonStep* s = current();
     if (!s || !s->is_exercise() || !host_.state) return;
-    const Scene& now = host_.state(tutor_).scene();
-    if (scored_for_ && *scored_for_ == now) return;
+    const TutorState& ts = host_.state(tutor_);
+    const Scene& now = ts.scene();
+    // One drag is one edit (one undo step): it is scored when it ends, not each frame of it.
+    if (ts.editor.in_transaction() || (scored_for_ && *scored_for_ == now)) return;
     scored_for_ = now;
     try {
         live_mean_ = scorer_.live_mean(c.renderer, *s, now);
