@@ -18,6 +18,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -26,6 +27,7 @@
 #include <string>
 
 #include "app/glfw_keys.h"
+#include "core/lessons/lesson.h"
 #include "core/state/state_json.h"
 #include "ui/tutor_app.h"
 
@@ -267,6 +269,7 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
 ui::AppOptions options_from_page(int argc, char** argv) {
     ui::AppOptions ao;
     bool fresh = false;
+    int lesson_step = 1;
     // The page's address gives these (?tutor=lightposition&lecture=1&fresh=1&model=al), as the
     // command line gives the desktop's; the page script turns them into arguments.
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -280,8 +283,17 @@ ui::AppOptions options_from_page(int argc, char** argv) {
             fresh = v == "1";
         } else if (k == "model") {
             ao.model = v;
+        } else if (k == "lesson") {  // ?lesson=lecture11&step=4: the lesson panel on that step
+            try {
+                ao.lesson = LessonOpen{load_lesson(v), 1};
+            } catch (const std::exception& e) {
+                ao.startup_note = e.what();
+            }
+        } else if (k == "step") {
+            lesson_step = std::atoi(v.c_str());
         }
     }
+    if (ao.lesson) ao.lesson->step = std::clamp(lesson_step, 1, static_cast<int>(ao.lesson->lesson.steps.size()));
     if (!fresh) {
         if (char* stored = js_stored_session()) {
             try {
