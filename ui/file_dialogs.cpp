@@ -25,6 +25,8 @@ const char* dialog_title(FileDialog kind) {
     case FileDialog::Export: return "Export C file###file_dialog";
     case FileDialog::ScreenPng: return "Save screen view as PNG###file_dialog";
     case FileDialog::WindowPng: return "Save window as PNG###file_dialog";
+    case FileDialog::OpenLesson: return "Open lesson###file_dialog";
+    case FileDialog::SaveAnswers: return "Save answers###file_dialog";
     default: return "###file_dialog";
     }
 }
@@ -227,6 +229,8 @@ void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
         break;
     case FileDialog::ScreenPng: default_ = next_png_name(false); break;
     case FileDialog::WindowPng: default_ = next_png_name(true); break;
+    case FileDialog::OpenLesson: default_ = "lesson.json"; break;
+    case FileDialog::SaveAnswers: default_ = "gltutor-answers.json"; break;
     default: break;
     }
     app.more_frames();
@@ -287,6 +291,8 @@ void FileDialogs::file_dialog(TutorApp& app) {
                     app.screen_viewport().height);
         break;
     case FileDialog::WindowPng: ImGui::Text("The whole window, %dx%d pixels:", app.fb_width(), app.fb_height()); break;
+    case FileDialog::OpenLesson: ImGui::TextUnformatted("A lesson file (gltutor lesson show lecture11 describes one):"); break;
+    case FileDialog::SaveAnswers: ImGui::TextUnformatted("Your state in each exercise, for the lecturer's gltutor grade:"); break;
     default: break;
     }
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
@@ -309,7 +315,7 @@ void FileDialogs::file_dialog(TutorApp& app) {
         ImGui::TextWrapped("%s", error_.c_str());
         ImGui::PopStyleColor();
     }
-    const char* verb = kind == FileDialog::OpenFile ? "Open" : kind == FileDialog::Export ? "Export" : "Save";
+    const char* verb = kind == FileDialog::OpenFile || kind == FileDialog::OpenLesson ? "Open" : kind == FileDialog::Export ? "Export" : "Save";
     bool done = false;
     if (ImGui::Button(verb) || enter) {
         const std::string path = path_;
@@ -323,6 +329,8 @@ void FileDialogs::file_dialog(TutorApp& app) {
             break;
         case FileDialog::ScreenPng:
         case FileDialog::WindowPng: save_png(app, path, kind == FileDialog::WindowPng); break;
+        case FileDialog::OpenLesson: ok = app.lesson_panel().open_named(path); break;
+        case FileDialog::SaveAnswers: ok = app.lesson_panel().save_answers(path); break;
         default: break;
         }
         if (ok)

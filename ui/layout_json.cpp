@@ -51,10 +51,11 @@ std::string layout_json(const TutorApp& app) {
     json spans = json::array();
     for (const SpanHit& h : app.command_window().hits())
         spans.push_back({{"path", h.param_path}, {"component", h.component}, {"bool", h.is_bool},
-                         {"text", h.text}, {"rect", rect_json(h.rect)}});
+                         {"text", h.text}, {"rect", rect_json(h.rect)}, {"locked", h.locked}});
     j["spans"] = spans;
     j["code"] = app.command_panel().shown().text;
     j["help"] = app.command_window().help();
+    j["error"] = app.command_window().error();
     j["undo_depth"] = ts.editor.undo_depth();
     j["light"] = ts.light;
     j["lecture_panel"] = rect_json(app.lecture_panel().panel_rect());
@@ -70,6 +71,14 @@ std::string layout_json(const TutorApp& app) {
         menus.push_back({{"label", m.label}, {"rect", rect_json(m.rect)}, {"folded", m.folded}, {"open", m.open}});
     j["menus"] = menus;
     j["builds"] = app.frames_built();
+    if (const LessonPanel& lp = app.lesson_panel(); lp.is_open()) {  // the lesson's step, score and widgets
+        json items = json::object();
+        for (const auto& [id, r] : lp.items()) items[id] = rect_json(r);
+        j["lesson"] = {{"step", lp.step()}, {"steps", lp.steps()}, {"panel", rect_json(lp.panel_rect())},
+                       {"items", items}, {"verdict", lp.verdict()}, {"live_scores", lp.live_scores()},
+                       {"passed", lp.last_check() && lp.last_check()->passed}};
+        if (lp.live_mean()) j["lesson"]["live_mean"] = *lp.live_mean();
+    }
     j["text_input"] = io.WantTextInput;  // a text field has the keyboard
     return j.dump();
 }

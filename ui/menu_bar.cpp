@@ -95,6 +95,10 @@ void MenuBar::draw(TutorApp& app) {
              PanelContext pc = app.panel_context();
              lecture_panel.lecture_menu_items(pc);
          }},
+        {"Lesson", [&] {
+             PanelContext pc = app.panel_context();
+             app.lesson_panel().menu_items(pc);
+         }},
         {"View", [&] {
              if (ImGui::MenuItem("Lecture mode", "F5", app.lecture())) app.set_lecture(!app.lecture());
              if (ImGui::MenuItem("Fullscreen", "F11")) app.requests().toggle_fullscreen = true;

@@ -88,7 +88,7 @@ void Shortcuts::key(TutorApp& app, Key k) {
     case Key::SaveWindowPng: app.files().open_dialog(app, FileDialog::WindowPng); break;
     default: {
         PanelContext pc = app.panel_context();  // the lecture's keys (ui/lecture_panel.h)
-        if (!app.lecture_panel().key(k, pc)) app.inspector().key(k);
+        if (!app.lesson_panel().key(k, pc) && !app.lecture_panel().key(k, pc)) app.inspector().key(k);
         break;
     }
     }
@@ -117,6 +117,7 @@ void Shortcuts::window() {
         {"f  w  p", "flat or smooth, wireframe, Gouraud / Phong / split"},
         {"a  i  g  F6", "orbit the light, inspector mode, shader source, lecture panel"},
         {"F5  /  F11", "lecture mode / fullscreen"},
+        {"PageDown  /  PageUp", "a lesson's next / previous step"},
         {"F1  /  Esc", "this list / close it (Esc otherwise quits)"},
     };
     // Centred on the window: the command window alone is too narrow for the table.

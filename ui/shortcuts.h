@@ -28,6 +28,7 @@ enum class Key {
     LecturePanel,   // F6: the lecture controls as a panel
     Light0, Light1, Light2, Light3, Light4, Light5, Light6, Light7,  // 0..7: select a light
     Help,           // F1: the keyboard shortcuts
+    PageUp, PageDown,  // a lesson's previous and next step (presenter remotes send these)
 };
 
 class Shortcuts {

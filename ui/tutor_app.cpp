@@ -70,9 +70,20 @@ TutorApp::TutorApp(const AppOptions& opt)
         tutors_[static_cast<int>(t)] = std::move(ts);
     }
     if (!opt.startup_note.empty()) set_status(opt.startup_note);
+    lesson_panel_.attach({[this](Tutor t) -> TutorState& { return state(t); }, [this](Tutor t) { set_tutor(t); },
+                          [this](const std::string& s) { set_status(s); }, [this](const std::string& s) { set_note(s); },
+                          [this] { command_.cancel(active().editor); },
+                          [this](bool save) { files_.open_dialog(*this, save ? FileDialog::SaveAnswers : FileDialog::OpenLesson); }});
+    if (opt.lesson)
+        lesson_panel_.open(opt.lesson->lesson, opt.lesson->step);
+    else if (opt.session && opt.session->lesson)
+        lesson_panel_.restore(*opt.session->lesson);
 }
 
-TutorApp::~TutorApp() { imgui_gl_shutdown(); }
+TutorApp::~TutorApp() {
+    lesson_panel_.release();
+    imgui_gl_shutdown();
+}
 
 void TutorApp::set_content_scale(float s) {
     if (s <= 0 || s == content_scale_) return;
@@ -221,10 +232,12 @@ Session TutorApp::session() const {
         ses.selected_lights[static_cast<size_t>(t)] = ts.light;
     }
     ses.lecture_panel = lecture_panel_.panel_open;
+    ses.lesson = lesson_panel_.progress();
     return ses;
 }
 
 void TutorApp::apply_session(const Session& ses, const std::string& label) {
+    if (ses.lesson != lesson_panel_.progress()) lesson_panel_.close();  // another lesson, or none
     command_.cancel(active().editor);
     active().editor.end();
     for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
@@ -238,6 +251,7 @@ void TutorApp::apply_session(const Session& ses, const std::string& label) {
     lecture_panel_.panel_open = ses.lecture_panel;
     set_lecture(ses.lecture);
     set_tutor(ses.active);
+    if (ses.lesson && !lesson_panel_.is_open()) lesson_panel_.restore(*ses.lesson);
     extra_frames_ = 2;
 }
 
@@ -310,6 +324,7 @@ FrameInput TutorApp::frame_input() {
     const bool shader_page = active().page == Page::ShaderVersion;
     in.views = {views_.key(false, active(), screen, world, line_width, shader_page),
                 views_.key(true, active(), screen, world, line_width, shader_page)};
+    if (!in.views[0].gl33) in.views[0].compare = lesson_panel_.compare_key();  // an exercise: the target too
     // The menu bar's and the command window's backgrounds are cleared rather than drawn by
     // ImGui (menu_bar.cpp and command_panel.cpp draw them transparent).
     const ImGuiStyle& style = ImGui::GetStyle();
@@ -350,6 +365,7 @@ void TutorApp::build_ui() {
     {
         PanelContext pc = panel_context();
         lecture_panel_.update(pc, ImGui::GetIO().DeltaTime);  // the orbit's step, before the code is printed
+        lesson_panel_.update(pc);  // the live score, a refused edit's reason
     }
     layout_window();
     menu_bar_.draw(*this);
@@ -365,6 +381,7 @@ void TutorApp::build_ui() {
     {
         PanelContext pc = panel_context();
         lecture_panel_.draw(pc);
+        lesson_panel_.draw(pc);
         inspector_.draw(pc);
         if (const std::string n = lecture_panel_.fallback_note(pc); !n.empty() && status_.text.empty()) set_status(n);
     }

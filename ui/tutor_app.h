@@ -33,6 +33,7 @@
 #include "ui/inspector_panel.h"
 #include "ui/layout.h"
 #include "ui/lecture_panel.h"
+#include "ui/lessons/lesson_panel.h"
 #include "ui/menu_bar.h"
 #include "ui/pages.h"
 #include "ui/shortcuts.h"
@@ -181,6 +182,9 @@ public:
     const LecturePanel& lecture_panel() const { return lecture_panel_; }
     InspectorPanel& inspector() { return inspector_; }
     const InspectorPanel& inspector() const { return inspector_; }
+    LessonPanel& lesson_panel() { return lesson_panel_; }
+    const LessonPanel& lesson_panel() const { return lesson_panel_; }
+    const TutorViews& views() const { return views_; }
     const MenuBar& menu_bar() const { return menu_bar_; }
     FileDialogs& files() { return files_; }
     const FileDialogs& files() const { return files_; }
@@ -234,6 +238,7 @@ private:
     CommandPanel command_panel_;
     LecturePanel lecture_panel_;
     InspectorPanel inspector_;
+    LessonPanel lesson_panel_;
     MenuBar menu_bar_;
     FileDialogs files_;
     Shortcuts shortcuts_;

@@ -8,7 +8,10 @@
 
 namespace gt::ui {
 
-TutorViews::~TutorViews() { renderer_.clear_cache(); }
+TutorViews::~TutorViews() {
+    compare_.release();
+    renderer_.clear_cache();
+}
 
 ViewKey TutorViews::key(bool world, const TutorState& ts, const Viewport& screen, const Viewport& world_vp,
                         float line_width, bool shader_page) {
@@ -54,6 +57,8 @@ ViewKey TutorViews::render_view(const ViewKey& key, const std::optional<Viewport
     if (!drawn_by_gl33) renderer_.set_scissor(scissor);
     if (key.world)
         renderer_.draw_world_view(key.scene, key.viewport, key.camera, key.screen_aspect, key.show_model);
+    else if (key.compare && !drawn_by_gl33)
+        compare_.draw(renderer_, key.scene, *key.compare, key.viewport, scissor);
     else if (!drawn_by_gl33)
         renderer_.draw_screen_view(key.scene, key.viewport);
     renderer_.set_scissor(std::nullopt);

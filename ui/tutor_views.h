@@ -11,6 +11,7 @@
 
 #include "core/render/gl33.h"
 #include "ui/frame/compositor.h"
+#include "ui/lessons/compare_view.h"
 #include "ui/view_renderer.h"
 
 namespace gt::ui {
@@ -22,6 +23,8 @@ class TutorViews : public ViewPainter {
     ~TutorViews() override;  // with the GL context current
 
     ViewRenderer& renderer() { return renderer_; }
+    // An exercise's screen view: the student's picture compared with the target's.
+    const CompareView& compare_view() const { return compare_; }
     // The screen view is drawn by the shader version's own shaders (its page is shown), unless
     // they do not build here: fixed function draws then, for good.
     bool screen_by_gl33(bool shader_page) const { return shader_page && !gl33_failed_; }
@@ -39,6 +42,7 @@ class TutorViews : public ViewPainter {
   private:
     ViewRenderer renderer_;
     Gl33Renderer gl33_;
+    CompareView compare_;
     bool gl33_failed_ = false;
     std::string note_;
     std::vector<std::pair<ModelChoice, Box>> model_boxes_;  // of the models drawn lately
