@@ -126,6 +126,20 @@ TEST(LessonPanel, NextPrevAndPageDown) {
     EXPECT_EQ(layout(ui)["lesson"]["step"], 1);
 }
 
+TEST(LessonPanel, UndoStopsAtTheStartOfAStep) {
+    UiHarness ui(1280, 800, lesson_options(2));
+    ui.app().key(ui::Key::PageDown);
+    ui.frames(2);
+    ASSERT_EQ(panel(ui).step(), 3);
+    const Scene start = ui.scene();
+    EXPECT_FLOAT_EQ(start.front.shininess, 5.0f);
+    // Undo would otherwise revert entering the step and bring back step 2's shininess, which
+    // is free here.
+    ui.app().key(ui::Key::Undo);
+    ui.frames(2);
+    EXPECT_EQ(ui.scene(), start);
+}
+
 TEST(LessonPanel, LockedNumberDoesNotMoveAndSaysWhy) {
     UiHarness ui(1280, 800, lesson_options(2));
     const Scene before = ui.scene();

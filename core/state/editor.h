@@ -56,6 +56,12 @@ public:
     std::string undo_label() const { return undo_.empty() ? "" : undo_.back().label; }
     std::string redo_label() const { return redo_.empty() ? "" : redo_.back().label; }
     size_t undo_depth() const { return undo_.size(); }
+    // Forgets every step: undo stops here (a lesson's step starts afresh; undoing across it
+    // would bring back the free values of the step before).
+    void clear_history() {
+        undo_.clear();
+        redo_.clear();
+    }
 
 private:
     struct Step {

@@ -34,6 +34,7 @@ void LessonPanel::enter_step(int step) {
     ed.replace(kept != states_.end() ? s.apply_free(kept->second) : s.state,
                "lesson step " + std::to_string(step));
     ed.set_lock(s.lock());
+    ed.clear_history();
     ts.initial = s.state;  // r and Shift+R go back to the step's start
     check_.reset();
     hints_shown_ = 0;
