@@ -68,6 +68,28 @@ void ViewCache::store(const ViewKey& key) {
     ++renders;
 }
 
+void draw_texture_quad() {
+    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
+        glMatrixMode(m);
+        glPushMatrix();
+        glLoadIdentity();
+    }
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0);
+    glVertex2f(-1, -1);
+    glTexCoord2f(1, 0);
+    glVertex2f(1, -1);
+    glTexCoord2f(1, 1);
+    glVertex2f(1, 1);
+    glTexCoord2f(0, 1);
+    glVertex2f(-1, 1);
+    glEnd();
+    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
+        glMatrixMode(m);
+        glPopMatrix();
+    }
+}
+
 void ViewCache::draw() {
     const Viewport& vp = key_.viewport;
     ++reuses;
@@ -91,25 +113,7 @@ void ViewCache::draw() {
     glEnable(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, texture_);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
-        glMatrixMode(m);
-        glPushMatrix();
-        glLoadIdentity();
-    }
-    glBegin(GL_QUADS);
-    glTexCoord2f(0, 0);
-    glVertex2f(-1, -1);
-    glTexCoord2f(1, 0);
-    glVertex2f(1, -1);
-    glTexCoord2f(1, 1);
-    glVertex2f(1, 1);
-    glTexCoord2f(0, 1);
-    glVertex2f(-1, 1);
-    glEnd();
-    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
-        glMatrixMode(m);
-        glPopMatrix();
-    }
+    draw_texture_quad();
     glPopAttrib();
 }
 

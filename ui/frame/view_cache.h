@@ -17,6 +17,12 @@
 
 namespace gt::ui {
 
+#ifndef __EMSCRIPTEN__
+// Fixed function: the bound 2D texture over the whole viewport (texture coordinates 0..1), all
+// three matrices the identity meanwhile and restored after.
+void draw_texture_quad();
+#endif
+
 // Everything a view's pixels depend on. Two equal keys render the same pixels.
 struct ViewKey {
     bool world = false;

@@ -13,6 +13,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "ui/frame/view_cache.h"
+
 namespace gt::ui {
 
 const char* compare_mode_name(CompareMode m) {
@@ -161,25 +163,7 @@ void draw_texture(unsigned texture, const Viewport& vp, const Viewport& clip, fl
     glBindTexture(GL_TEXTURE_2D, texture);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glColor4f(1, 1, 1, alpha);
-    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
-        glMatrixMode(m);
-        glPushMatrix();
-        glLoadIdentity();
-    }
-    glBegin(GL_QUADS);
-    glTexCoord2f(0, 0);
-    glVertex2f(-1, -1);
-    glTexCoord2f(1, 0);
-    glVertex2f(1, -1);
-    glTexCoord2f(1, 1);
-    glVertex2f(1, 1);
-    glTexCoord2f(0, 1);
-    glVertex2f(-1, 1);
-    glEnd();
-    for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
-        glMatrixMode(m);
-        glPopMatrix();
-    }
+    draw_texture_quad();
     glPopAttrib();
 }
 
