@@ -54,6 +54,32 @@ struct Result {
     int view_renders = 0; // views re-rendered during the UI-only frames (0: all cached)
 };
 
+// Presses on component 0 of `path` in the code and drags it back and forth, 20 pixels each way:
+// every frame is a real edit. The milliseconds of each frame, to glFinish; `pressed` gets where.
+std::vector<double> drag_frames(ui::TutorApp &app, const char *path, int w, int h, int frames,
+                                ImVec2 *pressed = nullptr) {
+    ImGuiIO &io = ImGui::GetIO();
+    ImVec2 at(0, 0);
+    for (const auto &hit : app.command_window().hits())
+        if (hit.param_path == path && hit.component == 0)
+            at = ImVec2(hit.rect.x + hit.rect.w / 2, hit.rect.y + hit.rect.h / 2);
+    io.MousePos = at;
+    io.MouseDown[0] = true;
+    app.frame(w, h);
+    std::vector<double> ms;
+    for (int i = 0; i < frames; ++i) {
+        io.MousePos.x = at.x + static_cast<float>((i / 20) % 2 ? 20 - i % 20 : i % 20);
+        const double t0 = now_ms();
+        app.frame(w, h);
+        glFinish();
+        ms.push_back(now_ms() - t0);
+    }
+    io.MouseDown[0] = false;
+    app.frame(w, h);
+    if (pressed) *pressed = at;
+    return ms;
+}
+
 Result run(int w, int h, int frames, bool lecture, bool whole) {
     OffscreenContext ctx(w, h);
     ImGui::CreateContext();
@@ -71,21 +97,7 @@ Result run(int w, int h, int frames, bool lecture, bool whole) {
             app.frame(w, h); // fonts, display lists, layout
         // Press on the light's x and drag it back and forth: every frame is a real edit.
         ImVec2 at(0, 0);
-        for (const auto &hit : app.command_window().hits())
-            if (hit.param_path == "lights[0].position" && hit.component == 0)
-                at = ImVec2(hit.rect.x + hit.rect.w / 2, hit.rect.y + hit.rect.h / 2);
-        io.MousePos = at;
-        io.MouseDown[0] = true;
-        app.frame(w, h);
-        for (int i = 0; i < frames; ++i) {
-            io.MousePos.x = at.x + static_cast<float>((i / 20) % 2 ? 20 - i % 20 : i % 20);
-            const double t0 = now_ms();
-            app.frame(w, h);
-            glFinish();
-            full.push_back(now_ms() - t0);
-        }
-        io.MouseDown[0] = false;
-        app.frame(w, h);
+        full = drag_frames(app, "lights[0].position", w, h, frames, &at);
         const std::string moved = app.layout_json();
         for (int i = 0; i < frames; ++i) {
             const double t0 = now_ms();
@@ -144,22 +156,7 @@ double exercise_drag_ms(int w, int h, int frames, int mode) {
         if (mode >= 0) app.lesson_panel().set_mode(static_cast<ui::CompareMode>(mode));
         for (int i = 0; i < 5; ++i)
             app.frame(w, h);
-        ImVec2 at(0, 0);
-        for (const auto &hit : app.command_window().hits())
-            if (hit.param_path == "material.front.diffuse" && hit.component == 0)
-                at = ImVec2(hit.rect.x + hit.rect.w / 2, hit.rect.y + hit.rect.h / 2);
-        io.MousePos = at;
-        io.MouseDown[0] = true;
-        app.frame(w, h);
-        for (int i = 0; i < frames; ++i) {
-            io.MousePos.x = at.x + static_cast<float>((i / 20) % 2 ? 20 - i % 20 : i % 20);
-            const double t0 = now_ms();
-            app.frame(w, h);
-            glFinish();
-            ms.push_back(now_ms() - t0);
-        }
-        io.MouseDown[0] = false;
-        app.frame(w, h);
+        ms = drag_frames(app, "material.front.diffuse", w, h, frames);
     }
     ImGui::DestroyContext();
     return stats(ms).median;
