@@ -68,6 +68,19 @@ void ViewCache::store(const ViewKey& key) {
     ++renders;
 }
 
+void begin_texel_for_pixel() {
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_FOG);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_COLOR_LOGIC_OP);
+    glDisable(GL_DITHER);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
 void draw_texture_quad() {
     for (GLenum m : {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW}) {
         glMatrixMode(m);
@@ -93,19 +106,10 @@ void draw_texture_quad() {
 void ViewCache::draw() {
     const Viewport& vp = key_.viewport;
     ++reuses;
-    glPushAttrib(GL_ALL_ATTRIB_BITS);
-    // Nothing between the texel and the pixel: no lighting, blending, depth, fog or dithering,
-    // a quad covering the viewport exactly so that each pixel centre samples its own texel.
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
+    // Nothing between the texel and the pixel, and a quad covering the viewport exactly so that
+    // each pixel centre samples its own texel.
+    begin_texel_for_pixel();
     glDisable(GL_BLEND);
-    glDisable(GL_ALPHA_TEST);
-    glDisable(GL_FOG);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_COLOR_LOGIC_OP);
-    glDisable(GL_DITHER);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glViewport(vp.x, vp.y, vp.width, vp.height);
     glEnable(GL_SCISSOR_TEST);

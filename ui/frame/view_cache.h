@@ -18,6 +18,10 @@
 namespace gt::ui {
 
 #ifndef __EMSCRIPTEN__
+// Fixed function: pushes all attributes and turns off what could stand between a texel and its
+// pixel (lighting, depth, alpha test, fog, culling, stencil, logic op, dithering; polygons
+// filled). Blending is the caller's; glPopAttrib() undoes it all.
+void begin_texel_for_pixel();
 // Fixed function: the bound 2D texture over the whole viewport (texture coordinates 0..1), all
 // three matrices the identity meanwhile and restored after.
 void draw_texture_quad();

@@ -139,17 +139,8 @@ namespace {
 // is there (the onion skin).
 void draw_texture(unsigned texture, const Viewport& vp, const Viewport& clip, float alpha) {
     if (clip.width <= 0 || clip.height <= 0) return;
-    glPushAttrib(GL_ALL_ATTRIB_BITS);
-    glDisable(GL_LIGHTING);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_ALPHA_TEST);
-    glDisable(GL_FOG);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_COLOR_LOGIC_OP);
-    glDisable(GL_DITHER);
+    begin_texel_for_pixel();
     glUseProgram(0);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     if (alpha < 1) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
