@@ -51,7 +51,7 @@ TEST(LessonScore, MeanDifferenceCountsOnlyPixelsTheModelCovers) {
     EXPECT_EQ(mean_difference(a, flat_view(5, 5, 0, 1)), 255);  // sizes differ: as far apart as can be
 }
 
-TEST(LessonScore, RenderedCoverageComesFromTheDepthBuffer) {
+TEST(LessonScore, RenderedCoverageIsWhereTheModelIs) {
     Gl gl;
     Scene s = default_scene(Tutor::LightMaterial);
     const ScoredView v = render_scored(gl.r, s, kSize, kSize);

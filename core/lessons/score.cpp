@@ -1,5 +1,5 @@
 // score.cpp: the mean difference of two pictures over the model, and the term that differs most.
-// No GL: the web page compiles it too (the rendering half is score_gl.cpp).
+// No GL (the rendering half is score_render.cpp).
 #include "core/lessons/score.h"
 
 #include <algorithm>

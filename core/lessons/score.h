@@ -1,23 +1,23 @@
 // score.h: how close a student's picture is to an exercise's target, and which term of the
 // lighting equation differs most, in words a student understands ("the highlight is too wide:
 // the specular term differs most"). Two layers: functions of rendered images and coverage
-// masks (any renderer: the window's, the page's, OSMesa), and functions that render the screen
-// view with a Renderer into the current GL context (core/render/render.h).
+// masks, and functions that render the screen view with any renderer (the window's fixed-function
+// Renderer, the page's Gl33Renderer) into the current GL context.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/image/image.h"
 #include "core/lessons/lesson.h"
+#include "core/render/views.h"
 #include "core/state/scene.h"
 
 namespace gt {
-
-class Renderer;
 
 // A rendered screen view and which of its pixels the model covers.
 struct ScoredView {
@@ -60,27 +60,68 @@ StepScore score_views(const ScoredView& student, const ScoredView& target,
                       const std::array<ScoredView, 4>& student_terms,
                       const std::array<ScoredView, 4>& target_terms, float pass);
 
-// ---- rendering (a GL compatibility context must be current) --------------------------------
+// ---- rendering (a GL context must be current, the framebuffer to draw in bound) ------------
+
+// What draws the screen view into the current framebuffer: any renderer's draw_screen_view (the
+// fixed-function Renderer on the desktop, the emulator Gl33Renderer on the web page and in
+// tests). Clearing with the scene's clear colour is part of it.
+using ScreenViewDraw = std::function<void(const Scene&, const Viewport&)>;
+
+template <class R>
+concept DrawsScreenView = requires(R& r, const Scene& s, const Viewport& vp) { r.draw_screen_view(s, vp); };
+
+template <DrawsScreenView R>
+ScreenViewDraw screen_view_of(R& r) {
+    return [&r](const Scene& s, const Viewport& vp) { r.draw_screen_view(s, vp); };
+}
 
 // Draws the screen view of `s` into the current framebuffer's bottom-left width x height
-// pixels and reads back the colour and, from the depth buffer, the coverage. The framebuffer
-// must be at least that large and have a depth buffer (an OSMesa context, or an FBO in the
-// window); what was there is overwritten. Throws ModelError for a model that does not load.
-ScoredView render_scored(Renderer& r, const Scene& s, int width, int height);
+// pixels and reads back the colour and the coverage. The framebuffer must be at least that
+// large and have a depth buffer (an OSMesa context, or an FBO); what was there is overwritten.
+// Throws ModelError for a model that does not load.
+//
+// The coverage needs no depth readback (WebGL 2 has none): the view is drawn twice, with the
+// scene's clear colour and with coverage_clear_color() of it. Every pixel the model covers is
+// drawn over the clear colour the same way both times (the same command list, no blending), so
+// it is equal in both; every other pixel is one clear colour or the other, which differ. The
+// image returned is the first, with the scene's own clear colour. tests/test_lessons_score.cpp
+// proves the mask equal to the depth buffer's (depth < 1) on scenes with dark parts.
+ScoredView render_scored(const ScreenViewDraw& draw, const Scene& s, int width, int height);
+
+// The second clear colour: each of R, G and B as far from the scene's as it can be (0 or 1),
+// so that after rounding to 8 bits every channel differs; alpha kept.
+Vec4 coverage_clear_color(const Vec4& clear_color);
+// 1 where the two pictures (drawn over the two clear colours) have the same R, G and B.
+std::vector<uint8_t> coverage_of_two_clears(const Image& first, const Image& second);
 
 // The whole picture and the four terms alone.
 struct RenderedScene {
     ScoredView whole;
     std::array<ScoredView, 4> terms;
 };
-RenderedScene render_with_terms(Renderer& r, const Scene& s, int width, int height);
+RenderedScene render_with_terms(const ScreenViewDraw& draw, const Scene& s, int width, int height);
 
 // Scores a student's scene for an exercise: only its free components are taken (apply_free),
 // then it is rendered beside the target. `target` may be passed in when it was rendered before
 // (grading renders each target once); else it is rendered here. Only a failed step has each term
 // drawn alone, and only the terms its free parameters can change. The step must be an exercise.
-StepScore score_step(Renderer& r, const LessonStep& step, const Scene& student, int width, int height,
-                     const RenderedScene* target = nullptr);
+StepScore score_step(const ScreenViewDraw& draw, const LessonStep& step, const Scene& student, int width,
+                     int height, const RenderedScene* target = nullptr);
+
+// The same with a renderer (Renderer, Gl33Renderer).
+template <DrawsScreenView R>
+ScoredView render_scored(R& r, const Scene& s, int width, int height) {
+    return render_scored(screen_view_of(r), s, width, height);
+}
+template <DrawsScreenView R>
+RenderedScene render_with_terms(R& r, const Scene& s, int width, int height) {
+    return render_with_terms(screen_view_of(r), s, width, height);
+}
+template <DrawsScreenView R>
+StepScore score_step(R& r, const LessonStep& step, const Scene& student, int width, int height,
+                     const RenderedScene* target = nullptr) {
+    return score_step(screen_view_of(r), step, student, width, height, target);
+}
 
 // The size the command line grades at (the mean hardly depends on it; the time does).
 constexpr int kScoreSize = 256;

@@ -1,4 +1,5 @@
-// lesson_scorer.cpp: see lesson_scorer.h.
+// lesson_scorer.cpp: see lesson_scorer.h. The same on the desktop and the page: the coverage of
+// render_scored needs only colour readbacks (core/lessons/score.h), which WebGL 2 has.
 #include "ui/lessons/lesson_scorer.h"
 
 namespace gt::ui {
@@ -8,13 +9,6 @@ void LessonScorer::release() {
     live_for_.reset();
     check_for_.reset();
 }
-
-#ifdef __EMSCRIPTEN__
-
-std::optional<double> LessonScorer::live_mean(ViewRenderer&, const LessonStep&, const Scene&) { return std::nullopt; }
-std::optional<StepScore> LessonScorer::check(ViewRenderer&, const LessonStep&, const Scene&) { return std::nullopt; }
-
-#else
 
 std::optional<double> LessonScorer::live_mean(ViewRenderer& r, const LessonStep& step, const Scene& student) {
     if (!step.target) return std::nullopt;
@@ -43,7 +37,5 @@ std::optional<StepScore> LessonScorer::check(ViewRenderer& r, const LessonStep& 
     fbo_.unbind();
     return sc;
 }
-
-#endif
 
 }  // namespace gt::ui

@@ -2,8 +2,9 @@
 // (core/lessons/score.h), rendered offscreen into a framebuffer object of the window's own GL
 // context so that nothing on screen is touched. The live score is the whole picture at a small
 // size (each edit); Check renders at the grading size with each term alone, to name the term
-// that differs most. The target's renders are kept until the step changes. Touches GL; on the
-// web page (no fixed-function Renderer) it scores nothing.
+// that differs most. The target's renders are kept until the step changes. Touches GL. The
+// desktop scores with the fixed-function Renderer, the web page with the emulator
+// (ui/view_renderer.h): the same numbers up to the two renderers' rounding.
 #pragma once
 
 #include <optional>
@@ -19,9 +20,9 @@ public:
     static constexpr int kLiveSize = 128;
 
     // The mean difference in /255 of the student's picture (its free parameters over the
-    // step's start) from the target's; nullopt when this build cannot score.
+    // step's start) from the target's; nullopt outside an exercise.
     std::optional<double> live_mean(ViewRenderer& r, const LessonStep& step, const Scene& student);
-    // The whole verdict at kScoreSize, as grading gives it; nullopt when this build cannot score.
+    // The whole verdict at kScoreSize, as grading gives it; nullopt outside an exercise.
     std::optional<StepScore> check(ViewRenderer& r, const LessonStep& step, const Scene& student);
     void release();
 
