@@ -1,6 +1,7 @@
 // test_web.cpp: the web page (scripts/web.sh's build-web/) in Debian's headless Chromium,
 // driven by tests/web/page_test.mjs, against the desktop's own answers: its screen view beside
-// `gltutor render` of the same state, a drag on a number, and Ctrl+C beside `gltutor export`.
+// `gltutor render` of the same state, a drag on a number, and Ctrl+C beside `gltutor export`;
+// a lesson's exercise scored, checked and solved on the page beside `gltutor grade`.
 //
 // Skipped, with the reason, where the page is not built or Chromium or the driver's puppeteer-core
 // is not installed; scripts/test.sh (CI) builds and installs all three.
@@ -16,6 +17,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/image/image.h"
+#include "core/lessons/answers.h"
+#include "core/lessons/lesson.h"
 #include "core/state/params.h"
 #include "core/state/state_json.h"
 #include "export_test_util.h"
@@ -231,7 +234,7 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
         write_text(work + "/states/" + file_name(i, scenes[i]) + ".json", scene_to_json(scenes[i].scene));
     }
     const RunResult r = run("cd " + std::string(GLTUTOR_SOURCE_DIR) + "/tests/web && timeout 900 node page_test.mjs " +
-                            web_dir() + " " + work);
+                            web_dir() + " " + work + " --no-lesson");
     ASSERT_EQ(r.status, 0) << r.out << r.err << slurp(work + "/page/console.txt");
 
     std::cout << "[web] state                                 size      mean/255  interior/255  edge px  interior model px\n";
@@ -307,4 +310,86 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
     const json obj = json::parse(slurp(work + "/page/good_obj.json"));
     EXPECT_EQ(obj["model"]["name"], "/uploads/al.obj") << obj.dump();
     EXPECT_EQ(obj["status"], "") << "al.mtl was found beside it";
+}
+
+// Issue 24 on the page: ?lesson=lecture11&step=4 opens the panel on step 4; on the shininess
+// exercise Check says "not yet", naming the specular term; a locked number does not move on a
+// drag; the student's drags on the free number bring the live score under the pass, and Check
+// then passes. The page's numbers are the desktop's (`gltutor grade` of the same states) up to
+// the two renderers' rounding.
+TEST(WebPage, ScoresAndSolvesAnExercise) {
+    const std::string why = missing();
+    if (!why.empty()) GTEST_SKIP() << why;
+    const std::string work = temp_dir() + "/web_lesson";
+    std::filesystem::remove_all(work);
+    std::filesystem::create_directories(work);
+    const RunResult r = run("cd " + std::string(GLTUTOR_SOURCE_DIR) + "/tests/web && timeout 900 node page_test.mjs " +
+                            web_dir() + " " + work + " --lesson-only");
+    ASSERT_EQ(r.status, 0) << r.out << r.err << slurp(work + "/page/console.txt");
+    const json got = json::parse(slurp(work + "/page/lesson.json"));
+    std::cout << "[web] lesson: " << got.dump(1) << "\n";
+
+    EXPECT_EQ(got["opened"]["step"], 4);
+    EXPECT_EQ(got["opened"]["steps"], 20);
+    EXPECT_EQ(got["opened"]["title"], "Exercise: colour comes from the material");
+    EXPECT_EQ(got["exercise"]["title"], "Exercise: shininess");
+    const int step = got["exercise"]["step"];
+    const double pass = got["exercise"]["pass"];
+
+    // Check at the start: not passed, the specular term, the advice in the verdict.
+    const json& before = got["before"];
+    EXPECT_FALSE(before["passed"].get<bool>());
+    EXPECT_EQ(before["term"], "specular");
+    EXPECT_GT(before["check_mean"].get<double>(), pass);
+    EXPECT_EQ(before["verdict"].get<std::string>().rfind("Not yet: the pictures differ by ", 0), 0u) << before;
+    EXPECT_NE(before["verdict"].get<std::string>().find("the highlight is too wide"), std::string::npos) << before;
+    EXPECT_EQ(before["shininess"], "4.00");
+    EXPECT_GT(before["live_mean"].get<double>(), pass);
+    ASSERT_EQ(got["hints"].size(), 1u);
+    EXPECT_EQ(got["hints"][0], "The target's highlight is small and sharp.");
+
+    // The locked number stayed.
+    EXPECT_TRUE(got["locked"]["locked"].get<bool>());
+    EXPECT_EQ(got["locked"]["after"], got["locked"]["before"]);
+    EXPECT_TRUE(got["locked"]["state_unchanged"].get<bool>()) << got["locked"];
+    EXPECT_EQ(got["locked"]["undo_depth"], 0);
+    const std::string why_locked = got["locked"]["error"];
+    EXPECT_NE(why_locked.find("material.front.diffuse[0] is locked in this exercise"), std::string::npos) << why_locked;
+
+    // The drags, and Check after them.
+    ASSERT_GE(got["drags"].size(), 1u);
+    const json& after = got["after"];
+    EXPECT_LE(got["drags"].back()["live_mean"].get<double>(), pass);
+    EXPECT_TRUE(after["passed"].get<bool>()) << after;
+    EXPECT_LE(after["check_mean"].get<double>(), pass);
+    EXPECT_EQ(after["verdict"].get<std::string>().rfind("Passed: the pictures differ by ", 0), 0u) << after;
+    EXPECT_EQ(after["term"], "");
+    const float shininess = got["end_state"]["material"]["front"]["shininess"];
+    EXPECT_GT(shininess, 30) << "the target's is 60";
+    EXPECT_EQ(got["end_state"]["material"]["front"]["diffuse"], got["start_state"]["material"]["front"]["diffuse"]);
+
+    // The desktop grades the same two states with the fixed-function renderer: the same verdicts,
+    // the same means up to rounding (the emulator is within 1/255 a channel of fixed function).
+    const Lesson lecture = load_lesson("lecture11");
+    for (const char* which : {"start_state", "end_state"}) {
+        Answers a;
+        a.lesson = lecture.title;
+        a.states[step] = scene_from_json(got[which].dump(), which, Tutor::LightMaterial);
+        const std::string file = work + "/" + which + ".answers.json";
+        write_text(file, answers_to_json(a));
+        const RunResult g = run("env -u DISPLAY " + gltutor() + " grade --lesson lecture11 --format json " + file);
+        ASSERT_EQ(g.status, 0) << g.out << g.err;
+        const json graded = json::parse(g.out);
+        json row;
+        for (const json& st : graded["results"][0]["steps"])
+            if (st["step"] == step) row = st;
+        ASSERT_FALSE(row.is_null()) << g.out;
+        const json& page = std::string(which) == "start_state" ? before : after;
+        std::cout << "[web] " << which << ": page " << page["check_mean"] << ", desktop " << row["mean"] << "\n";
+        EXPECT_NEAR(page["check_mean"].get<double>(), row["mean"].get<double>(), 0.5) << which;
+        EXPECT_EQ(page["passed"], row["passed"]) << which;
+        if (!row["term"].is_null()) {
+            EXPECT_EQ(page["term"], row["term"]) << which;
+        }
+    }
 }

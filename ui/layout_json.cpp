@@ -78,6 +78,18 @@ std::string layout_json(const TutorApp& app) {
                        {"items", items}, {"verdict", lp.verdict()}, {"live_scores", lp.live_scores()},
                        {"passed", lp.last_check() && lp.last_check()->passed}};
         if (lp.live_mean()) j["lesson"]["live_mean"] = *lp.live_mean();
+        if (const std::optional<StepScore>& c = lp.last_check()) {  // what Check said, as numbers
+            j["lesson"]["check_mean"] = c->mean;
+            j["lesson"]["check_term"] = c->diagnosis.term ? term_name(*c->diagnosis.term) : "";
+        }
+        if (const LessonStep* st = lp.current()) {
+            j["lesson"]["title"] = st->title;
+            j["lesson"]["pass"] = st->pass;
+            json hints = json::array();  // the hints shown so far
+            for (int h = 0; h < lp.hints_shown() && h < static_cast<int>(st->hints.size()); ++h)
+                hints.push_back(st->hints[static_cast<size_t>(h)]);
+            j["lesson"]["hints"] = hints;
+        }
     }
     j["text_input"] = io.WantTextInput;  // a text field has the keyboard
     return j.dump();

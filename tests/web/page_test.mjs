@@ -16,7 +16,9 @@
 // standard output). --baseline=DIR measures another build of the page in the same run, rounds
 // alternating (the "before" of a change); --variant=LABEL:QUERY this build again with more of
 // the address (say present=blit); --no-tests skips the tests, --measure-only is both. --screenshots: both tutors,
-// normal and lecture mode (WORK_DIR/screenshots/).
+// normal and lecture mode (WORK_DIR/screenshots/). The lesson: ?lesson=lecture11&step=4, then
+// the shininess exercise scored, checked and solved by dragging (lesson.json, lesson_passed.png);
+// --lesson-only runs only that part, --no-lesson all the tests but it.
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -33,6 +35,8 @@ const flagValue = (name) => flags.filter((f) => f.startsWith(name + '=')).map((f
 const baselineDir = flagValue('--baseline')[0];
 const rounds = Number(flagValue('--rounds')[0] || 3);
 const screenshots = flags.includes('--screenshots');
+const lessonOnly = flags.includes('--lesson-only');  // only the lesson's part (WebPage.ScoresAndSolvesAnExercise)
+const noLesson = flags.includes('--no-lesson');      // all the tests but the lesson's part
 const deadline = 120000;  // generous: CI's machine is busy; every wait is for an event
 
 const types = {'.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm'};
@@ -132,7 +136,7 @@ async function save_screen(name) {
 const span = (l, p, c) => l.spans.find((s) => s.path === p && s.component === c);
 const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
 
-if (!noTests) {
+if (!noTests && !lessonOnly) {
   await load('fresh=1');
   await settled();
 
@@ -254,6 +258,113 @@ if (!noTests) {
   l = await layout();
   const good_obj = {status: l.status, error: l.status_is_error, model: (await state()).model};
   fs.writeFileSync(path.join(out, 'good_obj.json'), JSON.stringify(good_obj));
+}
+
+// ---- a lesson: opened on step 4 from the address, then an exercise solved as a student would -
+// lesson.json: the step the address opened; on the shininess exercise (one free number), Check
+// at the start (the verdict, the mean, the term), a hint, a drag on a locked number (it must not
+// move), the student's drags on the free number, each released and followed by the live score,
+// until the live score passes, and Check again; the state at the start and at the end, for the
+// C++ test to grade on the desktop. lesson_passed.png: the page after passing.
+if (!noTests && !noLesson) {
+  const lessonOf = async () => (await layout()).lesson;
+  // A click as ImGui sees one: the pointer there, pressed and released in frames of their own.
+  const click = async (rect) => {
+    const [cx, cy] = centre(rect);
+    await page.mouse.move(cx, cy);
+    await settled();
+    await page.mouse.down();
+    await settled();
+    await page.mouse.up();
+    await settled();
+  };
+  // Drags a number dx pixels and releases it: one edit, scored when it ends (the live score).
+  const dragBy = async (rect, dx) => {
+    const [cx, cy] = centre(rect);
+    await page.mouse.move(cx, cy);
+    await settled();
+    await page.mouse.down();
+    await settled();
+    const steps = Math.max(1, Math.round(Math.abs(dx) / 5));
+    for (let i = 1; i <= steps; ++i) {
+      await page.mouse.move(cx + (dx * i) / steps, cy);
+      await settled();
+    }
+    await page.mouse.up();
+    await settled();
+  };
+  // Waits until the lesson's layout says what `ok` wants (Check and the live score run in a frame).
+  const lessonUntil = async (ok, what) => {
+    const start = Date.now();
+    for (;;) {
+      const ls = await lessonOf();
+      if (ls && ok(ls)) return ls;
+      if (Date.now() - start > deadline) fail('the lesson never showed ' + what + ': ' + JSON.stringify(ls));
+      await new Promise((r) => setTimeout(r, 200));
+    }
+  };
+  const shininess = async () => span(await layout(), 'material.front.shininess', 0);
+  const result = {};
+
+  await load('fresh=1&lesson=lecture11&step=4');
+  await settled();
+  let ls = await lessonUntil((x) => x.step > 0, 'a step');
+  result.opened = {step: ls.step, steps: ls.steps, title: ls.title};
+
+  // Next > until the shininess exercise, as a student clicks through the lesson.
+  for (let guard = 0; !ls.title.startsWith('Exercise: shininess'); ++guard) {
+    if (guard > 20 || !ls.items.next) fail('no shininess exercise after step ' + ls.step);
+    await click(ls.items.next);
+    ls = await lessonOf();
+  }
+  ls = await lessonUntil((x) => x.live_mean !== undefined, 'a live score');
+  result.exercise = {step: ls.step, title: ls.title, pass: ls.pass};
+  result.start_state = await state();
+  const startShininess = (await shininess()).text;
+
+  await click(ls.items.check);
+  ls = await lessonUntil((x) => x.verdict !== '', 'a verdict');
+  result.before = {live_mean: ls.live_mean, verdict: ls.verdict, passed: ls.passed, check_mean: ls.check_mean,
+                   term: ls.check_term, shininess: startShininess};
+  await click(ls.items.hint);
+  ls = await lessonUntil((x) => x.hints.length > 0, 'a hint');
+  result.hints = ls.hints;
+
+  // A locked number: the diffuse red, dragged 60 pixels as the free one would be.
+  let l = await layout();
+  const locked = span(l, 'material.front.diffuse', 0);
+  if (!locked) fail('no material.front.diffuse span in the exercise');
+  const stateBefore = await state();
+  await dragBy(locked.rect, 60);
+  l = await layout();
+  result.locked = {path: 'material.front.diffuse', locked: locked.locked, before: locked.text,
+                   after: span(l, 'material.front.diffuse', 0).text, undo_depth: l.undo_depth,
+                   state_unchanged: JSON.stringify(await state()) === JSON.stringify(stateBefore), error: l.error};
+
+  // The free number: drag it, look at the score, and go on the way it got better (back, and in
+  // smaller moves, when a drag made it worse), until the live score passes.
+  result.drags = [];
+  let dx = 30, best = ls.live_mean;
+  for (let n = 0; ; ++n) {
+    if (n > 40) fail('the live score never passed: ' + JSON.stringify(result.drags));
+    const before = (await lessonOf()).live_scores;
+    await dragBy((await shininess()).rect, dx);
+    ls = await lessonUntil((x) => x.live_scores > before, 'a live score after the drag');
+    result.drags.push({dx, shininess: (await shininess()).text, live_mean: ls.live_mean});
+    if (ls.live_mean <= ls.pass) break;
+    if (ls.live_mean > best) dx = -Math.sign(dx) * Math.max(5, Math.abs(dx) / 2);
+    best = Math.min(best, ls.live_mean);
+  }
+  await click(ls.items.check);
+  ls = await lessonUntil((x) => x.passed || x.check_mean !== result.before.check_mean, 'a second verdict');
+  l = await layout();
+  result.after = {live_mean: ls.live_mean, verdict: ls.verdict, passed: ls.passed, check_mean: ls.check_mean,
+                  term: ls.check_term, shininess: (await shininess()).text, undo_depth: l.undo_depth};
+  result.end_state = await state();
+  await page.mouse.move(5, 5);  // the pointer off the widgets, for the picture
+  await settled();
+  await page.screenshot({path: path.join(out, 'lesson_passed.png')});
+  fs.writeFileSync(path.join(out, 'lesson.json'), JSON.stringify(result, null, 1));
 }
 
 // ---- measurements ---------------------------------------------------------------------------
