@@ -166,6 +166,22 @@ TEST(LessonCoverage, TwoClearColoursGiveTheDepthMaskWithTheEmulator) {
     r.clear_cache();
 }
 
+// Blending left on by the caller (the window's UI may) with a half-transparent material would mix
+// the model with each clear colour; render_scored draws without it, and puts it back.
+TEST(LessonCoverage, BlendingLeftOnDoesNotChangeTheMask) {
+    OffscreenContext ctx(kSize, kSize);
+    Renderer r;
+    Scene s = teapot();
+    s.front.diffuse[3] = 0.5f;
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const ScoredView v = render_scored(r, s, kSize, kSize);
+    EXPECT_EQ(mismatches(v.covered, depth_coverage(kSize, kSize)), 0u);
+    EXPECT_TRUE(glIsEnabled(GL_BLEND));
+    glDisable(GL_BLEND);
+    r.clear_cache();
+}
+
 // The equality above is not met by accident: three broken coverages each give another mask.
 TEST(LessonCoverage, BrokenCoveragesDoNotGiveTheDepthMask) {
     OffscreenContext ctx(kSize, kSize);

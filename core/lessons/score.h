@@ -82,10 +82,11 @@ ScreenViewDraw screen_view_of(R& r) {
 //
 // The coverage needs no depth readback (WebGL 2 has none): the view is drawn twice, with the
 // scene's clear colour and with coverage_clear_color() of it. Every pixel the model covers is
-// drawn over the clear colour the same way both times (the same command list, no blending), so
-// it is equal in both; every other pixel is one clear colour or the other, which differ. The
-// image returned is the first, with the scene's own clear colour. tests/test_lessons_score.cpp
-// proves the mask equal to the depth buffer's (depth < 1) on scenes with dark parts.
+// drawn over the clear colour the same way both times (the same command list; blending is
+// switched off for the two draws, and back on after if it was on), so it is equal in both;
+// every other pixel is one clear colour or the other, which differ. The image returned is the
+// first, with the scene's own clear colour. tests/test_lessons_coverage.cpp proves the mask
+// equal to the depth buffer's (depth < 1) on scenes with dark parts.
 ScoredView render_scored(const ScreenViewDraw& draw, const Scene& s, int width, int height);
 
 // The second clear colour: each of R, G and B as far from the scene's as it can be (0 or 1),

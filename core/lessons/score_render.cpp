@@ -1,6 +1,12 @@
 // score_render.cpp: rendering the pictures that are scored, with any renderer's screen view in
 // the current GL context (OSMesa, the window's, the web page's WebGL 2). Its only GL is the
-// colour readback (read_gl_pixels), so the page compiles it too.
+// colour readback (read_gl_pixels) and the blending switch, so the page compiles it too.
+#ifdef __EMSCRIPTEN__
+#include <GLES3/gl3.h>
+#else
+#include <GL/gl.h>
+#endif
+
 #include "core/lessons/score.h"
 
 namespace gt {
@@ -24,6 +30,10 @@ std::vector<uint8_t> coverage_of_two_clears(const Image& first, const Image& sec
 
 ScoredView render_scored(const ScreenViewDraw& draw, const Scene& s, int width, int height) {
     const Viewport vp{0, 0, width, height};
+    // The model drawn over the clear colour, not blended with it (the window's UI may leave
+    // blending on, and a material's alpha below 1 would then mix the two clear colours in).
+    const bool blending = glIsEnabled(GL_BLEND);
+    glDisable(GL_BLEND);
     ScoredView v;
     draw(s, vp);
     v.image = read_gl_pixels(width, height);
@@ -31,6 +41,7 @@ ScoredView render_scored(const ScreenViewDraw& draw, const Scene& s, int width, 
     other.clear_color = coverage_clear_color(s.clear_color);
     draw(other, vp);
     v.covered = coverage_of_two_clears(v.image, read_gl_pixels(width, height));
+    if (blending) glEnable(GL_BLEND);
     return v;
 }
 
