@@ -11,9 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-
-#include "ui/frame/view_cache.h"
 
 namespace gt::ui {
 
@@ -45,7 +42,12 @@ void PictureTexture::ensure(int width, int height) {
     GLint was = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &was);
     glBindTexture(GL_TEXTURE_2D, texture_);
+#ifdef __EMSCRIPTEN__
+    // RGB: the page's canvas has no alpha channel to copy from (copy()).
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+#else
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+#endif
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -74,13 +76,12 @@ void PictureTexture::bind(int width, int height) {
 
 void PictureTexture::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(bound_from_)); }
 
-void PictureTexture::upload(const std::vector<uint8_t>& rgba, int width, int height) {
-    ensure(width, height);
+void PictureTexture::copy(const Viewport& whole, const Viewport& part) {
+    ensure(whole.width, whole.height);
     GLint was = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &was);
     glBindTexture(GL_TEXTURE_2D, texture_);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, part.x - whole.x, part.y - whole.y, part.x, part.y, part.width, part.height);
     glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(was));
 }
 
@@ -99,7 +100,8 @@ Viewport compare_target_part(const CompareKey& key, const Viewport& vp) {
 
 void CompareView::release() {
     target_.release();
-    scratch_.release();
+    student_.release();
+    quad_.release();
     target_scene_.reset();
 }
 
@@ -110,9 +112,6 @@ const PictureTexture& CompareView::target_picture(ViewRenderer& r, const Scene& 
     target_.bind(width, height);
     r.set_scissor(std::nullopt);
     r.draw_screen_view(target, {0, 0, width, height});
-    target_pixels_.resize(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, target_pixels_.data());
     target_.unbind();
     target_scene_ = target;
     target_generation_ = r.generation();
@@ -120,43 +119,7 @@ const PictureTexture& CompareView::target_picture(ViewRenderer& r, const Scene& 
     return target_;
 }
 
-#ifdef __EMSCRIPTEN__
-
-// WebGL 2 has no fixed function to draw the target's texture with: the page shows the
-// student's picture alone.
-void CompareView::draw(ViewRenderer& r, const Scene& student, const CompareKey&, const Viewport& vp,
-                       const std::optional<Viewport>& scissor) {
-    r.set_scissor(scissor);
-    r.draw_screen_view(student, vp);
-    r.set_scissor(std::nullopt);
-}
-
-#else
-
 namespace {
-
-// Draws a texture over `vp`, texel for pixel, inside `clip`; with alpha < 1 blended over what
-// is there (the onion skin).
-void draw_texture(unsigned texture, const Viewport& vp, const Viewport& clip, float alpha) {
-    if (clip.width <= 0 || clip.height <= 0) return;
-    begin_texel_for_pixel();
-    glUseProgram(0);
-    if (alpha < 1) {
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    } else {
-        glDisable(GL_BLEND);
-    }
-    glViewport(vp.x, vp.y, vp.width, vp.height);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(clip.x, clip.y, clip.width, clip.height);
-    glEnable(GL_TEXTURE_2D);
-    glBindTexture(GL_TEXTURE_2D, texture);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    glColor4f(1, 1, 1, alpha);
-    draw_texture_quad();
-    glPopAttrib();
-}
 
 Viewport intersect(const Viewport& a, const Viewport& b) {
     const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
@@ -175,41 +138,25 @@ void CompareView::draw(ViewRenderer& r, const Scene& student, const CompareKey& 
     r.draw_screen_view(student, own);
     r.set_scissor(std::nullopt);
     switch (key.mode) {
-    case CompareMode::SideBySide: draw_texture(target.texture(), theirs, intersect(clip, theirs), 1); break;
+    case CompareMode::SideBySide: quad_.draw_texture(target.texture(), theirs, intersect(clip, theirs), 1); break;
     case CompareMode::Slider: {
         // The student's picture left of the slider, the target's right of it.
         const int split = vp.x + static_cast<int>(std::lround(std::clamp(key.slider, 0.0f, 1.0f) * vp.width));
-        draw_texture(target.texture(), vp, intersect(clip, {split, vp.y, vp.x + vp.width - split, vp.height}), 1);
+        quad_.draw_texture(target.texture(), vp, intersect(clip, {split, vp.y, vp.x + vp.width - split, vp.height}), 1);
         break;
     }
     case CompareMode::Onion:
-        draw_texture(target.texture(), vp, clip, std::clamp(key.blend, 0.0f, 1.0f));
+        quad_.draw_texture(target.texture(), vp, clip, std::clamp(key.blend, 0.0f, 1.0f));
         break;
-    case CompareMode::Difference: {
-        // |student - target| amplified, per channel, computed where the view is drawn.
+    case CompareMode::Difference:
+        // |student - target| amplified, per channel, where the view is drawn this frame (a
+        // drag: the model's part of it): the student's pixels copied there into a texture of
+        // the view's size, on the GPU.
         if (clip.width <= 0 || clip.height <= 0) break;
-        // Only where the view is drawn this frame (a drag: the model's part of it).
-        std::vector<uint8_t> own_px(static_cast<size_t>(clip.width) * static_cast<size_t>(clip.height) * 4);
-        glPixelStorei(GL_PACK_ALIGNMENT, 4);
-        glReadPixels(clip.x, clip.y, clip.width, clip.height, GL_RGBA, GL_UNSIGNED_BYTE, own_px.data());
-        for (int y = 0; y < clip.height; ++y)
-            for (int x = 0; x < clip.width; ++x) {
-                uint8_t* p = &own_px[(static_cast<size_t>(y) * static_cast<size_t>(clip.width) + static_cast<size_t>(x)) * 4];
-                const uint8_t* t = &target_pixels_[(static_cast<size_t>(y + clip.y - vp.y) * static_cast<size_t>(vp.width) +
-                                                    static_cast<size_t>(x + clip.x - vp.x)) * 4];
-                for (size_t c = 0; c < 3; ++c) {
-                    const int d = std::abs(static_cast<int>(p[c]) - static_cast<int>(t[c]));
-                    p[c] = static_cast<uint8_t>(std::min(255.0f, static_cast<float>(d) * kDifferenceGain));
-                }
-                p[3] = 255;
-            }
-        scratch_.upload(own_px, clip.width, clip.height);
-        draw_texture(scratch_.texture(), clip, clip, 1);
+        student_.copy(vp, clip);
+        quad_.draw_difference(student_.texture(), target.texture(), vp, clip, kDifferenceGain);
         break;
-    }
     }
 }
-
-#endif
 
 }  // namespace gt::ui

@@ -2,16 +2,16 @@
 // in one of four modes (ui/lessons/compare_key.h). The target is drawn by the same renderer as
 // the student's picture, into a texture of its own, and rendered again only when it or its size
 // changes (a new step, a resized window, side by side on or off); the student's picture is
-// drawn into the framebuffer as the plain screen view is. Touches GL (fixed function on the
-// desktop); on the web page only the student's picture is drawn.
+// drawn into the framebuffer as the plain screen view is, and the target's texture drawn over
+// it or beside it by one small shader program (ui/lessons/compare_quad.h), the same on the
+// desktop and on the web page. Touches GL.
 #pragma once
 
-#include <cstdint>
 #include <optional>
-#include <vector>
 
 #include "core/render/views.h"
 #include "ui/lessons/compare_key.h"
+#include "ui/lessons/compare_quad.h"
 #include "ui/view_renderer.h"
 
 namespace gt::ui {
@@ -28,8 +28,9 @@ public:
     // Until unbind(), GL draws into the texture.
     void bind(int width, int height);
     void unbind();
-    // Replaces the pixels (RGBA, GL's bottom row first).
-    void upload(const std::vector<uint8_t>& rgba, int width, int height);
+    // Copies `part` of the current read framebuffer to the same place in a texture of
+    // `whole`'s size (GL window coordinates), on the GPU.
+    void copy(const Viewport& whole, const Viewport& part);
     unsigned texture() const { return texture_; }
     int width() const { return width_; }
     int height() const { return height_; }
@@ -55,10 +56,10 @@ private:
     // The target rendered at this size (kept while the scene, size and renderer stay).
     const PictureTexture& target_picture(ViewRenderer& r, const Scene& target, int width, int height);
 
-    PictureTexture target_, scratch_;
+    PictureTexture target_, student_;  // student_: the student's picture, for the difference
+    CompareQuad quad_;
     std::optional<Scene> target_scene_;
     unsigned target_generation_ = 0;
-    std::vector<uint8_t> target_pixels_;  // the target's RGBA, for the difference
     int target_renders_ = 0;
 };
 
