@@ -333,6 +333,34 @@ TEST(LessonPanel, LectureModeShot) {
     shot(ui, "lecture-1920x1080");
 }
 
+// Lecture mode at 1920x1080 with a step of many lines: the words scroll in a region of their
+// own, and Check, Prev and Next stay inside the panel, on screen, below the words.
+TEST(LessonPanel, LectureModeKeepsCheckInViewUnderALongText) {
+    Lesson lesson = test_lesson();
+    std::string text;
+    for (int i = 0; i < 40; ++i) text += "A sentence of the step that the lecturer reads out to the room. ";
+    lesson.steps[1].text = text;
+    ui::AppOptions o;
+    o.lesson = LessonOpen{lesson, 2};
+    o.lecture = true;
+    UiHarness ui(1920, 1080, o);
+    ui.frames(3);
+    const ui::Rect p = panel(ui).panel_rect();
+    ASSERT_GT(p.h, 0);
+    EXPECT_LE(p.y + p.h, 1080);
+    const ui::Rect& words = item(ui, "text");
+    for (const char* id : {"check", "prev", "next"}) {
+        const ui::Rect& b = item(ui, id);
+        EXPECT_GE(b.y, words.y + words.h) << id;
+        EXPECT_LE(b.y + b.h, p.y + p.h) << id;
+    }
+    // The words did not fit: their region is shorter than they are (lecture letters, 40 lines
+    // and more), and the panel is as tall as the world view lets it be.
+    EXPECT_LT(words.h, 40 * ImGui::GetTextLineHeight());
+    EXPECT_GT(p.h, 0.8f * ui.app().layout().world.h);
+    shot(ui, "lecture-long-text-1920x1080");
+}
+
 // While a free number is dragged, the compared screen view is drawn only where the student's
 // picture changes (the model's part; side by side, of the left half), and that frame is the
 // same, pixel for pixel, as the frame drawn whole.

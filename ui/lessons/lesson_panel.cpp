@@ -143,6 +143,14 @@ void LessonPanel::draw(PanelContext& c) {
     std::snprintf(title, sizeof title, "Lesson: step %d of %d###lesson_panel", step_, steps());
     if (ImGui::Begin(title, &panel_open, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse |
                                              ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove)) {
+        // The step's words scroll in a region of their own, as tall as they are while the panel
+        // has room; the buttons below stay in view however long the text (lecture mode's large
+        // letters). Both heights are last frame's, as ImGui's own auto-resize is.
+        const ImGuiStyle& st = ImGui::GetStyle();
+        const float room = std::max(w.h - 8, 1.0f) - ImGui::GetFrameHeight() - 2 * st.WindowPadding.y;
+        const float least = 2 * ImGui::GetTextLineHeightWithSpacing();
+        const float text_h = std::max(1.0f, std::min(text_h_, std::max(room - footer_h_ - st.ItemSpacing.y, least)));
+        ImGui::BeginChild("##lesson_text", ImVec2(0, text_h), false);
         ImGui::PushTextWrapPos(0);
         ImGui::TextDisabled("%s", lesson_->title.c_str());
         // Lecture mode: the step in letters that read from the back row.
@@ -154,7 +162,14 @@ void LessonPanel::draw(PanelContext& c) {
         ImGui::TextUnformatted(s.text.c_str());
         ImGui::SetWindowFontScale(1.0f);
         if (big) ImGui::PopFont();
+        for (int h = 0; h < hints_shown_; ++h) ImGui::BulletText("%s", s.hints[static_cast<size_t>(h)].c_str());
         ImGui::PopTextWrapPos();
+        if (hints_shown_ > hints_seen_) ImGui::SetScrollHereY(1.0f);  // a new hint: into view
+        hints_seen_ = hints_shown_;
+        text_h_ = ImGui::GetCursorPosY();  // the words' height, however scrolled
+        ImGui::EndChild();
+        note_item("text");
+        const float footer_top = ImGui::GetCursorPosY();
         ImGui::Spacing();
         // Which steps passed: one mark per step, the exercises as boxes.
         for (int i = 1; i <= steps(); ++i) {
@@ -209,10 +224,8 @@ void LessonPanel::draw(PanelContext& c) {
                 ImGui::PopStyleColor();
                 ImGui::PopTextWrapPos();
             }
-            ImGui::PushTextWrapPos(0);
-            for (int h = 0; h < hints_shown_; ++h) ImGui::BulletText("%s", s.hints[static_cast<size_t>(h)].c_str());
-            ImGui::PopTextWrapPos();
         }
+        footer_h_ = ImGui::GetCursorPosY() - footer_top;
         const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
         panel_rect_ = {p.x, p.y, sz.x, sz.y};
     }

@@ -97,8 +97,9 @@ public:
 
     bool panel_open = false;
     Rect panel_rect() const { return is_open() && panel_open ? panel_rect_ : Rect{}; }
-    // Where this frame drew its widgets ("next", "prev", "reset", "check", "hint",
-    // "mode 0".."mode 3", "slider", "blend"), for tests that click them.
+    // Where this frame drew its widgets ("text": the step's scrolling words; "next", "prev",
+    // "reset", "check", "hint", "mode 0".."mode 3", "slider", "blend"), for tests that click
+    // them.
     const std::map<std::string, Rect>& items() const { return items_; }
     // The verdict line Check gave ("" before a Check): what the panel shows.
     std::string verdict() const;
@@ -129,6 +130,8 @@ private:
     std::string last_refusal_;
 
     Rect panel_rect_{};
+    float text_h_ = 0, footer_h_ = 0;  // last frame's: the step's words, the buttons below them
+    int hints_seen_ = 0;               // hints shown when the words were last drawn
     std::map<std::string, Rect> items_;
     bool dragging_slider_ = false;
 };
