@@ -5,23 +5,16 @@
 // tutor writes each frame, GLTUTOR_LAYOUT_FILE, saying so) with a generous deadline.
 #include <gtest/gtest.h>
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "core/state/state_json.h"
-#include "test_helpers.h"
-#include "x_server.h"
+#include "running_tutor.h"
 
 using namespace gt;
 using namespace gt::test;
-using nlohmann::json;
 
 namespace {
 
@@ -37,83 +30,26 @@ const char* kLesson = R"json({
   ]
 })json";
 
-// The tutor in the virtual server, restoring a session that has the lesson open on step 2.
-class LessonTutor {
-public:
-    LessonTutor(const XServer& x, const std::string& name) : x_(x) {
-        dir_ = temp_dir() + "/" + name;
-        std::filesystem::remove_all(dir_);
-        std::filesystem::create_directories(dir_ + "/xdg-config/gltutor");
-        const std::string lesson = dir_ + "/lesson.json";
-        std::ofstream(lesson) << kLesson;
-        Session ses;
-        ses.lesson = LessonProgress{lesson, 2, {}, {}};
-        save_session_file(dir_ + "/xdg-config/gltutor/session.json", ses);
-        layout_path_ = dir_ + "/layout.json";
-        const std::string cmd = "exec env DISPLAY=" + x.display() + " XDG_CONFIG_HOME=" + dir_ +
-                                "/xdg-config GLTUTOR_LAYOUT_FILE=" + layout_path_ + " " + gltutor() + " >" + dir_ +
-                                "/out.txt 2>" + dir_ + "/err.txt";
-        pid_ = ::fork();
-        if (pid_ == 0) {
-            ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-            ::_exit(127);
-        }
-    }
-    ~LessonTutor() {
-        if (pid_ > 0) {
-            ::kill(pid_, SIGTERM);
-            ::waitpid(pid_, nullptr, 0);
-        }
-    }
-    json layout() {
-        try {
-            return json::parse(slurp(layout_path_));
-        } catch (...) {
-            return json::object();
-        }
-    }
-    bool wait_layout(const std::function<bool(const json&)>& pred, double seconds = kEventDeadlineSeconds) {
-        return wait_until([&] {
-            const json j = layout();
-            return !j.empty() && pred(j);
-        }, seconds);
-    }
-    std::string window() {
-        if (window_.empty()) {
-            const RunResult r = run("DISPLAY=" + x_.display() + " xdotool search --name '^gltutor$'");
-            if (r.status == 0 && !r.out.empty()) window_ = r.out.substr(0, r.out.find('\n'));
-        }
-        return window_;
-    }
-    void xdo(const std::string& args) {
-        const RunResult r = run("DISPLAY=" + x_.display() + " xdotool " + args);
-        EXPECT_EQ(r.status, 0) << "xdotool " << args << ": " << r.err;
-    }
-    void mouse(float x, float y) {
-        xdo("mousemove --window " + window() + " " + std::to_string(static_cast<int>(x)) + " " +
-            std::to_string(static_cast<int>(y)));
-    }
-    std::string err() { return slurp(dir_ + "/err.txt"); }
-
-private:
-    const XServer& x_;
-    pid_t pid_ = -1;
-    std::string dir_, layout_path_, window_;
-};
-
-json span_of(const json& layout, const std::string& path, int component) {
-    for (const json& s : layout.value("spans", json::array()))
-        if (s["path"] == path && s["component"] == component) return s;
-    return json::object();
+// A session that has the lesson open on step 2, in an XDG_CONFIG_HOME of its own: the tutor
+// started with it restores the exercise.
+std::string lesson_session(const std::string& name) {
+    const std::string dir = temp_dir() + "/" + name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir + "/gltutor");
+    const std::string lesson = dir + "/lesson.json";
+    std::ofstream(lesson) << kLesson;
+    Session ses;
+    ses.lesson = LessonProgress{lesson, 2, {}, {}};
+    save_session_file(dir + "/gltutor/session.json", ses);
+    return dir;
 }
-float cx(const json& r) { return r[0].get<float>() + r[2].get<float>() / 2; }
-float cy(const json& r) { return r[1].get<float>() + r[3].get<float>() / 2; }
+
 float value_of(const json& span) { return span.empty() ? NAN : std::stof(span["text"].get<std::string>()); }
 
 // Drags one number toward `target` until the code shows it within `tol`: each step moves by what
 // is left (a drag is 0.005 a pixel), then waits for the frame that shows the new value.
 // Waits for the frame that sees the press before moving, and for the release before going on.
-bool drag_toward(LessonTutor& t, const std::string& path, int component, float target, float tol) {
+bool drag_toward(RunningTutor& t, const std::string& path, int component, float target, float tol) {
     json span = span_of(t.layout(), path, component);
     if (span.empty()) return false;
     const float x = cx(span["rect"]), y = cy(span["rect"]);
@@ -138,17 +74,11 @@ bool drag_toward(LessonTutor& t, const std::string& path, int component, float t
     return t.wait_layout([](const json& j) { return j["dragging"] == false; }) && reached;
 }
 
-#define REQUIRE_X()                                                                          \
-    if (!on_path("Xvfb") || !on_path("xdotool"))                                              \
-        GTEST_SKIP() << "needs Xvfb and xdotool (apt-get install xvfb xdotool)";             \
-    XServer xserver;                                                                          \
-    ASSERT_TRUE(xserver.ok()) << "Xvfb did not start"
-
 }  // namespace
 
 TEST(LessonPanelWindow, DraggingTowardTheTargetUntilCheckPasses) {
     REQUIRE_X();
-    LessonTutor t(xserver, "lesson-window");
+    RunningTutor t(xserver, "", "lesson-window", "", lesson_session("lesson-window-config"));
     ASSERT_TRUE(wait_until([&] { return !t.window().empty(); })) << t.err();
     ASSERT_TRUE(t.wait_layout([](const json& j) { return j.contains("lesson") && j["lesson"]["step"] == 2; }))
         << t.layout().dump() << t.err();
