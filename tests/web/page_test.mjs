@@ -16,7 +16,7 @@
 // standard output). --baseline=DIR measures another build of the page in the same run, rounds
 // alternating (the "before" of a change); --variant=LABEL:QUERY this build again with more of
 // the address (say present=blit); --no-tests skips the tests, --measure-only is both. --screenshots: both tutors,
-// normal and lecture mode (WORK_DIR/screenshots/).
+// normal and lecture mode, and an exercise in each compare mode (WORK_DIR/screenshots/).
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -421,6 +421,18 @@ if (screenshots) {
       await settled();
       await page.screenshot({path: path.join(dir, `${tutor}${lecture ? '-lecture' : ''}.png`)});
     }
+  // An exercise of the built-in lesson in each compare mode, chosen with the panel's radio buttons.
+  await load('fresh=1&lesson=lecture11&step=4');
+  await settled();
+  const modes = ['side-by-side', 'slider', 'onion', 'difference'];
+  for (let m = 0; m < modes.length; ++m) {
+    const r = (await layout()).lesson.items[`mode ${m}`];
+    if (!r) fail(`the lesson panel drew no mode ${m}`);
+    await page.mouse.click(...centre(r));
+    await page.mouse.move(2, 2);  // no hover left on the panel
+    await settled();
+    await page.screenshot({path: path.join(dir, `lesson-compare-${modes[m]}.png`)});
+  }
 }
 
 fs.writeFileSync(path.join(out, 'console.txt'), log.join('\n'));
