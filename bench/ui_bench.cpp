@@ -200,15 +200,24 @@ int main(int argc, char **argv) {
             sz[0], sz[1], mode.c_str(), r.ui_only.median, r.ui_only.p95, r.ui_only.median / r.full.median,
             r.ui_only.median / r.views.median, r.view_renders);
         // The same drag with an exercise open (the target compared beside the student's
-        // picture, the live score on each edit) and without it, in this run.
-        const double plain = exercise_drag_ms(sz[0], sz[1], frames, -1);
-        for (int mode = 0; mode < ui::kCompareModes; ++mode) {
-            const double ex = exercise_drag_ms(sz[0], sz[1], frames, mode);
-            std::printf("ui-bench %dx%d: drag of the diffuse red, exercise open (%s) median %.2f ms, "
-                        "without %.2f ms; ratio %.2f\n",
-                        sz[0], sz[1], ui::compare_mode_name(static_cast<ui::CompareMode>(mode)), ex, plain,
-                        ex / plain);
+        // picture, the live score on each edit) and without it, in this run: rounds of all five
+        // one after the other, so that a machine busy with something else for a while slows
+        // each alike; the medians of the rounds' medians and of the rounds' ratios.
+        constexpr int kRounds = 3;
+        std::vector<double> plain, ex[ui::kCompareModes], ratio[ui::kCompareModes];
+        for (int round = 0; round < kRounds; ++round) {
+            plain.push_back(exercise_drag_ms(sz[0], sz[1], frames, -1));
+            for (int mode = 0; mode < ui::kCompareModes; ++mode) {
+                ex[mode].push_back(exercise_drag_ms(sz[0], sz[1], frames, mode));
+                ratio[mode].push_back(ex[mode].back() / plain.back());
+            }
         }
+        for (int mode = 0; mode < ui::kCompareModes; ++mode)
+            std::printf("ui-bench %dx%d: drag of the diffuse red, exercise open (%s) median %.2f ms, "
+                        "without %.2f ms; ratio %.2f (median of %d rounds' ratios: %.2f %.2f %.2f)\n",
+                        sz[0], sz[1], ui::compare_mode_name(static_cast<ui::CompareMode>(mode)),
+                        stats(ex[mode]).median, stats(plain).median, stats(ratio[mode]).median, kRounds,
+                        ratio[mode][0], ratio[mode][1], ratio[mode][2]);
     }
     return 0;
 }
