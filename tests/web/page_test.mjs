@@ -428,7 +428,13 @@ if (screenshots) {
   for (let m = 0; m < modes.length; ++m) {
     const r = (await layout()).lesson.items[`mode ${m}`];
     if (!r) fail(`the lesson panel drew no mode ${m}`);
-    await page.mouse.click(...centre(r));
+    // Each of move, press and release in a frame of its own (ImGui reads the button once a frame).
+    await page.mouse.move(...centre(r));
+    await settled();
+    await page.mouse.down();
+    await settled();
+    await page.mouse.up();
+    await settled();
     await page.mouse.move(2, 2);  // no hover left on the panel
     await settled();
     await page.screenshot({path: path.join(dir, `lesson-compare-${modes[m]}.png`)});
