@@ -44,10 +44,11 @@ Image picture(ui::ViewRenderer& r, const Scene& s, const Viewport& vp) {
     return read_gl_pixels(vp.x, vp.y, vp.width, vp.height);
 }
 
-// The target as the compare view renders it, into a texture of its own behind a framebuffer
-// object (whose depth buffer is not the window's: a pixel where two triangles tie in depth may
-// differ from a rendering on screen), read back.
-Image target_picture(ui::ViewRenderer& r, const Scene& s, const Viewport& vp) {
+// A picture as the compare view renders the target (and, for the difference, the student's):
+// into a texture of its own behind a framebuffer object (whose depth buffer is not the
+// window's: a pixel where two triangles tie in depth may differ from a rendering on screen),
+// read back.
+Image texture_picture(ui::ViewRenderer& r, const Scene& s, const Viewport& vp) {
     ui::PictureTexture t;
     t.bind(vp.width, vp.height);
     r.set_scissor(std::nullopt);
@@ -107,7 +108,7 @@ TEST(CompareView, DifferenceEqualsTheCpuDifferenceOfTheTwoPictures) {
     // A small difference too, where the gain's rounding shows (the large one saturates).
     for (const Scene& target : {with_diffuse(0.9f, 0.5f, 0.1f), with_diffuse(0.13f, 0.21f, 0.86f)}) {
         f.target = target;
-        const Image a = picture(f.renderer, f.student, kView), b = target_picture(f.renderer, f.target, kView);
+        const Image a = texture_picture(f.renderer, f.student, kView), b = texture_picture(f.renderer, f.target, kView);
         const Image got = compared(f.renderer, f.view, f.student, f.key(ui::CompareMode::Difference));
         EXPECT_EQ(difference_mismatches(got, a, b, [](int, int) { return true; }), 0);
         // The test means something: the pictures differ somewhere, by less than saturates.
@@ -125,7 +126,7 @@ TEST(CompareView, DifferenceEqualsTheCpuDifferenceOfTheTwoPictures) {
 
 TEST(CompareView, DifferenceInsideAScissorDrawsOnlyThereAndTheSame) {
     Fixture f;
-    const Image a = picture(f.renderer, f.student, kView), b = target_picture(f.renderer, f.target, kView);
+    const Image a = texture_picture(f.renderer, f.student, kView), b = texture_picture(f.renderer, f.target, kView);
     const Viewport part{kView.x + 90, kView.y + 60, 120, 90};
     const Image got = compared(f.renderer, f.view, f.student, f.key(ui::CompareMode::Difference), part);
     // Image rows are top first: GL row y is image row height - 1 - y.
@@ -140,7 +141,7 @@ TEST(CompareView, SideBySideAndSliderShowTheTwoPicturesTexelForPixel) {
     Fixture f;
     ui::CompareKey key = f.key(ui::CompareMode::SideBySide);
     const Viewport own = ui::compare_student_part(key, kView), theirs = ui::compare_target_part(key, kView);
-    const Image a = picture(f.renderer, f.student, own), b = target_picture(f.renderer, f.target, theirs);
+    const Image a = picture(f.renderer, f.student, own), b = texture_picture(f.renderer, f.target, theirs);
     Image got = compared(f.renderer, f.view, f.student, key);
     int bad = 0;
     for (int y = 0; y < got.height; ++y)
@@ -152,7 +153,7 @@ TEST(CompareView, SideBySideAndSliderShowTheTwoPicturesTexelForPixel) {
 
     key = f.key(ui::CompareMode::Slider);
     key.slider = 0.4f;
-    const Image whole_a = picture(f.renderer, f.student, kView), whole_b = target_picture(f.renderer, f.target, kView);
+    const Image whole_a = picture(f.renderer, f.student, kView), whole_b = texture_picture(f.renderer, f.target, kView);
     got = compared(f.renderer, f.view, f.student, key);
     const int split = static_cast<int>(std::lround(0.4 * kView.width));
     bad = 0;
@@ -168,7 +169,7 @@ TEST(CompareView, OnionSkinBlendsTheTargetOverTheStudent) {
     Fixture f;
     ui::CompareKey key = f.key(ui::CompareMode::Onion);
     key.blend = 0.25f;
-    const Image a = picture(f.renderer, f.student, kView), b = target_picture(f.renderer, f.target, kView);
+    const Image a = picture(f.renderer, f.student, kView), b = texture_picture(f.renderer, f.target, kView);
     const Image got = compared(f.renderer, f.view, f.student, key);
     int bad = 0;
     for (int y = 0; y < got.height; ++y)

@@ -43,7 +43,7 @@ void PictureTexture::ensure(int width, int height) {
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &was);
     glBindTexture(GL_TEXTURE_2D, texture_);
 #ifdef __EMSCRIPTEN__
-    // RGB: the page's canvas has no alpha channel to copy from (copy()).
+    // RGB, as the page's canvas is (it has no alpha channel).
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
 #else
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
@@ -75,15 +75,6 @@ void PictureTexture::bind(int width, int height) {
 }
 
 void PictureTexture::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(bound_from_)); }
-
-void PictureTexture::copy(const Viewport& whole, const Viewport& part) {
-    ensure(whole.width, whole.height);
-    GLint was = 0;
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &was);
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, part.x - whole.x, part.y - whole.y, part.x, part.y, part.width, part.height);
-    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(was));
-}
 
 // ---- CompareView ----------------------------------------------------------------------------
 
@@ -134,6 +125,20 @@ void CompareView::draw(ViewRenderer& r, const Scene& student, const CompareKey& 
     const Viewport own = compare_student_part(key, vp), theirs = compare_target_part(key, vp);
     const Viewport clip = scissor ? intersect(*scissor, vp) : vp;
     const PictureTexture& target = target_picture(r, key.target, theirs.width, theirs.height);
+    if (key.mode == CompareMode::Difference) {
+        // |student - target| amplified, per channel, where the view is drawn this frame (a
+        // drag: the model's part of it). The student's picture is drawn as the target's is,
+        // into a texture of its own (so that two equal scenes give equal pixels, the depth
+        // buffer included), and the program reads both: nothing goes through the CPU.
+        if (clip.width <= 0 || clip.height <= 0) return;
+        student_.bind(vp.width, vp.height);
+        r.set_scissor(Viewport{clip.x - vp.x, clip.y - vp.y, clip.width, clip.height});
+        r.draw_screen_view(student, {0, 0, vp.width, vp.height});
+        r.set_scissor(std::nullopt);
+        student_.unbind();
+        quad_.draw_difference(student_.texture(), target.texture(), vp, clip, kDifferenceGain);
+        return;
+    }
     r.set_scissor(scissor);
     r.draw_screen_view(student, own);
     r.set_scissor(std::nullopt);
@@ -148,14 +153,7 @@ void CompareView::draw(ViewRenderer& r, const Scene& student, const CompareKey& 
     case CompareMode::Onion:
         quad_.draw_texture(target.texture(), vp, clip, std::clamp(key.blend, 0.0f, 1.0f));
         break;
-    case CompareMode::Difference:
-        // |student - target| amplified, per channel, where the view is drawn this frame (a
-        // drag: the model's part of it): the student's pixels copied there into a texture of
-        // the view's size, on the GPU.
-        if (clip.width <= 0 || clip.height <= 0) break;
-        student_.copy(vp, clip);
-        quad_.draw_difference(student_.texture(), target.texture(), vp, clip, kDifferenceGain);
-        break;
+    case CompareMode::Difference: break;  // above
     }
 }
 

@@ -28,9 +28,6 @@ public:
     // Until unbind(), GL draws into the texture.
     void bind(int width, int height);
     void unbind();
-    // Copies `part` of the current read framebuffer to the same place in a texture of
-    // `whole`'s size (GL window coordinates), on the GPU.
-    void copy(const Viewport& whole, const Viewport& part);
     unsigned texture() const { return texture_; }
     int width() const { return width_; }
     int height() const { return height_; }
