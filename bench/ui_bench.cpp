@@ -9,9 +9,10 @@
 // to the two views rendered whole. Goals: p95 <= 8 ms at 1920x1080 on software GL; a UI-only frame
 // <= 0.3 of a re-rendering one. Frames draw only what changed, as the window does on software
 // GL (OSMesa keeps the last frame's pixels, as the window's unswapped back buffer does);
-// --whole-frames draws every frame whole, as a window that swaps does.
+// --whole-frames draws every frame whole, as a window that swaps does. --cpu-time times frames
+// in the process's CPU time (run with LP_NUM_THREADS=0 on a busy machine).
 //
-//   build/bench/gltutor_ui_bench [--frames N] [--lecture] [--whole-frames]
+//   build/bench/gltutor_ui_bench [--frames N] [--lecture] [--whole-frames] [--cpu-time]
 #include <GL/gl.h>
 #include <imgui.h>
 
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -44,7 +46,16 @@ Stats stats(std::vector<double> ms) {
     return s;
 }
 
+// --cpu-time: the process's CPU time instead of the wall clock. With LP_NUM_THREADS=0 llvmpipe
+// rasterises on the calling thread, and then a machine busy with other work does not count.
+bool g_cpu_time = false;
+
 double now_ms() {
+    if (g_cpu_time) {
+        timespec ts{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+    }
     using namespace std::chrono;
     return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
 }
@@ -178,9 +189,11 @@ int main(int argc, char **argv) {
             lecture = true;
         else if (!std::strcmp(argv[i], "--whole-frames"))
             whole = true;
+        else if (!std::strcmp(argv[i], "--cpu-time"))
+            g_cpu_time = true;
         else {
             std::fprintf(stderr,
-                         "usage: gltutor_ui_bench [--frames N] [--lecture] [--whole-frames]\n");
+                         "usage: gltutor_ui_bench [--frames N] [--lecture] [--whole-frames] [--cpu-time]\n");
             return 2;
         }
     }
