@@ -2,7 +2,8 @@
 // GL (OSMesa), each mode's pixels held against what a program computes on the CPU from the two
 // pictures rendered alone: the difference byte for byte (per channel min(255, |a - b| * gain)),
 // over the whole view and inside a scissor (a drag draws only part of the view); side by side
-// and the slider texel for pixel; the onion skin within one level of the blend.
+// and the slider texel for pixel; the onion skin within one level of the blend; a matching
+// answer black everywhere.
 #include <gtest/gtest.h>
 
 #define GL_GLEXT_PROTOTYPES 1
@@ -179,4 +180,16 @@ TEST(CompareView, OnionSkinBlendsTheTargetOverTheStudent) {
                 bad += std::abs(got.at(x, y)[c] - want) > 1.0;
             }
     EXPECT_EQ(bad, 0);
+}
+
+// The student's picture and the target's are drawn the same way (each into a texture of its
+// own), so an answer that matches shows black everywhere, not a pixel off.
+TEST(CompareView, AMatchingAnswerIsBlackEverywhere) {
+    Fixture f;
+    f.target = f.student;
+    const Image got = compared(f.renderer, f.view, f.student, f.key(ui::CompareMode::Difference));
+    int lit = 0;
+    for (int y = 0; y < got.height; ++y)
+        for (int x = 0; x < got.width; ++x) lit += got.at(x, y)[0] || got.at(x, y)[1] || got.at(x, y)[2];
+    EXPECT_EQ(lit, 0);
 }
