@@ -16,9 +16,10 @@
 // standard output). --baseline=DIR measures another build of the page in the same run, rounds
 // alternating (the "before" of a change); --variant=LABEL:QUERY this build again with more of
 // the address (say present=blit); --no-tests skips the tests, --measure-only is both. --screenshots: both tutors,
-// normal and lecture mode (WORK_DIR/screenshots/). The lesson: ?lesson=lecture11&step=4, then
-// the shininess exercise scored, checked and solved by dragging (lesson.json, lesson_passed.png);
-// --lesson-only runs only that part, --no-lesson all the tests but it.
+// normal and lecture mode, and an exercise in each compare mode (WORK_DIR/screenshots/). The
+// lesson: ?lesson=lecture11&step=4, then the shininess exercise scored, checked and solved by
+// dragging (lesson.json, lesson_passed.png); --lesson-only runs only that part, --no-lesson all
+// the tests but it.
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -532,6 +533,24 @@ if (screenshots) {
       await settled();
       await page.screenshot({path: path.join(dir, `${tutor}${lecture ? '-lecture' : ''}.png`)});
     }
+  // An exercise of the built-in lesson in each compare mode, chosen with the panel's radio buttons.
+  await load('fresh=1&lesson=lecture11&step=4');
+  await settled();
+  const modes = ['side-by-side', 'slider', 'onion', 'difference'];
+  for (let m = 0; m < modes.length; ++m) {
+    const r = (await layout()).lesson.items[`mode ${m}`];
+    if (!r) fail(`the lesson panel drew no mode ${m}`);
+    // Each of move, press and release in a frame of its own (ImGui reads the button once a frame).
+    await page.mouse.move(...centre(r));
+    await settled();
+    await page.mouse.down();
+    await settled();
+    await page.mouse.up();
+    await settled();
+    await page.mouse.move(2, 2);  // no hover left on the panel
+    await settled();
+    await page.screenshot({path: path.join(dir, `lesson-compare-${modes[m]}.png`)});
+  }
 }
 
 fs.writeFileSync(path.join(out, 'console.txt'), log.join('\n'));
