@@ -203,18 +203,23 @@ void LessonPanel::draw(PanelContext& c) {
                 if (ImGui::SliderFloat("target##blend", &b, 0, 1, "%.2f")) set_blend(b);
                 note_item("blend");
             }
-            if (live_mean_) {
-                const double pass = s.pass;
-                ImGui::Text("Difference: %.1f/255 (passes at %.1f or less)", *live_mean_, pass);
-                const float frac = static_cast<float>(std::clamp(1.0 - *live_mean_ / std::max(8 * pass, 1.0), 0.0, 1.0));
-                ImGui::ProgressBar(frac, ImVec2(-1, 0), *live_mean_ <= pass ? "close enough: Check" : "");
-            }
+            // Check, Hint and the live score on one line: the panel's height goes to the words.
             if (ImGui::Button("Check")) check(c);
             note_item("check");
             if (hints_shown_ < static_cast<int>(s.hints.size())) {
                 ImGui::SameLine();
                 if (ImGui::Button(hints_shown_ ? "Another hint" : "Hint")) next_hint();
                 note_item("hint");
+            }
+            if (live_mean_) {
+                const double pass = s.pass;
+                char score[128];
+                std::snprintf(score, sizeof score, "difference %.1f/255, passes at %.1f%s", *live_mean_, pass,
+                              *live_mean_ <= pass ? ": Check it" : "");
+                const float frac = static_cast<float>(std::clamp(1.0 - *live_mean_ / std::max(8 * pass, 1.0), 0.0, 1.0));
+                ImGui::SameLine();
+                ImGui::ProgressBar(frac, ImVec2(-1, 0), score);
+                note_item("score");
             }
             if (check_) {
                 ImGui::PushTextWrapPos(0);
