@@ -305,10 +305,11 @@ void tick() {
     glfwGetFramebufferSize(p.win, &fb_w, &fb_h);
     if (p.present == Present::Blit) bind_kept_framebuffer(fb_w, fb_h);
     bool drew = false;
-    // A build whose input changed the scene (a drag, a key) drew the new views beside the
-    // code as it was before the change (ImGui lays out a frame before it learns the edit):
-    // it is built again at once, so that one animation frame shows the edit whole, code and
-    // views, instead of two. So too while a window appears (measured unseen first).
+    // A build whose input changed the scene (a drag, a key) laid out the code as it was before
+    // the change (ImGui lays out a frame before it learns the edit): it is built again at once,
+    // and only the last build is drawn, so that one animation frame draws the edit whole, code
+    // and views, once. So too while a window appears (measured unseen first).
+    bool built = false;
     for (int build = 0; build < 3; ++build) {
         const Tutor tutor = p.app->tutor();
         const Scene scene = p.app->active().scene();
@@ -316,14 +317,21 @@ void tick() {
         ImGuiIO& io = ImGui::GetIO();
         io.DeltaTime = std::max(io.DeltaTime, 1e-4f);  // ImGui needs time to pass between builds
         try {
-            drew = p.app->frame(fb_w, fb_h) || drew;
+            p.app->build_frame(fb_w, fb_h);
         } catch (const std::exception& e) {
             // What the desktop reports on its terminal and exits for: the page can only say so.
             emscripten_log(EM_LOG_ERROR, "gltutor: error: %s", e.what());
+            built = false;  // ImGui's frame was left unfinished: nothing to draw
             break;
         }
+        built = true;
         ++p.builds;
         if (p.app->tutor() == tutor && p.app->active().scene() == scene && !p.app->settling()) break;
+    }
+    try {
+        if (built) drew = p.app->draw_frame();
+    } catch (const std::exception& e) {
+        emscripten_log(EM_LOG_ERROR, "gltutor: error: %s", e.what());
     }
     if (drew && p.present == Present::Blit) blit_to_canvas(fb_w, fb_h);
     release_held_keys();

@@ -292,7 +292,7 @@ Viewport TutorApp::to_gl(const Rect& r) const {
 
 // ---- the frame -----------------------------------------------------------------------------
 
-bool TutorApp::frame(int fb_width, int fb_height) {
+void TutorApp::build_frame(int fb_width, int fb_height) {
     fb_width_ = fb_width;
     fb_height_ = fb_height;
     apply_fonts_if_needed();
@@ -308,6 +308,9 @@ bool TutorApp::frame(int fb_width, int fb_height) {
     ImGui::Render();
     ++build_count_;
     if (extra_frames_ > 0) --extra_frames_;
+}
+
+bool TutorApp::draw_frame() {
     const bool drew = compositor_.draw(frame_input());
     if (const std::string note = views_.take_note(); !note.empty()) set_status(note);
     return drew;

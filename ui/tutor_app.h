@@ -114,7 +114,15 @@ public:
     // bar, the command window and the two views, drawn into the current GL framebuffer of
     // fb_width x fb_height pixels. Does not swap. Returns whether it drew: with
     // skip_unchanged_frames, a frame identical to the one on screen draws nothing.
-    bool frame(int fb_width, int fb_height);
+    bool frame(int fb_width, int fb_height) {
+        build_frame(fb_width, fb_height);
+        return draw_frame();
+    }
+    // frame() in two: the build (ImGui's frame, edits applied) and the drawing of the last
+    // frame built. A platform that builds again at once (the page, after an edit, so that the
+    // code shows the edit) draws only the last build: one drawing instead of two.
+    void build_frame(int fb_width, int fb_height);
+    bool draw_frame();
     // The two views alone, as frame() draws them (the benchmark's baseline).
     void draw_views_only(int fb_width, int fb_height);
 

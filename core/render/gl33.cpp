@@ -6,7 +6,12 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <array>
+#include <cstring>
 #include <stdexcept>
+#include <unordered_map>
+#include <string>
+#include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
@@ -30,6 +35,7 @@ struct Locations {
         light_Ks[kMaxLights], light_spot_direction[kMaxLights], light_spot_exponent[kMaxLights],
         light_spot_cutoff[kMaxLights], light_Kc[kMaxLights], light_Kl[kMaxLights], light_Kq[kMaxLights];
     GLint material_Ka[2], material_Kd[2], material_Ks[2], material_Ke[2], material_Se[2];
+    std::unordered_map<GLint, std::array<float, 16>> last;  // the values set, by location (UniformWriter)
 
     explicit Locations(GLuint p) {
         auto at = [p](const std::string& n) { return glGetUniformLocation(p, n.c_str()); };
@@ -69,49 +75,91 @@ struct Locations {
     }
 };
 
-void upload_materials(const Locations& u, const TracedGlState& st) {
+// Each uniform set only when its value changes: a program keeps its uniforms, and the two
+// views draw with the same lights and materials but for their positions and matrices. On
+// WebGL each call is a command the GPU process decodes and validates (about 230 in a drag
+// move, of which 40 change). A location of -1 (not in the program) is never set.
+class UniformWriter {
+  public:
+    explicit UniformWriter(Locations& u) : last_(u.last) {}
+    void i1(GLint at, int v) {
+        if (fresh(at, reinterpret_cast<const float*>(&v), 1)) glUniform1i(at, v);
+    }
+    void f1(GLint at, float v) {
+        if (fresh(at, &v, 1)) glUniform1f(at, v);
+    }
+    void f3(GLint at, const float* v) {
+        if (fresh(at, v, 3)) glUniform3fv(at, 1, v);
+    }
+    void f4(GLint at, const float* v) {
+        if (fresh(at, v, 4)) glUniform4fv(at, 1, v);
+    }
+    void mat3(GLint at, const float* v) {
+        if (fresh(at, v, 9)) glUniformMatrix3fv(at, 1, GL_FALSE, v);
+    }
+    void mat4(GLint at, const float* v) {
+        if (fresh(at, v, 16)) glUniformMatrix4fv(at, 1, GL_FALSE, v);
+    }
+
+  private:
+    // Whether `at` is to be set to these n values (compared bit for bit), remembering them.
+    bool fresh(GLint at, const float* v, size_t n) {
+        if (at < 0) return false;
+        std::array<float, 16> now{};
+        std::memcpy(now.data(), v, n * sizeof(float));
+        const auto [it, added] = last_.try_emplace(at, now);
+        if (!added && std::memcmp(it->second.data(), now.data(), sizeof now) == 0) return false;
+        it->second = now;
+        return true;
+    }
+    std::unordered_map<GLint, std::array<float, 16>>& last_;
+};
+
+void upload_materials(Locations& u, const TracedGlState& st) {
+    UniformWriter w(u);
     const Material* sides[2] = {&st.front, &st.back};
     for (int f = 0; f < 2; ++f) {
-        glUniform4fv(u.material_Ka[f], 1, sides[f]->ambient.data());
-        glUniform4fv(u.material_Kd[f], 1, sides[f]->diffuse.data());
-        glUniform4fv(u.material_Ks[f], 1, sides[f]->specular.data());
-        glUniform4fv(u.material_Ke[f], 1, sides[f]->emission.data());
-        glUniform1f(u.material_Se[f], sides[f]->shininess);
+        w.f4(u.material_Ka[f], sides[f]->ambient.data());
+        w.f4(u.material_Kd[f], sides[f]->diffuse.data());
+        w.f4(u.material_Ks[f], sides[f]->specular.data());
+        w.f4(u.material_Ke[f], sides[f]->emission.data());
+        w.f1(u.material_Se[f], sides[f]->shininess);
     }
 }
 
 // Everything fixed function would read at this draw.
-void upload(const Locations& u, const TracedGlState& st) {
-    glUniform1i(u.lighting, st.lighting);
-    glUniform4fv(u.color, 1, glm::value_ptr(st.color));
-    glUniform1i(u.normalize_normals, st.normalize);
-    glUniform1i(u.per_pixel, st.per_pixel);
-    glUniform1i(u.flat_shading, st.shade_model == ShadeModel::Flat);
-    glUniform1i(u.local_viewer, st.light_model.local_viewer);
-    glUniform1i(u.two_side, st.light_model.two_side);
-    glUniform4fv(u.lmodel_Ka, 1, st.light_model.ambient.data());
+void upload(Locations& u, const TracedGlState& st) {
+    UniformWriter w(u);
+    w.i1(u.lighting, st.lighting);
+    w.f4(u.color, glm::value_ptr(st.color));
+    w.i1(u.normalize_normals, st.normalize);
+    w.i1(u.per_pixel, st.per_pixel);
+    w.i1(u.flat_shading, st.shade_model == ShadeModel::Flat);
+    w.i1(u.local_viewer, st.light_model.local_viewer);
+    w.i1(u.two_side, st.light_model.two_side);
+    w.f4(u.lmodel_Ka, st.light_model.ambient.data());
     for (int i = 0; i < kMaxLights; ++i) {
         const EyeLight& l = st.lights[static_cast<size_t>(i)];
-        glUniform1i(u.light_enabled[i], l.enabled);
-        glUniform4fv(u.light_pos[i], 1, glm::value_ptr(l.position));
-        glUniform4fv(u.light_Ka[i], 1, l.params.ambient.data());
-        glUniform4fv(u.light_Kd[i], 1, l.params.diffuse.data());
-        glUniform4fv(u.light_Ks[i], 1, l.params.specular.data());
-        glUniform3fv(u.light_spot_direction[i], 1, glm::value_ptr(l.spot_direction));
-        glUniform1f(u.light_spot_exponent[i], l.params.spot_exponent);
-        glUniform1f(u.light_spot_cutoff[i], l.params.spot_cutoff);
-        glUniform1f(u.light_Kc[i], l.params.constant_attenuation);
-        glUniform1f(u.light_Kl[i], l.params.linear_attenuation);
-        glUniform1f(u.light_Kq[i], l.params.quadratic_attenuation);
+        w.i1(u.light_enabled[i], l.enabled);
+        w.f4(u.light_pos[i], glm::value_ptr(l.position));
+        w.f4(u.light_Ka[i], l.params.ambient.data());
+        w.f4(u.light_Kd[i], l.params.diffuse.data());
+        w.f4(u.light_Ks[i], l.params.specular.data());
+        w.f3(u.light_spot_direction[i], glm::value_ptr(l.spot_direction));
+        w.f1(u.light_spot_exponent[i], l.params.spot_exponent);
+        w.f1(u.light_spot_cutoff[i], l.params.spot_cutoff);
+        w.f1(u.light_Kc[i], l.params.constant_attenuation);
+        w.f1(u.light_Kl[i], l.params.linear_attenuation);
+        w.f1(u.light_Kq[i], l.params.quadratic_attenuation);
     }
     upload_materials(u, st);
     // GL's own products: the vertex goes through projection * modelview (one matrix, as
     // fixed function multiplies it), the normal through the inverse transpose.
     const glm::mat4 mvp = st.projection * st.modelview;
     const glm::mat3 nm = gl_normal_matrix(st.modelview);
-    glUniformMatrix4fv(u.modelview, 1, GL_FALSE, glm::value_ptr(st.modelview));
-    glUniformMatrix4fv(u.modelview_projection, 1, GL_FALSE, glm::value_ptr(mvp));
-    glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
+    w.mat4(u.modelview, glm::value_ptr(st.modelview));
+    w.mat4(u.modelview_projection, glm::value_ptr(mvp));
+    w.mat3(u.normal_matrix, glm::value_ptr(nm));
 }
 
 
@@ -149,16 +197,73 @@ struct Gl33Renderer::Gpu {
     // ready()); 0 when the sources do not declare it as gl33_lighting_source() does.
     GLuint per_vertex = 0;
     std::unique_ptr<Locations> per_vertex_u;
+    // The per-vertex program again with its lights' loop over only the range of lights that
+    // are on and two-sided lighting a constant, one for each (first, end, two_side) drawn,
+    // built on first use: SwiftShader runs every light's equation for every vertex, and both
+    // sides' when two_side is a uniform (9 of a drag move's 15 ms of teapot, one light on).
+    // The same equation in the same order: the pixels do not change.
+    std::string per_vertex_vs, per_vertex_fs;
+    struct Variant {
+        GLuint program = 0;
+        std::unique_ptr<Locations> u;
+    };
+    std::map<int, Variant> variants;
     void drop_per_vertex() {
         if (per_vertex) glDeleteProgram(per_vertex);
         per_vertex = 0;
         per_vertex_u.reset();
+        for (auto& [key, v] : variants)
+            if (v.program) glDeleteProgram(v.program);
+        variants.clear();
+        per_vertex_vs.clear();
+        per_vertex_fs.clear();
     }
+    // The per-vertex program for this state: its variant, else the per-vertex program.
+    std::pair<GLuint, Locations*> per_vertex_for(const TracedGlState& st);
     std::map<std::string, MeshBuffers> meshes;
     // The overlay's program and its one streamed buffer; built with the main program.
     GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
     GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
 };
+
+namespace {
+// `from` replaced by `to` once in `s`; false when `s` does not hold it.
+bool replace_once(std::string& s, const std::string& from, const std::string& to) {
+    const size_t at = s.find(from);
+    if (at == std::string::npos) return false;
+    s.replace(at, from.size(), to);
+    return true;
+}
+}  // namespace
+
+std::pair<GLuint, Locations*> Gl33Renderer::Gpu::per_vertex_for(const TracedGlState& st) {
+    const std::pair<GLuint, Locations*> plain{per_vertex, per_vertex_u.get()};
+    if (!per_vertex || per_vertex_vs.empty()) return plain;
+    int first = 0, end = 0;  // the lights from the first on to the last on
+    for (int i = 0; i < kMaxLights; ++i)
+        if (st.lights[static_cast<size_t>(i)].enabled) {
+            if (end == 0) first = i;
+            end = i + 1;
+        }
+    const bool two_side = st.light_model.two_side;
+    const int key = (first * 16 + end) * 2 + (two_side ? 1 : 0);
+    auto it = variants.find(key);
+    if (it == variants.end()) {
+        Variant v;
+        std::string vs = per_vertex_vs, fs = per_vertex_fs;
+        const std::string loop = "for (int i = 0; i < 8; ++i) {";
+        const std::string loop_now = "for (int i = " + std::to_string(first) + "; i < " + std::to_string(end) + "; ++i) {";
+        const std::string decl = "uniform bool  two_side;";
+        const std::string constant = std::string("const bool    two_side = ") + (two_side ? "true;" : "false;");
+        if (replace_once(vs, loop, loop_now) && replace_once(fs, loop, loop_now) && replace_once(vs, decl, constant) &&
+            replace_once(fs, decl, constant)) {
+            v.program = build_program(vs, fs).program;  // 0: the per-vertex program draws it
+            if (v.program) v.u = std::make_unique<Locations>(v.program);
+        }
+        it = variants.emplace(key, std::move(v)).first;
+    }
+    return it->second.program ? std::pair<GLuint, Locations*>{it->second.program, it->second.u.get()} : plain;
+}
 
 Gl33Renderer::Gl33Renderer(bool polygon_mode)
     : gpu_(std::make_unique<Gpu>()), vs_(gl33_vertex_source()), fs_(gl33_fragment_source()),
@@ -226,7 +331,11 @@ bool Gl33Renderer::ready() {
             pv_fs.replace(at_fs, decl.size(), constant);
             const ShaderBuild pv = build_program(pv_vs, pv_fs);
             gpu_->per_vertex = pv.program;  // else the full program draws everything
-            if (pv.program) gpu_->per_vertex_u = std::make_unique<Locations>(pv.program);
+            if (pv.program) {
+                gpu_->per_vertex_u = std::make_unique<Locations>(pv.program);
+                gpu_->per_vertex_vs = std::move(pv_vs);
+                gpu_->per_vertex_fs = std::move(pv_fs);
+            }
         }
         // The overlay takes the main program's version line (and precision statements).
         const std::string header = vs_.substr(0, vs_.find(gl33_lighting_source()));
@@ -282,7 +391,7 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
     GLuint in_use = gpu_->program;
     glUseProgram(in_use);
     glBindVertexArray(mb.vao);
-    const Locations* u = gpu_->u.get();
+    Locations* u = gpu_->u.get();
     GLenum polygon_mode = GL_FILL;
     GlStateTracker t(modelview_base);
     if (projection) t.load_projection(*projection);
@@ -312,10 +421,10 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
             if (!draw_model) break;
             // Every uniform is uploaded at each draw, so either program can draw it.
             const bool per_vertex = !t.state().per_pixel && gpu_->per_vertex;
-            if (const GLuint p = per_vertex ? gpu_->per_vertex : gpu_->program; p != in_use) {
-                glUseProgram(in_use = p);
-                u = per_vertex ? gpu_->per_vertex_u.get() : gpu_->u.get();
-            }
+            const auto [p, locations] =
+                per_vertex ? gpu_->per_vertex_for(t.state()) : std::pair<GLuint, Locations*>{gpu_->program, gpu_->u.get()};
+            if (p != in_use) glUseProgram(in_use = p);
+            u = locations;
             upload(*u, t.state());
             const bool edges = !polygon_mode_ && polygon_mode == GL_LINE;
             if (edges && !mb.edges) {

@@ -212,63 +212,73 @@ std::vector<PixelRect> Compositor::find_damage(const FrameInput& in, bool& full,
     return damage;
 }
 
-// ImGui's draw data drawn once per rectangle, each command clipped to it and given only its
-// triangles that reach into it: the pixels of a full frame inside the rectangles, and none
-// outside. Each command's clip rectangle is first snapped to the pixels the backend scissors
-// it to in a full frame.
+// ImGui's draw data drawn inside the rectangles, in one pass: each draw list's commands are
+// repeated for every rectangle, each clipped to it and given only its triangles that reach
+// into it, so that the pixels inside the rectangles are a full frame's and none outside are
+// touched. The rectangles do not overlap (simplify_rects), so drawing one list for all of them
+// before the next keeps each pixel's drawing order. One pass uploads each list's vertices once
+// and sets the backend's state once (on WebGL a state query waits for the GPU process), where
+// a pass per rectangle did so for each. Each command's clip rectangle is first snapped to the
+// pixels the backend scissors it to in a full frame.
 void Compositor::render_ui_in(ImDrawData& dd, const std::vector<PixelRect>& rects) const {
     if (rects.empty()) return;
     const int fb_h = static_cast<int>(dd.DisplaySize.y * dd.FramebufferScale.y);
-    struct Saved {
-        ImVec4 clip;
-        unsigned elems;
-    };
-    std::vector<Saved> saved;
-    std::vector<std::vector<ImDrawIdx>> indices(static_cast<size_t>(dd.CmdListsCount));
-    for (int n = 0; n < dd.CmdListsCount; ++n) {
-        const ImDrawList* dl = dd.CmdLists[n];
-        indices[static_cast<size_t>(n)].assign(dl->IdxBuffer.Data, dl->IdxBuffer.Data + dl->IdxBuffer.Size);
-        for (const ImDrawCmd& cmd : dl->CmdBuffer) saved.push_back({cmd.ClipRect, cmd.ElemCount});
-    }
     const ImVec2 off = dd.DisplayPos, sc = dd.FramebufferScale;
     auto display_rect = [&](const PixelRect& p) {
         return ImVec4(static_cast<float>(p.x0) / sc.x + off.x, static_cast<float>(p.y0) / sc.y + off.y,
                       static_cast<float>(p.x1) / sc.x + off.x, static_cast<float>(p.y1) / sc.y + off.y);
     };
-    for (const PixelRect& r : rects) {
-        size_t k = 0;
-        for (int n = 0; n < dd.CmdListsCount; ++n) {
-            ImDrawList* dl = dd.CmdLists[n];
-            const std::vector<ImDrawIdx>& idx = indices[static_cast<size_t>(n)];
-            for (ImDrawCmd& cmd : dl->CmdBuffer) {
-                const Saved& was = saved[k++];
-                const PixelRect c = backend_scissor(was.clip, dd, fb_h).intersection(r);
-                cmd.ElemCount = 0;
-                if (!c.empty()) {
-                    // The triangles whose bounding box (a pixel wider) meets the rectangle, in order.
-                    const ImDrawVert* v = dl->VtxBuffer.Data + cmd.VtxOffset;
-                    ImDrawIdx* out = dl->IdxBuffer.Data + cmd.IdxOffset;
-                    for (unsigned t = 0; t + 3 <= was.elems; t += 3) {
-                        const ImDrawIdx* tri = idx.data() + cmd.IdxOffset + t;
-                        if (!triangle_pixels(v[tri[0]].pos, v[tri[1]].pos, v[tri[2]].pos, off, sc).intersects(c))
-                            continue;
-                        std::copy(tri, tri + 3, out + cmd.ElemCount);
-                        cmd.ElemCount += 3;
-                    }
-                }
-                cmd.ClipRect = cmd.ElemCount == 0 ? ImVec4(0, 0, 0, 0) : display_rect(c);
-            }
-        }
-        imgui_gl_render(&dd);
-    }
-    size_t k = 0;
+    // Each list's own commands and indices, put back after the pass.
+    std::vector<ImVector<ImDrawCmd>> commands(static_cast<size_t>(dd.CmdListsCount));
+    std::vector<ImVector<ImDrawIdx>> indices(static_cast<size_t>(dd.CmdListsCount));
+    std::vector<ImDrawList*> drawn;
     for (int n = 0; n < dd.CmdListsCount; ++n) {
         ImDrawList* dl = dd.CmdLists[n];
-        std::copy(indices[static_cast<size_t>(n)].begin(), indices[static_cast<size_t>(n)].end(), dl->IdxBuffer.Data);
-        for (ImDrawCmd& cmd : dl->CmdBuffer) {
-            cmd.ClipRect = saved[k].clip;
-            cmd.ElemCount = saved[k++].elems;
+        const size_t i = static_cast<size_t>(n);
+        commands[i].swap(dl->CmdBuffer);
+        indices[i].swap(dl->IdxBuffer);
+        ImVector<ImDrawCmd>& out_cmds = dl->CmdBuffer;
+        ImVector<ImDrawIdx>& out_idx = dl->IdxBuffer;
+        out_cmds.clear();
+        out_idx.clear();
+        const ImDrawIdx* idx = indices[i].Data;
+        for (const PixelRect& r : rects) {
+            for (const ImDrawCmd& was : commands[i]) {
+                if (was.UserCallback) {
+                    out_cmds.push_back(was);
+                    continue;
+                }
+                const PixelRect c = backend_scissor(was.ClipRect, dd, fb_h).intersection(r);
+                if (c.empty()) continue;
+                ImDrawCmd cmd = was;
+                cmd.IdxOffset = static_cast<unsigned>(out_idx.Size);
+                cmd.ElemCount = 0;
+                // The triangles whose bounding box (a pixel wider) meets the rectangle, in order.
+                const ImDrawVert* v = dl->VtxBuffer.Data + was.VtxOffset;
+                for (unsigned t = 0; t + 3 <= was.ElemCount; t += 3) {
+                    const ImDrawIdx* tri = idx + was.IdxOffset + t;
+                    if (!triangle_pixels(v[tri[0]].pos, v[tri[1]].pos, v[tri[2]].pos, off, sc).intersects(c)) continue;
+                    out_idx.push_back(tri[0]);
+                    out_idx.push_back(tri[1]);
+                    out_idx.push_back(tri[2]);
+                    cmd.ElemCount += 3;
+                }
+                if (cmd.ElemCount == 0) continue;
+                cmd.ClipRect = display_rect(c);
+                out_cmds.push_back(cmd);
+            }
         }
+        if (!out_cmds.empty()) drawn.push_back(dl);
+    }
+    // Only the lists that draw in the rectangles: the backend uploads every list it is given.
+    ImDrawData pass = dd;
+    pass.CmdLists = drawn.data();
+    pass.CmdListsCount = static_cast<int>(drawn.size());
+    if (!drawn.empty()) imgui_gl_render(&pass);
+    for (int n = 0; n < dd.CmdListsCount; ++n) {
+        ImDrawList* dl = dd.CmdLists[n];
+        dl->CmdBuffer.swap(commands[static_cast<size_t>(n)]);
+        dl->IdxBuffer.swap(indices[static_cast<size_t>(n)]);
     }
 }
 
