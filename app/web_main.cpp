@@ -32,6 +32,7 @@
 #include <string>
 
 #include "app/glfw_keys.h"
+#include "app/web/gl_state_cache.h"
 #include "core/lessons/lesson.h"
 #include "core/state/state_json.h"
 #include "ui/tutor_app.h"
@@ -503,6 +504,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     glfwMakeContextCurrent(p.win);
+    cache_gl_state_queries();  // ImGui's state queries answered without a round trip
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
