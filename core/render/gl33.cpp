@@ -198,9 +198,10 @@ struct Gl33Renderer::Gpu {
     GLuint per_vertex = 0;
     std::unique_ptr<Locations> per_vertex_u;
     // The per-vertex program again with its lights' loop over only the range of lights that
-    // are on and two-sided lighting a constant, one for each (first, end, two_side) drawn,
-    // built on first use: SwiftShader runs every light's equation for every vertex, and both
-    // sides' when two_side is a uniform (9 of a drag move's 15 ms of teapot, one light on).
+    // are on, and two-sided lighting and flat shading constants, one for each (first, end,
+    // two_side, flat) drawn, built on first use: SwiftShader runs every light's equation for
+    // every vertex, and both sides' when two_side is a uniform (9 of a drag move's 15 ms of
+    // teapot, one light on), and interpolates both the smooth and the flat colours.
     // The same equation in the same order: the pixels do not change.
     std::string per_vertex_vs, per_vertex_fs;
     struct Variant {
@@ -245,8 +246,8 @@ std::pair<GLuint, Locations*> Gl33Renderer::Gpu::per_vertex_for(const TracedGlSt
             if (end == 0) first = i;
             end = i + 1;
         }
-    const bool two_side = st.light_model.two_side;
-    const int key = (first * 16 + end) * 2 + (two_side ? 1 : 0);
+    const bool two_side = st.light_model.two_side, flat = st.shade_model == ShadeModel::Flat;
+    const int key = ((first * 16 + end) * 2 + (two_side ? 1 : 0)) * 2 + (flat ? 1 : 0);
     auto it = variants.find(key);
     if (it == variants.end()) {
         Variant v;
@@ -255,8 +256,10 @@ std::pair<GLuint, Locations*> Gl33Renderer::Gpu::per_vertex_for(const TracedGlSt
         const std::string loop_now = "for (int i = " + std::to_string(first) + "; i < " + std::to_string(end) + "; ++i) {";
         const std::string decl = "uniform bool  two_side;";
         const std::string constant = std::string("const bool    two_side = ") + (two_side ? "true;" : "false;");
+        const std::string flat_decl = "uniform bool flat_shading;";  // the fragment shader's only
+        const std::string flat_constant = std::string("const bool flat_shading = ") + (flat ? "true;" : "false;");
         if (replace_once(vs, loop, loop_now) && replace_once(fs, loop, loop_now) && replace_once(vs, decl, constant) &&
-            replace_once(fs, decl, constant)) {
+            replace_once(fs, decl, constant) && replace_once(fs, flat_decl, flat_constant)) {
             v.program = build_program(vs, fs).program;  // 0: the per-vertex program draws it
             if (v.program) v.u = std::make_unique<Locations>(v.program);
         }
