@@ -258,10 +258,18 @@ TEST(LessonPanel, FailedCheckNamesTheTermThenHints) {
     ui.click(UiHarness::centre(item(ui, "hint")));
     ui.frames(2);
     EXPECT_EQ(lp.hints_shown(), 1);
+    // The last hint, then only the frames the window itself would draw (it draws on input and
+    // while the tutor is settling): the verdict's two lines must end up whole inside the panel.
     ui.click(UiHarness::centre(item(ui, "hint")));
-    ui.frames(2);
+    ui.settle();
     EXPECT_EQ(lp.hints_shown(), 2);
     EXPECT_EQ(panel(ui).items().count("hint"), 0u);  // no more hints
+    EXPECT_FALSE(ui.app().settling());
+    const ui::Rect h = item(ui, "hint 2"), t = item(ui, "text");
+    EXPECT_LE(h.y + h.h, t.y + t.h + 1) << "the second hint is below the words' region";
+    const ui::Rect v = item(ui, "verdict"), p = panel(ui).panel_rect();
+    EXPECT_GT(v.h, ImGui::GetTextLineHeight() * 1.5f) << "the verdict wraps to two lines at this width";
+    EXPECT_LE(v.y + v.h, p.y + p.h - ImGui::GetStyle().WindowPadding.y + 1) << "the verdict is cut off";
     shot(ui, "check-failed");
 }
 

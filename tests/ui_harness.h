@@ -44,6 +44,11 @@ public:
             app_->frame(w_, h_);
         }
     }
+    // Frames until the tutor stops asking for more (as the window's loop draws them), at most n.
+    void settle(int n = 30) {
+        frames(1);
+        for (int i = 1; i < n && app_->settling(); ++i) frames(1);
+    }
     // Resizes the "window" (the offscreen buffer and ImGui's display).
     void resize(int width, int height) {
         w_ = width;

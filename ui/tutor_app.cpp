@@ -347,7 +347,9 @@ FrameInput TutorApp::frame_input() {
 void TutorApp::redraw_whole() { compositor_.redraw_whole(ImGui::GetDrawData()); }
 
 bool TutorApp::settling() const {
-    if (extra_frames_ > 0 || pending_model_ || files_.png_pending() || inspector_.readback_due()) return true;
+    if (extra_frames_ > 0 || pending_model_ || files_.png_pending() || inspector_.readback_due() ||
+        lesson_panel_.settling())
+        return true;
     // A window that appears is measured unseen for a frame or two (auto-resize, popups).
     if (const ImGuiContext* g = ImGui::GetCurrentContext())
         for (const ImGuiWindow* w : g->Windows)

@@ -162,7 +162,10 @@ void LessonPanel::draw(PanelContext& c) {
         ImGui::TextUnformatted(s.text.c_str());
         ImGui::SetWindowFontScale(1.0f);
         if (big) ImGui::PopFont();
-        for (int h = 0; h < hints_shown_; ++h) ImGui::BulletText("%s", s.hints[static_cast<size_t>(h)].c_str());
+        for (int h = 0; h < hints_shown_; ++h) {
+            ImGui::BulletText("%s", s.hints[static_cast<size_t>(h)].c_str());
+            note_item("hint " + std::to_string(h + 1));
+        }
         ImGui::PopTextWrapPos();
         if (hints_shown_ > hints_seen_) ImGui::SetScrollHereY(1.0f);  // a new hint: into view
         hints_seen_ = hints_shown_;
@@ -226,11 +229,18 @@ void LessonPanel::draw(PanelContext& c) {
                 const ImVec4 col = check_->passed ? ImVec4(0.35f, 0.85f, 0.4f, 1) : ImVec4(1.0f, 0.6f, 0.3f, 1);
                 ImGui::PushStyleColor(ImGuiCol_Text, col);
                 ImGui::TextUnformatted(verdict().c_str());
+                note_item("verdict");
                 ImGui::PopStyleColor();
                 ImGui::PopTextWrapPos();
             }
         }
-        footer_h_ = ImGui::GetCursorPosY() - footer_top;
+        // The heights are last frame's: while they change, the panel asks for another frame, so
+        // that a window drawing only on input never stops on a half-laid-out panel.
+        const float footer_h = ImGui::GetCursorPosY() - footer_top;
+        if (footer_h != footer_h_ || text_h_ != last_text_h_) layout_frames_ = 3;
+        else if (layout_frames_ > 0) --layout_frames_;
+        footer_h_ = footer_h;
+        last_text_h_ = text_h_;
         const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
         panel_rect_ = {p.x, p.y, sz.x, sz.y};
     }

@@ -96,6 +96,8 @@ public:
     bool key(Key k, PanelContext& c);  // PageUp/PageDown; false when not a lesson key
 
     bool panel_open = false;
+    // Its layout is still settling (its heights changed in the last frames): draw another frame.
+    bool settling() const { return is_open() && panel_open && layout_frames_ > 0; }
     Rect panel_rect() const { return is_open() && panel_open ? panel_rect_ : Rect{}; }
     // Where this frame drew its widgets ("text": the step's scrolling words; "next", "prev",
     // "reset", "check", "hint", "mode 0".."mode 3", "slider", "blend"), for tests that click
@@ -131,6 +133,8 @@ private:
 
     Rect panel_rect_{};
     float text_h_ = 0, footer_h_ = 0;  // last frame's: the step's words, the buttons below them
+    float last_text_h_ = 0;            // the frame before's words, to see them settle
+    int layout_frames_ = 0;            // frames still to draw while the heights settle
     int hints_seen_ = 0;               // hints shown when the words were last drawn
     std::map<std::string, Rect> items_;
     bool dragging_slider_ = false;
