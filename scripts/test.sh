@@ -28,8 +28,10 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_REL
   -DGLTUTOR_WERROR=$werror >/dev/null
 cmake --build build-asan -j"$jobs"
 # Mesa's own allocations are not ours to answer for; ASan still reports every memory error.
+# The web page's tests (WebPage.*) are left out here: the page is WebAssembly, built once and
+# tested in the first pass; under the sanitizers they would run the same Chromium for two minutes.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" "$@"
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^WebPage\.' "$@"
 
 echo "== fuzzers"
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLTUTOR_FUZZ=ON \
