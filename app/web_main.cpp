@@ -153,6 +153,7 @@ struct Page {
     int framebuffer_w = 0, framebuffer_h = 0;
     bool frame_requested = false;  // an animation frame is asked for
     bool input = true;  // an event since the last build
+    bool only_motion = false;  // and every one of them a move of the pointer
     int quiet = 0;      // builds in a row that drew nothing
     int frames = 0;     // frames drawn
     int builds = 0;     // frames built
@@ -185,7 +186,18 @@ void request_frame() {
 }
 
 void note_input() {
-    page().input = true;
+    Page& p = page();
+    p.only_motion = false;
+    p.input = true;
+    request_frame();
+}
+
+// A move of the pointer: while a number is dragged, a frame that took only moves has applied
+// them before its layout (CommandWindow::apply_drag_motion) and shows all they changed.
+void note_motion() {
+    Page& p = page();
+    if (!p.input) p.only_motion = true;
+    p.input = true;
     request_frame();
 }
 
@@ -219,7 +231,7 @@ void on_char(GLFWwindow* w, unsigned c) {
     note_input();
     ImGui_ImplGlfw_CharCallback(w, c);
 }
-void on_cursor(GLFWwindow*, double, double) { note_input(); }  // ImGui 1.86 polls the pointer
+void on_cursor(GLFWwindow*, double, double) { note_motion(); }  // ImGui 1.86 polls the pointer
 void on_button(GLFWwindow* w, int button, int action, int mods) {
     note_input();
     ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);  // it keeps a press for a frame
@@ -301,19 +313,18 @@ void tick() {
     fit_canvas();
     const bool busy = p.input || p.quiet < 2 || p.app->settling() || p.app->animating();
     if (!busy) return;  // settled: no more animation frames until something happens
+    const bool only_motion = p.input && p.only_motion;
     p.input = false;
     int fb_w = 1, fb_h = 1;
     glfwGetFramebufferSize(p.win, &fb_w, &fb_h);
     if (p.present == Present::Blit) bind_kept_framebuffer(fb_w, fb_h);
     bool drew = false;
-    // A build whose input changed the scene (a drag, a key) laid out the code as it was before
-    // the change (ImGui lays out a frame before it learns the edit): it is built again at once,
-    // and only the last build is drawn, so that one animation frame draws the edit whole, code
-    // and views, once. So too while a window appears (measured unseen first).
-    bool built = false;
+    // A build whose input changed the scene during the layout (a click, a key; not a drag's
+    // motion, applied before it) laid out some of it as it was before the change: it is built
+    // again at once, and only the last build is drawn, so that one animation frame draws the
+    // edit whole, code and views, once. So too while a window appears (measured unseen first).
+    bool built = false, built_once = false;
     for (int build = 0; build < 3; ++build) {
-        const Tutor tutor = p.app->tutor();
-        const Scene scene = p.app->active().scene();
         ImGui_ImplGlfw_NewFrame();
         ImGuiIO& io = ImGui::GetIO();
         io.DeltaTime = std::max(io.DeltaTime, 1e-4f);  // ImGui needs time to pass between builds
@@ -326,8 +337,9 @@ void tick() {
             break;
         }
         built = true;
+        built_once = build == 0;
         ++p.builds;
-        if (p.app->tutor() == tutor && p.app->active().scene() == scene && !p.app->settling()) break;
+        if (!p.app->built_stale() && !p.app->settling()) break;
     }
     try {
         if (built) drew = p.app->draw_frame();
@@ -337,6 +349,12 @@ void tick() {
     if (drew && p.present == Present::Blit) blit_to_canvas(fb_w, fb_h);
     release_held_keys();
     p.quiet = drew ? 0 : p.quiet + 1;
+    // A frame of a drag's moves alone, built once, leaves nothing to settle: the next build
+    // waits for the next move (one build per move instead of two; the first of the two builds
+    // that drew nothing, which other input waits for, is skipped).
+    if (drew && only_motion && built_once && p.app->command_window().dragging() && !p.app->settling() &&
+        !p.app->animating())
+        p.quiet = 2;
     if (drew && ++p.frames == 1) js_first_frame();
     const ui::Requests rq = p.app->take_requests();
     if (rq.toggle_fullscreen) js_toggle_fullscreen();

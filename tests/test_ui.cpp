@@ -149,6 +149,46 @@ TEST(UiApp, DraggingANumberChangesTheSceneThePictureAndIsOneUndoStep) {
     EXPECT_FLOAT_EQ(ui.scene().front.diffuse[0], kd0);
 }
 
+// A drag's motion is applied before the frame is laid out: the frame that sees the motion
+// prints the new value (before, the code lagged one frame behind the views), and nothing it
+// laid out is stale, so the page builds it once.
+TEST(UiApp, TheFrameThatSeesADragsMotionPrintsTheNewValue) {
+    UiHarness ui(1280, 800);
+    const ui::SpanHit kd = ui.span("material.front.diffuse", 0);
+    ASSERT_EQ(kd.text, "0.43");
+    const float kd0 = ui.scene().front.diffuse[0];
+    ui.frames(20);
+    ui.move(UiHarness::centre(kd.rect));
+    ui.button(true);
+    ui.frames(2);
+    ImVec2 at = UiHarness::centre(kd.rect);
+    const char* expected[] = {"0.48", "0.53", "0.58"};
+    for (const char* want : expected) {
+        at.x += 10;  // 10 px at 0.005 a pixel
+        ui.move(at);  // one frame
+        EXPECT_EQ(ui.span("material.front.diffuse", 0).text, want);
+        EXPECT_FALSE(ui.app().built_stale());
+        EXPECT_TRUE(ui.app().command_window().dragging());
+    }
+    ui.button(false);
+    EXPECT_NEAR(ui.scene().front.diffuse[0], kd0 + 0.15f, 1e-4f);
+    EXPECT_EQ(ui.app().active().editor.undo_depth(), 1u) << "still one step";
+    // A click on GL_TRUE toggles during the layout: that build is stale, the next is not.
+    ui.app().set_page(ui::Page::LightModel);
+    ui.frames(20);
+    const ui::SpanHit* flag = nullptr;
+    for (const ui::SpanHit& h : ui.app().command_window().hits())
+        if (h.is_bool && !flag) flag = &h;
+    ASSERT_NE(flag, nullptr);
+    const std::string path = flag->param_path, was = flag->text;
+    ui.move(UiHarness::centre(flag->rect));
+    ui.button(true);
+    EXPECT_TRUE(ui.app().built_stale());
+    ui.button(false);
+    EXPECT_FALSE(ui.app().built_stale());
+    EXPECT_NE(ui.span(path, 0).text, was);
+}
+
 TEST(UiApp, DraggingIsClampedToTheLegalRange) {
     UiHarness ui(1280, 800);
     ui.drag(UiHarness::centre(ui.span("material.front.diffuse", 1).rect), 2000, 0, 20);

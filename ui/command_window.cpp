@@ -69,6 +69,22 @@ CodeSize measure_code(const std::string& text, const CodeStyle& st) {
     return sz;
 }
 
+void CommandWindow::drag_by(Editor& ed, const ParamDesc& p, float pixels) {
+    if (pixels == 0) return;
+    const float fine = ImGui::GetIO().KeyShift ? 0.1f : 1.0f;
+    drag_acc_ = drag_clamp(p, drag_acc_ + pixels * p.step * fine / drag_scale_);
+    ed.set(p, drag_component_, drag_to_value(p, drag_acc_));
+}
+
+void CommandWindow::apply_drag_motion(Editor& ed) {
+    if (!drag_held_ || drag_path_.empty() || !ImGui::IsMouseDown(ImGuiMouseButton_Left)) return;
+    const ParamDesc* p = find_param(drag_param_);
+    if (!p || ed.locked_reason(*p, drag_component_)) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    drag_by(ed, *p, io.MouseDelta.x - io.MouseDelta.y);  // right or up: more
+    motion_frame_ = ImGui::GetFrameCount();
+}
+
 void CommandWindow::cancel(Editor& ed) {
     if (!drag_path_.empty()) ed.end();
     drag_path_.clear();
@@ -146,6 +162,8 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
 
     hits_.clear();
     help_.clear();
+    drag_held_ = false;
+    drag_scale_ = st.content_scale;
     const auto lines = split_lines(code.text);
     const std::string& t = code.text;
 
@@ -249,6 +267,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
                                   static_cast<double>(param_value(scene, *p, sp.component)));
                 } else {
                     drag_path_ = key;
+                    drag_param_ = sp.param_path;
                     drag_component_ = sp.component;
                     drag_acc_ = drag_start(*p, param_value(scene, *p, sp.component));
                     ed.begin("drag " + sp.param_path);
@@ -257,13 +276,11 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
             }
             // Only motion after the press counts: on the press's own frame the delta is the
             // pointer's jump to the number (a tap on a touch screen, a pen, xdotool).
+            // The motion is applied here only when apply_drag_motion did not apply it already.
             if (active && drag_path_ == key && !ImGui::IsItemActivated()) {
-                const float d = io.MouseDelta.x - io.MouseDelta.y;  // right or up: more
-                if (d != 0) {
-                    const float fine = io.KeyShift ? 0.1f : 1.0f;
-                    drag_acc_ = drag_clamp(*p, drag_acc_ + d * p->step * fine / st.content_scale);
-                    ed.set(*p, sp.component, drag_to_value(*p, drag_acc_));
-                }
+                drag_held_ = true;
+                if (motion_frame_ != ImGui::GetFrameCount())
+                    drag_by(ed, *p, io.MouseDelta.x - io.MouseDelta.y);  // right or up: more
             }
             if (ImGui::IsItemDeactivated() && drag_path_ == key) {
                 ed.end();

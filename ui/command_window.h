@@ -51,6 +51,12 @@ public:
     // `context` names what is shown (tutor and page): lines are compared with the previous
     // frame's only while it stays the same, so switching pages highlights nothing.
     void draw(const CodeText& code, Editor& ed, const CodeStyle& st, const std::string& context = "");
+    // The mouse's motion since the last frame, applied to the number being dragged before the
+    // frame is laid out (TutorApp calls it after ImGui::NewFrame, before any panel): the code,
+    // the views and every panel then show the new value in the frame that saw the motion, not
+    // one frame later. Only while last frame's draw saw the drag's number held; draw() applies
+    // the motion itself when this was not called.
+    void apply_drag_motion(Editor& ed);
 
     // The help line for what is under the mouse (or being dragged), empty if nothing.
     const std::string& help() const { return help_; }
@@ -75,6 +81,7 @@ public:
 
 private:
     void draw_colour_picker(Editor& ed);
+    void drag_by(Editor& ed, const ParamDesc& p, float pixels);
     void track_changed_lines(const std::string& text, const std::string& context, double now);
     std::vector<SpanHit> hits_;
     // The last frame's lines and when each last changed (ImGui time; -inf: not recently).
@@ -85,8 +92,12 @@ private:
     std::string help_, error_;
     // The drag in progress: which value, and where it is in "drag space" (see drag_start).
     std::string drag_path_;
+    std::string drag_param_;  // drag_path_'s parameter
     int drag_component_ = 0;
     float drag_acc_ = 0;
+    float drag_scale_ = 1;    // the content scale the drag's steps are divided by
+    bool drag_held_ = false;  // last frame's draw saw the drag's number held
+    int motion_frame_ = -1;   // the ImGui frame whose motion apply_drag_motion applied
     // Typing a value in place.
     std::string type_path_;
     int type_component_ = 0;

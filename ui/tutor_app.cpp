@@ -367,11 +367,14 @@ void TutorApp::draw_views_only(int fb_width, int fb_height) {
 }
 
 void TutorApp::build_ui() {
+    command_.apply_drag_motion(active().editor);  // before anything shows the value
     {
         PanelContext pc = panel_context();
         lecture_panel_.update(pc, ImGui::GetIO().DeltaTime);  // the orbit's step, before the code is printed
         lesson_panel_.update(pc);  // the live score, a refused edit's reason
     }
+    built_tutor_ = active_;
+    built_scene_ = active().scene();
     layout_window();
     menu_bar_.draw(*this);
     // Thin lines between the three parts.

@@ -123,6 +123,11 @@ public:
     // code shows the edit) draws only the last build: one drawing instead of two.
     void build_frame(int fb_width, int fb_height);
     bool draw_frame();
+    // The last build changed the scene, or the tutor, after the panels began laying it out (a
+    // click on GL_TRUE, a typed value, a key): some of what it laid out shows the state before
+    // the change. A drag's motion is applied before the layout (CommandWindow::apply_drag_motion)
+    // and does not count, nor does a step of an orbiting light.
+    bool built_stale() const { return active_ != built_tutor_ || active().scene() != built_scene_; }
     // The two views alone, as frame() draws them (the benchmark's baseline).
     void draw_views_only(int fb_width, int fb_height);
 
@@ -258,6 +263,8 @@ private:
     int fb_width_ = 1, fb_height_ = 1;
     Viewport screen_viewport_{};  // the screen view this frame, GL pixels
     int build_count_ = 0;         // frames built (drawn or found unchanged)
+    Tutor built_tutor_ = Tutor::LightMaterial;  // what the last build began to lay out
+    Scene built_scene_{};
 };
 
 }  // namespace gt::ui

@@ -110,6 +110,8 @@ async function load(query, dir = '') {
 }
 const layout = async () => JSON.parse(await page.evaluate(() => Module.ccall('gltutor_layout_json', 'string', [], [])));
 const frames = () => page.evaluate(() => Module.ccall('gltutor_frames', 'number', [], []));
+// UI builds so far (a frame is built once, or twice when an edit came in the middle of its layout).
+const builds = () => page.evaluate(() => Module.ccall('gltutor_builds', 'number', [], []));
 const state = async () => JSON.parse(await page.evaluate(() => Module.ccall('gltutor_state_json', 'string', [], [])));
 // Waits until the page has drawn and stopped drawing (no frame in 300 ms): the UI settled.
 async function settled() {
@@ -432,13 +434,14 @@ if (measure) {
       await animationFrame();
     }
     await sleep(500);
-    const c0 = cpu(), f0 = await frames(), t0 = Date.now();
+    const c0 = cpu(), f0 = await frames(), b0 = await builds(), t0 = Date.now();
     for (let i = 1; i <= moves; ++i) {
       await page.mouse.move(x + (i % 40) - 20, y);
       await animationFrame();
     }
-    const c1 = cpu(), f1 = await frames(), t1 = Date.now();
-    return {ms_per_move: diff(c0, c1, moves), frames_per_move: (f1 - f0) / moves, wall_ms_per_move: (t1 - t0) / moves};
+    const c1 = cpu(), f1 = await frames(), b1 = await builds(), t1 = Date.now();
+    return {ms_per_move: diff(c0, c1, moves), frames_per_move: (f1 - f0) / moves,
+            builds_per_move: (b1 - b0) / moves, wall_ms_per_move: (t1 - t0) / moves};
   }
   async function measurePage(dir, query) {
     const first_frame = await load('fresh=1' + query, dir);
@@ -498,6 +501,7 @@ if (measure) {
     ['  of which gpu', (r) => r.drag.ms_per_move.gpu || 0, 1],
     ['  of which browser', (r) => r.drag.ms_per_move.browser || 0, 1],
     ['drag, frames per move', (r) => r.drag.frames_per_move, 2],
+    ['drag, UI builds per move', (r) => r.drag.builds_per_move, 2],
     ['drag / hover', (r) => r.drag.ms_per_move.all / Math.max(r.hover.ms_per_move.all, 0.01), 2],
     ['first frame, ms', (r) => r.first_frame.page_ms, 0],
   ];
