@@ -20,10 +20,15 @@ ctest --test-dir build --output-on-failure -j"$jobs" "$@"
 werror=OFF
 [[ -n ${CI:-} ]] && werror=ON
 echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer"
-# -O1 -g1, as the sanitizers' manuals advise: reports keep their file:line stacks, and the
-# build takes half the time of -O2 -g (most of the suite's time is in Mesa, not in our code).
+# -O1 -g1, as the sanitizers' manuals advise: reports keep their file:line stacks (most of the
+# suite's time is in Mesa, not in our code). Built by clang, which compiles a sanitized file in
+# half the time GCC takes (the first build is GCC's: two compilers' warnings, both as errors in CI).
 sanitized_flags="-O1 -g1 -DNDEBUG"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$sanitized_flags" \
+# A build-asan/ configured for another compiler is configured afresh.
+if [[ -f build-asan/CMakeCache.txt ]] && ! grep -q '^CMAKE_CXX_COMPILER:.*clang++' build-asan/CMakeCache.txt; then
+  rm -rf build-asan
+fi
+CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$sanitized_flags" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="$sanitized_flags" -DGLTUTOR_SANITIZE=ON -DGLTUTOR_BENCH=OFF \
   -DGLTUTOR_WERROR=$werror >/dev/null
 cmake --build build-asan -j"$jobs"

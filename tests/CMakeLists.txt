@@ -2,6 +2,12 @@ find_package(GTest REQUIRED)
 file(GLOB GLTUTOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(gltutor_tests ${GLTUTOR_TEST_SOURCES})
 target_link_libraries(gltutor_tests PRIVATE gltutor_core PkgConfig::OSMESA GTest::gtest_main)
+# The tests' own code only drives the program, whose code keeps the build's flags: at -O1 with
+# line tables (failures name their file and line either way) it compiles in two thirds of the
+# time of -O2 -g, and the tests are half of the build.
+if(CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo" AND NOT GLTUTOR_SANITIZE)
+  target_compile_options(gltutor_tests PRIVATE -O1 -g1)
+endif()
 target_compile_definitions(gltutor_tests PRIVATE
   GLTUTOR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   GLTUTOR_MODELS_DIR="${PROJECT_SOURCE_DIR}/data/models"

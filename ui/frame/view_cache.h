@@ -64,7 +64,9 @@ public:
 
 private:
     unsigned texture_ = 0;
+#ifdef __EMSCRIPTEN__
     unsigned framebuffer_ = 0;  // the web page's: the texture as a blit source
+#endif
     int tex_width_ = 0, tex_height_ = 0;
     bool valid_ = false;
     ViewKey key_{};
