@@ -16,6 +16,7 @@
 #include "core/lessons/lesson.h"
 #include "core/state/params.h"
 #include "ui/lessons/lesson_panel.h"
+#include "test_lesson_data.h"
 #include "ui_harness.h"
 
 using namespace gt;
@@ -23,25 +24,7 @@ using namespace gt::test;
 
 namespace {
 
-// Step 1 tells, step 2 asks for a diffuse colour (blue to orange), step 3 for a tighter highlight.
-const char* kLesson = R"json({
-  "gltutor_lesson": 1,
-  "title": "Test lesson",
-  "steps": [
-    { "title": "Look", "text": "A lit torus.", "state": { "model": { "name": "torus" } } },
-    { "title": "Make it orange", "text": "Drag the diffuse colour until your torus looks like the target.",
-      "state":  { "model": { "name": "torus" }, "material": { "front": { "diffuse": [0.1, 0.2, 0.9, 1] } } },
-      "target": { "material": { "front": { "diffuse": [0.9, 0.5, 0.1, 1] } } },
-      "free": ["material.front.diffuse"],
-      "hints": ["Orange is much red, some green, hardly any blue.", "Try 0.9, 0.5, 0.1."] },
-    { "title": "A smaller highlight", "text": "Make the highlight as small as the target's.",
-      "state":  { "model": { "name": "torus" }, "material": { "front": { "shininess": 5 } } },
-      "target": { "material": { "front": { "shininess": 90 } } },
-      "free": ["material.front.shininess"] }
-  ]
-})json";
-
-Lesson test_lesson() { return parse_lesson(kLesson, "test-lesson.json"); }
+Lesson test_lesson() { return parse_lesson(kTestLesson, "test-lesson.json"); }
 
 ui::AppOptions lesson_options(int step) {
     ui::AppOptions o;
@@ -299,7 +282,7 @@ TEST(LessonPanel, ProgressSurvivesASession) {
     EXPECT_EQ(ses.lesson->lesson, "test-lesson.json");
     const std::string lesson_path = std::string(GLTUTOR_BINARY_DIR) + "/test-lesson.json";
     {
-        std::ofstream(lesson_path) << kLesson;
+        std::ofstream(lesson_path) << kTestLesson;
     }
     o.session->lesson->lesson = lesson_path;
     UiHarness ui(1280, 800, o);

@@ -12,23 +12,12 @@
 
 #include "core/state/state_json.h"
 #include "running_tutor.h"
+#include "test_lesson_data.h"
 
 using namespace gt;
 using namespace gt::test;
 
 namespace {
-
-const char* kLesson = R"json({
-  "gltutor_lesson": 1,
-  "title": "Window lesson",
-  "steps": [
-    { "title": "Look", "text": "A lit torus.", "state": { "model": { "name": "torus" } } },
-    { "title": "Make it orange", "text": "Drag the diffuse colour until your torus looks like the target.",
-      "state":  { "model": { "name": "torus" }, "material": { "front": { "diffuse": [0.1, 0.2, 0.9, 1] } } },
-      "target": { "material": { "front": { "diffuse": [0.9, 0.5, 0.1, 1] } } },
-      "free": ["material.front.diffuse"] }
-  ]
-})json";
 
 // A session that has the lesson open on step 2, in an XDG_CONFIG_HOME of its own: the tutor
 // started with it restores the exercise.
@@ -37,7 +26,7 @@ std::string lesson_session(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir + "/gltutor");
     const std::string lesson = dir + "/lesson.json";
-    std::ofstream(lesson) << kLesson;
+    std::ofstream(lesson) << kTestLesson;
     Session ses;
     ses.lesson = LessonProgress{lesson, 2, {}, {}};
     save_session_file(dir + "/gltutor/session.json", ses);
