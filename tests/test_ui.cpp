@@ -159,8 +159,7 @@ TEST(UiApp, TheFrameThatSeesADragsMotionPrintsTheNewValue) {
     const float kd0 = ui.scene().front.diffuse[0];
     ui.frames(20);
     ui.move(UiHarness::centre(kd.rect));
-    ui.button(true);
-    ui.frames(2);
+    ui.button(true);  // the press's frame; the first move's is the next
     ImVec2 at = UiHarness::centre(kd.rect);
     const char* expected[] = {"0.48", "0.53", "0.58"};
     for (const char* want : expected) {

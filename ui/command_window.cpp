@@ -275,11 +275,11 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
                 }
             }
             // Only motion after the press counts: on the press's own frame the delta is the
-            // pointer's jump to the number (a tap on a touch screen, a pen, xdotool).
-            // The motion is applied here only when apply_drag_motion did not apply it already.
-            if (active && drag_path_ == key && !ImGui::IsItemActivated()) {
+            // pointer's jump to the number (a tap on a touch screen, a pen, xdotool). The motion
+            // is applied here only when apply_drag_motion did not apply it already.
+            if (active && drag_path_ == key) {
                 drag_held_ = true;
-                if (motion_frame_ != ImGui::GetFrameCount())
+                if (!ImGui::IsItemActivated() && motion_frame_ != ImGui::GetFrameCount())
                     drag_by(ed, *p, io.MouseDelta.x - io.MouseDelta.y);  // right or up: more
             }
             if (ImGui::IsItemDeactivated() && drag_path_ == key) {
