@@ -69,20 +69,16 @@ CodeSize measure_code(const std::string& text, const CodeStyle& st) {
     return sz;
 }
 
-void CommandWindow::drag_by(Editor& ed, const ParamDesc& p, float pixels) {
-    if (pixels == 0) return;
-    const float fine = ImGui::GetIO().KeyShift ? 0.1f : 1.0f;
-    drag_acc_ = drag_clamp(p, drag_acc_ + pixels * p.step * fine / drag_scale_);
-    ed.set(p, drag_component_, drag_to_value(p, drag_acc_));
-}
-
 void CommandWindow::apply_drag_motion(Editor& ed) {
     if (!drag_held_ || drag_path_.empty() || !ImGui::IsMouseDown(ImGuiMouseButton_Left)) return;
     const ParamDesc* p = find_param(drag_param_);
     if (!p || ed.locked_reason(*p, drag_component_)) return;
     const ImGuiIO& io = ImGui::GetIO();
-    drag_by(ed, *p, io.MouseDelta.x - io.MouseDelta.y);  // right or up: more
-    motion_frame_ = ImGui::GetFrameCount();
+    const float pixels = io.MouseDelta.x - io.MouseDelta.y;  // right or up: more
+    if (pixels == 0) return;
+    const float fine = io.KeyShift ? 0.1f : 1.0f;
+    drag_acc_ = drag_clamp(*p, drag_acc_ + pixels * p->step * fine / drag_scale_);
+    ed.set(*p, drag_component_, drag_to_value(*p, drag_acc_));
 }
 
 void CommandWindow::cancel(Editor& ed) {
@@ -274,14 +270,10 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
                     error_.clear();
                 }
             }
+            // Held: the next frame's motion is applied before its layout (apply_drag_motion).
             // Only motion after the press counts: on the press's own frame the delta is the
-            // pointer's jump to the number (a tap on a touch screen, a pen, xdotool). The motion
-            // is applied here only when apply_drag_motion did not apply it already.
-            if (active && drag_path_ == key) {
-                drag_held_ = true;
-                if (!ImGui::IsItemActivated() && motion_frame_ != ImGui::GetFrameCount())
-                    drag_by(ed, *p, io.MouseDelta.x - io.MouseDelta.y);  // right or up: more
-            }
+            // pointer's jump to the number (a tap on a touch screen, a pen, xdotool).
+            if (active && drag_path_ == key) drag_held_ = true;
             if (ImGui::IsItemDeactivated() && drag_path_ == key) {
                 ed.end();
                 drag_path_.clear();

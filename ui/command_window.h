@@ -54,8 +54,8 @@ public:
     // The mouse's motion since the last frame, applied to the number being dragged before the
     // frame is laid out (TutorApp calls it after ImGui::NewFrame, before any panel): the code,
     // the views and every panel then show the new value in the frame that saw the motion, not
-    // one frame later. Only while last frame's draw saw the drag's number held; draw() applies
-    // the motion itself when this was not called.
+    // one frame later. Only while last frame's draw saw the drag's number held. The one place
+    // a drag's motion is applied (TutorApp calls it every frame).
     void apply_drag_motion(Editor& ed);
 
     // The help line for what is under the mouse (or being dragged), empty if nothing.
@@ -81,7 +81,6 @@ public:
 
 private:
     void draw_colour_picker(Editor& ed);
-    void drag_by(Editor& ed, const ParamDesc& p, float pixels);
     void track_changed_lines(const std::string& text, const std::string& context, double now);
     std::vector<SpanHit> hits_;
     // The last frame's lines and when each last changed (ImGui time; -inf: not recently).
@@ -97,7 +96,6 @@ private:
     float drag_acc_ = 0;
     float drag_scale_ = 1;    // the content scale the drag's steps are divided by
     bool drag_held_ = false;  // last frame's draw saw the drag's number held
-    int motion_frame_ = -1;   // the ImGui frame whose motion apply_drag_motion applied
     // Typing a value in place.
     std::string type_path_;
     int type_component_ = 0;
