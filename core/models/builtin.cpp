@@ -27,6 +27,7 @@
 
 #include "core/models/data_dir.h"
 #include "core/models/mesh.h"
+#include "core/models/vertex_order.h"
 #include "core/models/models_internal.h"
 
 namespace gt {
@@ -390,7 +391,8 @@ std::string model_cache_key(const ModelChoice& m) {
     return is_builtin_model(m.name) ? m.name + "#" + std::to_string(m.tessellation) : m.name;
 }
 
-Mesh load_model(const ModelChoice& choice) {
+namespace {
+Mesh load_model_as_made(const ModelChoice& choice) {
     if (is_builtin_model(choice.name)) return make_builtin_model(choice.name, choice.tessellation);
     if (is_classic_model(choice.name)) return load_obj_model(classic_model_path(choice.name));
     // A word that is neither a model's name nor an existing file is most likely a typo.
@@ -402,6 +404,16 @@ Mesh load_model(const ModelChoice& choice) {
                          "; or a path to a .obj file)");
     }
     return load_obj_model(choice.name);
+}
+}  // namespace
+
+Mesh load_model(const ModelChoice& choice) {
+    Mesh m = load_model_as_made(choice);
+    // The models gltutor tessellates itself, in the order software WebGL draws fastest. Not
+    // GLUT's torus, drawn in GLUT's order (an export says glutSolidTorus and draws the same
+    // pixels), nor a file's model, drawn as the file lists it (as the classic tutors do).
+    if (is_builtin_model(choice.name) && choice.name != "torus") order_for_vertex_cache(m);
+    return m;
 }
 
 void unitize(Mesh& m) {

@@ -4,6 +4,7 @@
 //
 //   node page_test.mjs BUILD_WEB_DIR WORK_DIR [--measure] [--screenshots] [--measure-only]
 //                      [--no-tests] [--baseline=OTHER_BUILD_WEB_DIR] [--variant=LABEL:QUERY]... [--rounds=N]
+//                      [--query=QUERY]...
 //
 // WORK_DIR/states/*.json: states to open in the page (as the file chooser does); for each, the
 // page's screen view is saved as a PNG (as F12 does) into WORK_DIR/page/NAME.png, with the
@@ -15,7 +16,8 @@
 // beside a blank page and an empty requestAnimationFrame loop (measure.json, and a table on
 // standard output). --baseline=DIR measures another build of the page in the same run, rounds
 // alternating (the "before" of a change); --variant=LABEL:QUERY this build again with more of
-// the address (say present=blit); --no-tests skips the tests, --measure-only is both. --screenshots: both tutors,
+// the address (say present=blit); --query=QUERY adds to every page's address, the baseline's
+// too (say model=teapot, lightposition's model, in lightmaterial); --no-tests skips the tests, --measure-only is both. --screenshots: both tutors,
 // normal and lecture mode, and an exercise in each compare mode (WORK_DIR/screenshots/). The
 // lesson: ?lesson=lecture11&step=4, then the shininess exercise scored, checked and solved by
 // dragging (lesson.json, lesson_passed.png); --lesson-only runs only that part, --no-lesson all
@@ -472,11 +474,12 @@ if (measure) {
   }
 
   const pages = [];
-  if (baselineDir) pages.push({label: 'before', dir: '/baseline', query: ''});
-  pages.push({label: baselineDir ? 'after' : 'page', dir: '', query: ''});
+  const all = flagValue('--query').map((q) => '&' + q).join('');  // every page's, the baseline's too
+  if (baselineDir) pages.push({label: 'before', dir: '/baseline', query: all});
+  pages.push({label: baselineDir ? 'after' : 'page', dir: '', query: all});
   for (const v of flagValue('--variant')) {
     const [label, query] = [v.slice(0, v.indexOf(':')), v.slice(v.indexOf(':') + 1)];
-    pages.push({label, dir: '', query: '&' + query});
+    pages.push({label, dir: '', query: all + '&' + query});
   }
   const results = Object.fromEntries(pages.map((p) => [p.label, []]));
   const reference = {blank: [], raf: []};
