@@ -1,6 +1,7 @@
 // gl33.cpp: the executor of the fixed-function pipeline in GLSL 3.30 core: it runs a command list
 // through GlStateTracker and uploads what it holds at each draw (the GLSL: gl33_source.cpp).
 #include "core/render/gl33.h"
+#include "core/render/gl33_variant.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -197,12 +198,10 @@ struct Gl33Renderer::Gpu {
     // ready()); 0 when the sources do not declare it as gl33_lighting_source() does.
     GLuint per_vertex = 0;
     std::unique_ptr<Locations> per_vertex_u;
-    // The per-vertex program again with its lights' loop over only the range of lights that
-    // are on, and two-sided lighting and flat shading constants, one for each (first, end,
-    // two_side, flat) drawn, built on first use: SwiftShader runs every light's equation for
-    // every vertex, and both sides' when two_side is a uniform (9 of a drag move's 15 ms of
-    // teapot, one light on), and interpolates both the smooth and the flat colours.
-    // The same equation in the same order: the pixels do not change.
+    // The per-vertex program again, specialised to each state drawn (gl33_variant.h), built on
+    // first use: SwiftShader runs every light's equation for every vertex, and both sides of
+    // every branch on a uniform (9 of a drag move's 15 ms of teapot, one light on, before the
+    // lights' loop was cut to the lights that are on).
     std::string per_vertex_vs, per_vertex_fs;
     struct Variant {
         GLuint program = 0;
@@ -227,40 +226,15 @@ struct Gl33Renderer::Gpu {
     GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
 };
 
-namespace {
-// `from` replaced by `to` once in `s`; false when `s` does not hold it.
-bool replace_once(std::string& s, const std::string& from, const std::string& to) {
-    const size_t at = s.find(from);
-    if (at == std::string::npos) return false;
-    s.replace(at, from.size(), to);
-    return true;
-}
-}  // namespace
-
 std::pair<GLuint, Locations*> Gl33Renderer::Gpu::per_vertex_for(const TracedGlState& st) {
     const std::pair<GLuint, Locations*> plain{per_vertex, per_vertex_u.get()};
     if (!per_vertex || per_vertex_vs.empty()) return plain;
-    int first = 0, end = 0;  // the lights from the first on to the last on
-    for (int i = 0; i < kMaxLights; ++i)
-        if (st.lights[static_cast<size_t>(i)].enabled) {
-            if (end == 0) first = i;
-            end = i + 1;
-        }
-    const bool two_side = st.light_model.two_side, flat = st.shade_model == ShadeModel::Flat;
-    const int key = ((first * 16 + end) * 2 + (two_side ? 1 : 0)) * 2 + (flat ? 1 : 0);
+    const int key = gl33_variant_key(st);
     auto it = variants.find(key);
     if (it == variants.end()) {
         Variant v;
-        std::string vs = per_vertex_vs, fs = per_vertex_fs;
-        const std::string loop = "for (int i = 0; i < 8; ++i) {";
-        const std::string loop_now = "for (int i = " + std::to_string(first) + "; i < " + std::to_string(end) + "; ++i) {";
-        const std::string decl = "uniform bool  two_side;";
-        const std::string constant = std::string("const bool    two_side = ") + (two_side ? "true;" : "false;");
-        const std::string flat_decl = "uniform bool flat_shading;";  // the fragment shader's only
-        const std::string flat_constant = std::string("const bool flat_shading = ") + (flat ? "true;" : "false;");
-        if (replace_once(vs, loop, loop_now) && replace_once(fs, loop, loop_now) && replace_once(vs, decl, constant) &&
-            replace_once(fs, decl, constant) && replace_once(fs, flat_decl, flat_constant)) {
-            v.program = build_program(vs, fs).program;  // 0: the per-vertex program draws it
+        if (const auto src = gl33_variant_sources(per_vertex_vs, per_vertex_fs, st)) {
+            v.program = build_program(src->vertex, src->fragment).program;  // 0: the per-vertex program draws it
             if (v.program) v.u = std::make_unique<Locations>(v.program);
         }
         it = variants.emplace(key, std::move(v)).first;
