@@ -487,13 +487,14 @@ void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
 
 void Gl33Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam, float screen_aspect,
                                    bool show_model) {
-    MeshBuffers& mb = begin(s, vp);
-    const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
-    const glm::mat4 projection = cam.projection(aspect);
     // As Renderer::draw_world_view: the scene's own lighting code under the world camera, the
-    // fixed-function half of a split.
+    // fixed-function half of a split, the model with as many triangles as its size there needs.
     Scene ws = s;
     if (ws.shading == Shading::Split) ws.shading = Shading::FixedFunction;
+    ws.model.tessellation = world_view_tessellation(s, vp, cam);
+    MeshBuffers& mb = begin(ws, vp);
+    const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
+    const glm::mat4 projection = cam.projection(aspect);
     run(ws, screen_calls(ws, vp), mb, cam.view() * glm::inverse(view_matrix(s.camera)), &projection, show_model);
     fill_polygons(polygon_mode_);
     draw_overlay(world_overlay(s, screen_aspect), projection * cam.view());

@@ -161,7 +161,9 @@ void draw_overlay(const std::vector<OverlayBatch>& batches) {
 
 void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCamera& cam,
                                float screen_aspect, bool show_model) {
-    Entry& e = entry(s.model);
+    ModelChoice model = s.model;  // as many triangles as the model's size there needs
+    model.tessellation = world_view_tessellation(s, vp, cam);
+    Entry& e = entry(model);
     // Saved before the viewport's scissor is switched on, so that the pop leaves it off (as the
     // screen view does): a scissor left on would confine the caller's next full clear.
     glPushAttrib(GL_ALL_ATTRIB_BITS);

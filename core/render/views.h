@@ -29,6 +29,14 @@ struct Viewport {
     bool operator==(const Viewport&) const = default;
 };
 
+// The tessellation the world view draws the scene's model with, in viewport `vp` under `cam`:
+// the scene's own when the model is large there, fewer when it is small (in proportion to its
+// size on screen; full from a half-size of 128 pixels), so that a small model is not drawn with
+// more triangles than pixels (on software GL each triangle costs about the same, whatever its
+// size). Only the models gltutor tessellates itself: GLUT's torus and a file's model are drawn
+// as they are.
+int world_view_tessellation(const Scene& s, const Viewport& vp, const WorldCamera& cam);
+
 // The command list the screen view executes for this viewport (what the echo shows).
 std::vector<GlCall> screen_calls(const Scene& s, const Viewport& vp);
 
