@@ -339,6 +339,8 @@ bool is_builtin_model(const std::string& name) {
     return std::find(n.begin(), n.end(), name) != n.end();
 }
 
+bool is_own_tessellation(const std::string& name) { return is_builtin_model(name) && name != "torus"; }
+
 const std::vector<std::string>& classic_model_names() {
     static const std::vector<std::string> names{"soccerball", "al"};
     return names;
@@ -409,10 +411,9 @@ Mesh load_model_as_made(const ModelChoice& choice) {
 
 Mesh load_model(const ModelChoice& choice) {
     Mesh m = load_model_as_made(choice);
-    // The models gltutor tessellates itself, in the order software WebGL draws fastest. Not
-    // GLUT's torus, drawn in GLUT's order (an export says glutSolidTorus and draws the same
-    // pixels), nor a file's model, drawn as the file lists it (as the classic tutors do).
-    if (is_builtin_model(choice.name) && choice.name != "torus") order_for_vertex_cache(m);
+    // The models gltutor tessellates itself, in the order software WebGL draws fastest; a
+    // file's model is drawn as the file lists it (as the classic tutors do).
+    if (is_own_tessellation(choice.name)) order_for_vertex_cache(m);
     return m;
 }
 

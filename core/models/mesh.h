@@ -41,6 +41,11 @@ struct ModelError : std::runtime_error {
 // Names of the built-in models, in menu order.
 const std::vector<std::string>& builtin_model_names();
 bool is_builtin_model(const std::string& name);
+// A built-in model whose triangles gltutor lays out itself (the teapot, the sphere, ...): not
+// GLUT's torus, which is glutSolidTorus vertex for vertex and in GLUT's order (an export says
+// glutSolidTorus and draws the same pixels). Its order and, in a small world view, its
+// tessellation are gltutor's to choose.
+bool is_own_tessellation(const std::string& name);
 
 // The classic tutors' OBJ models that ship with gltutor (soccerball, al), loaded by name from
 // models/NAME.obj in the data folder (core/models/data_dir.h). Not tessellated: drawn as loaded.

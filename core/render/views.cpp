@@ -51,13 +51,13 @@ glm::mat4 model_matrix(const Scene& s) {
 
 int world_view_tessellation(const Scene& s, const Viewport& vp, const WorldCamera& cam) {
     const int n = s.model.tessellation;
-    if (!is_builtin_model(s.model.name) || s.model.name == "torus") return n;
+    if (!is_own_tessellation(s.model.name)) return n;
     // The built-in models are unitized into [-1, 1]^3 about the origin, their largest half-size
     // 1, times glScalef's largest factor: that half-size on screen, in pixels, at the world
-    // camera's distance (45 degrees of view vertically).
+    // camera's distance, through the world view's own projection (its [1][1]: 1 / tan(fovy/2)).
     const float scale = std::max({std::abs(s.model_scale[0]), std::abs(s.model_scale[1]), std::abs(s.model_scale[2])});
     const float distance = std::max(cam.distance, 1e-3f);
-    const float pixels = scale / (distance * std::tan(glm::radians(22.5f))) * 0.5f * static_cast<float>(vp.height);
+    const float pixels = scale * cam.projection(1.0f)[1][1] / distance * 0.5f * static_cast<float>(vp.height);
     constexpr float kFull = 128;  // the half-size in pixels from which the scene's own is drawn
     if (!(pixels < kFull)) return n;
     return std::clamp(static_cast<int>(std::ceil(static_cast<float>(n) * pixels / kFull)), std::min(n, 4), n);
