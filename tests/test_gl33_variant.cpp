@@ -1,12 +1,15 @@
 // test_gl33_variant.cpp: the per-vertex program's sources specialised to a state
 // (core/render/gl33_variant.h): which branches become constants. That the specialised
-// programs draw Mesa's pictures: test_gl33.cpp (its random scenes draw through them).
+// programs draw Mesa's pictures: test_gl33.cpp (its random scenes draw through them); that
+// they build: here, in a core context.
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "core/render/gl33.h"
 #include "core/render/gl33_variant.h"
+#include "core/render/offscreen.h"
 
 using namespace gt;
 
@@ -93,4 +96,58 @@ TEST(Gl33Variant, KeysSeparateWhatTheSourcesSeparate) {
 
 TEST(Gl33Variant, SourcesThatAreNotTheEmulatorsAreNotSpecialised) {
     EXPECT_FALSE(gl33_variant_sources("void main() {}", "void main() {}", one_light()));
+}
+
+namespace {
+
+// The interpolants a stage declares, by name, from "out vec4 front_color;"-like lines.
+std::vector<std::string> interface(const std::string& src, const std::string& qualifier) {
+    std::vector<std::string> names;
+    for (const char* name : {"eye_position", "eye_normal", "front_color", "back_color", "front_color_flat",
+                             "back_color_flat"})
+        for (const char* type : {" vec3 ", " vec4 "})
+            if (has(src, qualifier + type + name + ";")) names.emplace_back(name);
+    return names;
+}
+
+}  // namespace
+
+TEST(Gl33Variant, OnlyTheColoursTheFragmentStageReadsArePassedBetweenTheStages) {
+    const Gl33VariantSources src = per_vertex_sources();
+    ASSERT_EQ(interface(src.vertex, "out").size(), 6u) << "the unspecialised program passes all six";
+    struct Case {
+        bool two_side, flat;
+        std::vector<std::string> passed;
+    };
+    for (const Case& c : {Case{false, false, {"front_color"}}, Case{true, false, {"front_color", "back_color"}},
+                          Case{false, true, {"front_color_flat"}},
+                          Case{true, true, {"front_color_flat", "back_color_flat"}}}) {
+        TracedGlState st = one_light();
+        st.light_model.two_side = c.two_side;
+        st.shade_model = c.flat ? ShadeModel::Flat : ShadeModel::Smooth;
+        const auto v = gl33_variant_sources(src.vertex, src.fragment, st);
+        ASSERT_TRUE(v);
+        EXPECT_EQ(interface(v->vertex, "out"), c.passed) << "two_side " << c.two_side << " flat " << c.flat;
+        EXPECT_EQ(interface(v->fragment, "in"), c.passed) << "two_side " << c.two_side << " flat " << c.flat;
+    }
+}
+
+// Every specialisation builds (a variant that did not would be drawn by the unspecialised
+// program: the same pixels, so only variant_log() tells), in a real 3.3 core context.
+TEST(Gl33Variant, EveryShadingCombinationBuildsInACoreContext) {
+    OffscreenContext core(32, 32, GlProfile::Core33);
+    Gl33Renderer r;
+    ASSERT_TRUE(r.ready()) << r.log();
+    Scene s = default_scene(Tutor::LightMaterial);
+    s.model.name = "sphere";
+    s.model.tessellation = 8;
+    for (const bool two_side : {false, true})
+        for (const bool flat : {false, true})
+            for (const bool spot : {false, true}) {
+                s.light_model.two_side = two_side;
+                s.shade_model = flat ? ShadeModel::Flat : ShadeModel::Smooth;
+                s.lights[0].spot_cutoff = spot ? 30.0f : 180.0f;
+                r.draw_screen_view(s, Viewport{0, 0, 32, 32});
+            }
+    EXPECT_EQ(r.variant_log(), "");
 }

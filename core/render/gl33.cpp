@@ -208,6 +208,7 @@ struct Gl33Renderer::Gpu {
         std::unique_ptr<Locations> u;
     };
     std::map<int, Variant> variants;
+    std::string variant_log;  // the messages of the variants that did not build
     void drop_per_vertex() {
         if (per_vertex) glDeleteProgram(per_vertex);
         per_vertex = 0;
@@ -215,6 +216,7 @@ struct Gl33Renderer::Gpu {
         for (auto& [key, v] : variants)
             if (v.program) glDeleteProgram(v.program);
         variants.clear();
+        variant_log.clear();
         per_vertex_vs.clear();
         per_vertex_fs.clear();
     }
@@ -234,8 +236,12 @@ std::pair<GLuint, Locations*> Gl33Renderer::Gpu::per_vertex_for(const TracedGlSt
     if (it == variants.end()) {
         Variant v;
         if (const auto src = gl33_variant_sources(per_vertex_vs, per_vertex_fs, st)) {
-            v.program = build_program(src->vertex, src->fragment).program;  // 0: the per-vertex program draws it
-            if (v.program) v.u = std::make_unique<Locations>(v.program);
+            const ShaderBuild b = build_program(src->vertex, src->fragment);
+            v.program = b.program;  // 0: the per-vertex program draws it
+            if (v.program)
+                v.u = std::make_unique<Locations>(v.program);
+            else
+                variant_log += b.log;
         }
         it = variants.emplace(key, std::move(v)).first;
     }
@@ -252,6 +258,8 @@ Gl33Renderer::Gl33Renderer(bool polygon_mode)
 }
 
 Gl33Renderer::~Gl33Renderer() = default;  // GL objects die with their context
+
+const std::string& Gl33Renderer::variant_log() const { return gpu_->variant_log; }
 
 namespace {
 void delete_programs(GLuint& program, GLuint& overlay) {

@@ -79,6 +79,10 @@ public:
 
     // The compiler's and linker's messages of the last build; empty when it built cleanly.
     const std::string& log() const { return log_; }
+    // The messages of the per-vertex programs specialised to a state drawn (gl33_variant.h) that
+    // did not build, each state then drawn by the unspecialised program (the same pixels,
+    // slower on software GL); empty when every one built.
+    const std::string& variant_log() const;
     // Builds the program if it is not built yet; false (and log()) when it fails.
     bool ready();
 

@@ -59,6 +59,34 @@ void fold_light_branches(std::string& src, const LightBranches& b, const TracedG
                      "bool attenuated_or_spot = false;");
 }
 
+// The per-vertex fragment stage reads one colour (or, lit on both sides, two): the
+// interpolants it does not read (the eye-space position and normal the per-pixel equation
+// takes, the other shading model's colours) become plain variables of each stage, written and
+// never read, so that they are neither set up per triangle nor interpolated per pixel
+// (SwiftShader does both for every output the vertex stage declares). The colours read are
+// interpolated as before.
+bool drop_unread_varyings(std::string& vs, std::string& fs, bool two_side, bool flat) {
+    struct Varying {
+        const char *out, *in, *global, *global_in;
+        bool read;
+    };
+    const Varying varyings[] = {
+        {"out vec3 eye_position;", "in vec3 eye_position;", "vec3 eye_position;", "vec3 eye_position = vec3(0.0);", false},
+        {"out vec3 eye_normal;", "in vec3 eye_normal;", "vec3 eye_normal;", "vec3 eye_normal = vec3(0.0);", false},
+        {"smooth out vec4 front_color;", "smooth in vec4 front_color;", "vec4 front_color;",
+         "vec4 front_color = vec4(0.0);", !flat},
+        {"smooth out vec4 back_color;", "smooth in vec4 back_color;", "vec4 back_color;", "vec4 back_color = vec4(0.0);",
+         !flat && two_side},
+        {"flat out vec4 front_color_flat;", "flat in vec4 front_color_flat;", "vec4 front_color_flat;",
+         "vec4 front_color_flat = vec4(0.0);", flat},
+        {"flat out vec4 back_color_flat;", "flat in vec4 back_color_flat;", "vec4 back_color_flat;",
+         "vec4 back_color_flat = vec4(0.0);", flat && two_side},
+    };
+    for (const Varying& v : varyings)
+        if (!v.read && !(replace_once(vs, v.out, v.global) && replace_once(fs, v.in, v.global_in))) return false;
+    return true;
+}
+
 }  // namespace
 
 int gl33_variant_key(const TracedGlState& st) {
@@ -82,6 +110,7 @@ std::optional<Gl33VariantSources> gl33_variant_sources(std::string vs, std::stri
         return std::nullopt;
     fold_light_branches(vs, b, st);
     fold_light_branches(fs, b, st);
+    if (!drop_unread_varyings(vs, fs, two_side, flat)) return std::nullopt;
     return Gl33VariantSources{std::move(vs), std::move(fs)};
 }
 

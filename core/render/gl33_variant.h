@@ -24,7 +24,9 @@ struct Gl33VariantSources {
 //   - the lights' loop over the lights from the first on to the last on;
 //   - two_side, flat_shading, lighting, local_viewer, normalize_normals constants;
 //   - a spot's cone, attenuation, and the position-or-direction branch made constant when no
-//     light that is on needs them (or all need the same side).
+//     light that is on needs them (or all need the same side);
+//   - only the colours the fragment stage reads passed between the stages (the smooth or the
+//     flat ones, the back's only when lit on both sides), the rest plain variables.
 // nullopt when the sources are not the emulator's (a test's mutant, say): draw unspecialised.
 std::optional<Gl33VariantSources> gl33_variant_sources(std::string vertex, std::string fragment,
                                                        const TracedGlState& st);
