@@ -19,6 +19,7 @@
 
 #include "core/render/execute.h"
 #include "core/render/glmath.h"
+#include "core/render/mesh_cache.h"
 #include "core/code/export.h"
 #include "core/render/phong.h"
 
@@ -222,7 +223,7 @@ struct Gl33Renderer::Gpu {
     }
     // The per-vertex program for this state: its variant, else the per-vertex program.
     std::pair<GLuint, Locations*> per_vertex_for(const TracedGlState& st);
-    std::map<std::string, MeshBuffers> meshes;
+    MeshCache<MeshBuffers> meshes;
     // The overlay's program and its one streamed buffer; built with the main program.
     GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
     GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
@@ -279,13 +280,16 @@ void Gl33Renderer::set_sources(std::string vertex, std::string fragment) {
     ++generation_;
 }
 
+void Gl33Renderer::delete_buffers(const MeshBuffers& b) {
+    glDeleteVertexArrays(1, &b.vao);
+    const GLuint buffers[4] = {b.positions, b.normals, b.indices, b.edges};
+    glDeleteBuffers(b.edges ? 4 : 3, buffers);
+}
+
+std::size_t Gl33Renderer::cached_models() const { return gpu_->meshes.size(); }
+
 void Gl33Renderer::clear_cache() {
-    for (auto& [key, b] : gpu_->meshes) {
-        glDeleteVertexArrays(1, &b.vao);
-        const GLuint buffers[4] = {b.positions, b.normals, b.indices, b.edges};
-        glDeleteBuffers(b.edges ? 4 : 3, buffers);
-    }
-    gpu_->meshes.clear();
+    gpu_->meshes.clear(delete_buffers);
     delete_programs(gpu_->program, gpu_->overlay);
     gpu_->drop_per_vertex();
     if (gpu_->overlay_vao) glDeleteVertexArrays(1, &gpu_->overlay_vao);
@@ -340,8 +344,7 @@ unsigned Gl33Renderer::program() { return ready() ? gpu_->program : 0; }
 
 Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
     const std::string key = model_cache_key(m);
-    auto it = gpu_->meshes.find(key);
-    if (it != gpu_->meshes.end()) return it->second;
+    if (MeshBuffers* held = gpu_->meshes.find(key)) return *held;
     MeshBuffers b;
     b.mesh = load_model(m);  // throws ModelError; nothing is cached then
     glGenVertexArrays(1, &b.vao);
@@ -365,7 +368,7 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
                  b.mesh.indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    return gpu_->meshes.emplace(key, std::move(b)).first->second;
+    return gpu_->meshes.add(key, std::move(b), delete_buffers);
 }
 
 const Mesh& Gl33Renderer::mesh(const ModelChoice& m) { return buffers(m).mesh; }

@@ -65,8 +65,11 @@ public:
     Gl33Renderer(const Gl33Renderer&) = delete;
     Gl33Renderer& operator=(const Gl33Renderer&) = delete;
 
-    // The mesh for a model choice, loaded once and cached. Throws ModelError.
+    // The mesh for a model choice, loaded once and cached (the last few drawn: mesh_cache.h).
+    // Throws ModelError.
     const Mesh& mesh(const ModelChoice& m);
+    // How many models the cache holds now.
+    std::size_t cached_models() const;
 
     // What Renderer::draw_screen_view draws, drawn by the emulator: the viewport cleared with
     // the scene's clear colour and the model lit by its command list. Throws ModelError for a
@@ -117,6 +120,7 @@ private:
     std::optional<Viewport> scissor_;
     unsigned generation_ = 0;
     struct MeshBuffers;
+    static void delete_buffers(const MeshBuffers& b);  // a mesh's vertex array and buffers
     MeshBuffers& buffers(const ModelChoice& m);
     MeshBuffers& begin(const Scene& s, const Viewport& vp);  // the program built, a fresh raster state
     void run(const Scene& s, const std::vector<GlCall>& calls, MeshBuffers& mb, std::optional<glm::mat4> modelview_base,

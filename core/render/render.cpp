@@ -31,12 +31,13 @@ struct Renderer::Entry {
 Renderer::Renderer() : phong_vs_(gt::phong_vertex_source()), phong_fs_(gt::phong_fragment_source()) {}
 Renderer::~Renderer() = default;  // display lists and programs die with their context
 
+void Renderer::delete_lists(const std::unique_ptr<Entry>& e) {
+    if (e->list_plain) glDeleteLists(e->list_plain, 1);
+    if (e->list_with_materials) glDeleteLists(e->list_with_materials, 1);
+}
+
 void Renderer::clear_cache() {
-    for (auto& [key, e] : cache_) {
-        if (e->list_plain) glDeleteLists(e->list_plain, 1);
-        if (e->list_with_materials) glDeleteLists(e->list_with_materials, 1);
-    }
-    cache_.clear();
+    cache_.clear(delete_lists);
     ++generation_;
     if (phong_program_) glDeleteProgram(phong_program_);
     phong_program_ = 0;
@@ -105,13 +106,12 @@ void end_viewport() { glDisable(GL_SCISSOR_TEST); }
 
 Renderer::Entry& Renderer::entry(const ModelChoice& m) {
     const std::string key = model_cache_key(m);
-    auto it = cache_.find(key);
-    if (it != cache_.end()) return *it->second;
+    if (std::unique_ptr<Entry>* held = cache_.find(key)) return **held;
     auto e = std::make_unique<Entry>();
     e->mesh = load_model(m);  // throws ModelError; nothing is cached then
     e->list_plain = compile_mesh(e->mesh, false);
     e->list_with_materials = compile_mesh(e->mesh, true);
-    return *cache_.emplace(key, std::move(e)).first->second;
+    return *cache_.add(key, std::move(e), delete_lists);
 }
 
 const Mesh& Renderer::mesh(const ModelChoice& m) { return entry(m).mesh; }

@@ -12,6 +12,7 @@
 #include "core/code/gl_calls.h"
 #include "core/models/mesh.h"
 #include "core/state/scene.h"
+#include "core/render/mesh_cache.h"
 #include "core/render/views.h"
 
 namespace gt {
@@ -24,8 +25,11 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // The mesh for a model choice, loaded once and cached. Throws ModelError.
+    // The mesh for a model choice, loaded once and cached (the last few drawn: mesh_cache.h).
+    // Throws ModelError.
     const Mesh& mesh(const ModelChoice& m);
+    // How many models the cache holds now.
+    std::size_t cached_models() const { return cache_.size(); }
 
     // Clears the viewport with the scene's clear colour and draws what the scene's camera sees.
     void draw_screen_view(const Scene& s, const Viewport& vp);
@@ -64,7 +68,8 @@ private:
     std::string phong_log_;
     std::string phong_vs_, phong_fs_;
     struct Entry;
-    std::map<std::string, std::unique_ptr<Entry>> cache_;
+    static void delete_lists(const std::unique_ptr<Entry>& e);  // an entry's display lists
+    MeshCache<std::unique_ptr<Entry>> cache_;
     Entry& entry(const ModelChoice& m);
 };
 
