@@ -14,9 +14,11 @@
 #include <string>
 #include <utility>
 
+#include <glm/common.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "core/render/back_faces.h"
 #include "core/render/execute.h"
 #include "core/render/glmath.h"
 #include "core/render/mesh_cache.h"
@@ -190,6 +192,10 @@ struct Gl33Renderer::MeshBuffers {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0;
     GLuint edges = 0;  // each triangle's three edges as GL_LINES (no glPolygonMode), made on first use
     Mesh mesh;
+    // A built-in model that is a closed surface (back_faces.h), and its bounding box: where the
+    // box shows its back faces cannot, they are culled.
+    bool closed = false;
+    glm::vec3 lo{0}, hi{0};
 };
 
 struct Gl33Renderer::Gpu {
@@ -347,6 +353,14 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
     if (MeshBuffers* held = gpu_->meshes.find(key)) return *held;
     MeshBuffers b;
     b.mesh = load_model(m);  // throws ModelError; nothing is cached then
+    // Only gltutor's own models: a file's mesh may pass through itself, where a closed surface
+    // can show a back face nearest.
+    b.closed = is_builtin_model(m.name) && closed_surface(b.mesh);
+    for (size_t i = 0; b.closed && i + 2 < b.mesh.positions.size(); i += 3) {
+        const glm::vec3 p(b.mesh.positions[i], b.mesh.positions[i + 1], b.mesh.positions[i + 2]);
+        b.lo = i == 0 ? p : glm::min(b.lo, p);
+        b.hi = i == 0 ? p : glm::max(b.hi, p);
+    }
     glGenVertexArrays(1, &b.vao);
     glBindVertexArray(b.vao);
     GLuint buffers[3];
@@ -381,6 +395,7 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
     glBindVertexArray(mb.vao);
     Locations* u = gpu_->u.get();
     GLenum polygon_mode = GL_FILL;
+    bool depth_test = false;  // begin_view's
     GlStateTracker t(modelview_base);
     if (projection) t.load_projection(*projection);
     for (const GlCall& c : calls) {
@@ -393,6 +408,7 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
         case GlFn::Disable:
             if (c.target == GL_DEPTH_TEST || c.target == GL_SCISSOR_TEST || c.target == GL_POLYGON_OFFSET_FILL)
                 (c.fn == GlFn::Enable ? glEnable : glDisable)(c.target);
+            if (c.target == GL_DEPTH_TEST) depth_test = c.fn == GlFn::Enable;
             break;  // lighting, lights and GL_NORMALIZE are uniforms now (the tracker has them)
         case GlFn::PolygonMode:
             polygon_mode = c.target;
@@ -429,6 +445,13 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
                              GL_STATIC_DRAW);
             }
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : mb.indices);
+            // Back faces that cannot show are left out (glCullFace's GL_BACK, glFrontFace's CCW).
+            // Not when lit on both sides: where a back face ties a front one at a silhouette, it
+            // shows the back material's colour there.
+            const bool cull = mb.closed && depth_test && polygon_mode == GL_FILL && !edges &&
+                              !t.state().light_model.two_side &&
+                              back_faces_hidden(mb.lo, mb.hi, t.state().modelview, t.state().projection);
+            if (cull) glEnable(GL_CULL_FACE);
             for (const MeshGroup& g : mb.mesh.groups) {
                 // An OBJ group's material changes the current material, as glMaterialfv would.
                 if (obj_materials && g.material) {
@@ -441,6 +464,7 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
                                reinterpret_cast<const void*>(first * sizeof(uint32_t)));
             }
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mb.indices);  // the vertex array's own
+            if (cull) glDisable(GL_CULL_FACE);
             break;
         }
         default: break;  // matrices, lights, materials: the tracker's

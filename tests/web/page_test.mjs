@@ -13,7 +13,8 @@
 // system clipboard). --measure: at 1280x800, the CPU of every Chromium process while the page
 // is idle, per pointer move over the command window's empty part (a hover) and per move of a
 // drag on material_Kd[0], each move followed by one animation frame, and frames drawn per move,
-// beside a blank page and an empty requestAnimationFrame loop (measure.json, and a table on
+// beside a blank page, an empty requestAnimationFrame loop and a canvas that presents a frame
+// per move and draws nothing else, the least a drawn move costs (measure.json, and a table on
 // standard output). --baseline=DIR measures another build of the page in the same run, rounds
 // alternating (the "before" of a change); --variant=LABEL:QUERY this build again with more of
 // the address (say present=blit); --query=QUERY adds to every page's address, the baseline's
@@ -43,10 +44,30 @@ const noLesson = flags.includes('--no-lesson');      // all the tests but the le
 const deadline = 120000;  // generous: CI's machine is busy; every wait is for an event
 
 const types = {'.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm'};
-// The measurements' references: a blank page, and one that does nothing in every animation frame.
+// The measurements' references: a blank page, one that does nothing in every animation frame,
+// and the least a drag move can cost: a WebGL 2 canvas of the page's size and attributes that
+// presents one frame per pointer move, clearing one pixel (what any frame the page draws pays
+// the browser and software WebGL, whatever it draws).
 const referencePages = {
   '/blank.html': '<!doctype html><title>blank</title>',
   '/raf.html': '<!doctype html><title>raf</title><script>const f = () => requestAnimationFrame(f); f();</script>',
+  '/present.html': `<!doctype html><title>present</title><style>body{margin:0;overflow:hidden}</style>
+<canvas id=c width=1280 height=800 style="width:1280px;height:800px"></canvas><script>
+const gl = document.getElementById('c').getContext('webgl2',
+  {alpha: false, depth: true, stencil: false, antialias: false, preserveDrawingBuffer: true});
+gl.enable(gl.SCISSOR_TEST);
+gl.scissor(0, 0, 1, 1);
+let n = 0, pending = false;
+addEventListener('pointermove', () => {
+  if (pending) return;
+  pending = true;
+  requestAnimationFrame(() => {
+    pending = false;
+    gl.clearColor((++n % 7) / 7, 0.5, 0.2, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+  });
+});
+</script>`,
 };
 const server = http.createServer((req, res) => {
   let url = path.normalize(new URL(req.url, 'http://page').pathname);
@@ -430,18 +451,19 @@ if (measure) {
   // Pointer moves to x +- 20 px, each followed by one animation frame: the CPU per move. The
   // same moves first, unmeasured: V8 compiles the hot wasm functions again, optimised, in the
   // background during their first calls (10 ms a move of a first drag here), once per visit.
-  async function moveCost(x, y) {
+  async function moveCost(x, y, reference = false) {
+    const counted = (f) => (reference ? 0 : f());
     for (let i = 1; i <= 40; ++i) {
       await page.mouse.move(x + (i % 40) - 20, y);
       await animationFrame();
     }
     await sleep(500);
-    const c0 = cpu(), f0 = await frames(), b0 = await builds(), t0 = Date.now();
+    const c0 = cpu(), f0 = await counted(frames), b0 = await counted(builds), t0 = Date.now();
     for (let i = 1; i <= moves; ++i) {
       await page.mouse.move(x + (i % 40) - 20, y);
       await animationFrame();
     }
-    const c1 = cpu(), f1 = await frames(), b1 = await builds(), t1 = Date.now();
+    const c1 = cpu(), f1 = await counted(frames), b1 = await counted(builds), t1 = Date.now();
     return {ms_per_move: diff(c0, c1, moves), frames_per_move: (f1 - f0) / moves,
             builds_per_move: (b1 - b0) / moves, wall_ms_per_move: (t1 - t0) / moves};
   }
@@ -472,6 +494,11 @@ if (measure) {
     await page.goto(`${origin}/${file}`);
     return (await idle(true)).cores.all;
   }
+  async function measurePresent() {
+    await page.goto(`${origin}/present.html`);
+    await sleep(500);
+    return (await moveCost(640, 400, true)).ms_per_move.all;
+  }
 
   const pages = [];
   const all = flagValue('--query').map((q) => '&' + q).join('');  // every page's, the baseline's too
@@ -482,10 +509,11 @@ if (measure) {
     pages.push({label, dir: '', query: all + '&' + query});
   }
   const results = Object.fromEntries(pages.map((p) => [p.label, []]));
-  const reference = {blank: [], raf: []};
+  const reference = {blank: [], raf: [], present: []};
   for (let round = 0; round < rounds; ++round) {
     reference.blank.push(await measureReference('blank.html'));
     reference.raf.push(await measureReference('raf.html'));
+    reference.present.push(await measurePresent());
     for (const p of pages) results[p.label].push(await measurePage(p.dir, p.query));
   }
   const median = (xs) => {
@@ -523,6 +551,10 @@ if (measure) {
   }
   table += `page_test:   references: a blank page idles at ${median(reference.blank).toFixed(3)} cores, ` +
            `an empty requestAnimationFrame loop at ${median(reference.raf).toFixed(3)}\n`;
+  const firstHover = medians[pages[0].label]['hover, ms per move'];
+  table += `page_test:   a WebGL canvas of this size presenting a frame per move (one pixel cleared): ` +
+           `${median(reference.present).toFixed(1)} ms per move, ` +
+           `${(median(reference.present) / Math.max(firstHover, 0.01)).toFixed(2)} times the ${pages[0].label}'s hover\n`;
   process.stdout.write(table);
   const sizes = {};
   for (const f of ['gltutor.html', 'gltutor.js', 'gltutor.wasm', 'gltutor.data'])

@@ -1,0 +1,55 @@
+// back_faces.cpp: see back_faces.h.
+#include "core/render/back_faces.h"
+
+#include <cstdint>
+#include <unordered_set>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <glm/vec4.hpp>
+
+namespace gt {
+
+bool closed_surface(const Mesh& m) {
+    const std::vector<uint32_t>& ix = m.indices;
+    if (ix.empty() || ix.size() % 3 != 0) return false;
+    std::unordered_set<uint64_t> edges;  // directed: from << 32 | to
+    edges.reserve(ix.size());
+    const auto edge = [](uint32_t a, uint32_t b) { return (uint64_t{a} << 32) | b; };
+    for (size_t t = 0; t < ix.size(); t += 3)
+        for (size_t k = 0; k < 3; ++k)
+            if (!edges.insert(edge(ix[t + k], ix[t + (k + 1) % 3])).second) return false;  // twice the same way
+    for (const uint64_t e : edges)
+        if (!edges.count((e << 32) | (e >> 32))) return false;  // an open edge
+    // Six times the enclosed volume, from the origin's tetrahedra: positive when the faces are
+    // counter-clockwise seen from outside.
+    double volume = 0;
+    const auto at = [&](uint32_t i) {
+        const size_t p = size_t{i} * 3;
+        return glm::dvec3(m.positions[p], m.positions[p + 1], m.positions[p + 2]);
+    };
+    for (size_t t = 0; t < ix.size(); t += 3) volume += glm::dot(at(ix[t]), glm::cross(at(ix[t + 1]), at(ix[t + 2])));
+    return volume > 0;
+}
+
+bool back_faces_hidden(const glm::vec3& lo, const glm::vec3& hi, const glm::mat4& modelview,
+                       const glm::mat4& projection) {
+    if (!(glm::determinant(glm::mat3(modelview)) > 0)) return false;  // mirrored: front faces turn clockwise
+    const glm::mat4& p = projection;  // p[column][row]
+    // x and y scaled by positive factors without rotating them, z turned to face the eye:
+    // gluPerspective, glFrustum and glOrtho, under which counter-clockwise on screen is front.
+    const bool axes = p[0][0] > 0 && p[1][1] > 0 && p[2][2] < 0 && p[0][1] == 0 && p[0][2] == 0 && p[0][3] == 0 &&
+                      p[1][0] == 0 && p[1][2] == 0 && p[1][3] == 0;
+    const bool perspective = p[2][3] == -1 && p[3][3] == 0;
+    const bool ortho = p[2][3] == 0 && p[3][3] == 1 && p[2][0] == 0 && p[2][1] == 0;
+    if (!axes || !(perspective || ortho)) return false;
+    const glm::mat4 m = projection * modelview;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec4 c = m * glm::vec4(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z, 1);
+        if (!(c.w > 0 && -c.w < c.z && c.z < c.w)) return false;  // behind the eye, or cut by the near or far plane
+    }
+    return true;
+}
+
+}  // namespace gt

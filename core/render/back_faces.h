@@ -1,0 +1,34 @@
+// back_faces.h: when a model's back faces cannot show, so that a renderer may leave them out
+// (glCullFace(GL_BACK)) and draw the same picture for less: on software GL (SwiftShader, the
+// browser's WebGL without a GPU) about a third less for a large torus, whose back faces are
+// otherwise set up, rasterised and depth-tested only to lose to the front ones.
+//
+// A closed surface wound counter-clockwise from outside, seen from outside, shows only its
+// front faces: each ray from a pixel enters the solid through a front face before it can meet
+// a back face. Where a back and a front face meet at a silhouette, a pixel they both cover at
+// equal depth is the edge's colour on either side, since a closed surface's faces share the
+// edge's vertices (and so its normals). Pure functions; the emulator (gl33.cpp) applies them.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/models/mesh.h"
+
+namespace gt {
+
+// Whether the mesh is a closed surface wound counter-clockwise from outside: each edge of a
+// triangle, taken by vertex index, is the reverse edge of exactly one other triangle, and the
+// volume it encloses is positive. GLUT's torus is; the teapot (open at its spout and lid) and
+// a mesh whose faces do not share vertices (the cube's, each face with its own normals) are not.
+bool closed_surface(const Mesh& m);
+
+// Whether, with depth testing, back faces of a closed surface whose vertices lie in the box
+// [lo, hi] (object coordinates) cannot show under these matrices: the modelview keeps the
+// surface's handedness (no mirroring glScalef), the projection is gluPerspective's or
+// glOrtho's kind (counter-clockwise on screen is front), and all of the box lies between the
+// near and far planes (the eye outside the surface, nothing cut open by the near plane).
+bool back_faces_hidden(const glm::vec3& lo, const glm::vec3& hi, const glm::mat4& modelview,
+                       const glm::mat4& projection);
+
+}  // namespace gt
