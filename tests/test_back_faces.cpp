@@ -24,6 +24,9 @@ TEST(BackFaces, GlutsTorusIsAClosedSurfaceTheOpenOrSplitModelsAreNot) {
     holed.indices.resize(holed.indices.size() - 3);  // one triangle gone
     EXPECT_FALSE(closed_surface(holed));
     EXPECT_FALSE(closed_surface(Mesh{}));
+    Mesh stray = make_builtin_model("torus", 8);
+    stray.indices[0] = 1000000;  // no such vertex
+    EXPECT_FALSE(closed_surface(stray));
 }
 
 namespace {

@@ -2,7 +2,7 @@
 #include "core/render/back_faces.h"
 
 #include <cstdint>
-#include <unordered_set>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -13,15 +13,29 @@ namespace gt {
 
 bool closed_surface(const Mesh& m) {
     const std::vector<uint32_t>& ix = m.indices;
+    const size_t vertices = m.positions.size() / 3;
     if (ix.empty() || ix.size() % 3 != 0) return false;
-    std::unordered_set<uint64_t> edges;  // directed: from << 32 | to
-    edges.reserve(ix.size());
-    const auto edge = [](uint32_t a, uint32_t b) { return (uint64_t{a} << 32) | b; };
+    // Each vertex's outgoing edges (to the next vertex of each of its triangles), in one array.
+    std::vector<uint32_t> first(vertices + 1, 0), to(ix.size());
+    for (size_t t = 0; t < ix.size(); ++t) {
+        if (ix[t] >= vertices) return false;
+        ++first[ix[t] + 1];
+    }
+    for (size_t v = 0; v < vertices; ++v) first[v + 1] += first[v];
+    std::vector<uint32_t> filled(first.begin(), first.end() - 1);
     for (size_t t = 0; t < ix.size(); t += 3)
-        for (size_t k = 0; k < 3; ++k)
-            if (!edges.insert(edge(ix[t + k], ix[t + (k + 1) % 3])).second) return false;  // twice the same way
-    for (const uint64_t e : edges)
-        if (!edges.count((e << 32) | (e >> 32))) return false;  // an open edge
+        for (size_t k = 0; k < 3; ++k) to[filled[ix[t + k]]++] = ix[t + (k + 1) % 3];
+    const auto has_edge = [&](uint32_t a, uint32_t b) {
+        for (uint32_t e = first[a]; e < first[a + 1]; ++e)
+            if (to[e] == b) return true;
+        return false;
+    };
+    for (uint32_t a = 0; a < vertices; ++a)
+        for (uint32_t e = first[a]; e < first[a + 1]; ++e) {
+            for (uint32_t f = first[a]; f < e; ++f)
+                if (to[f] == to[e]) return false;  // the same edge twice the same way
+            if (!has_edge(to[e], a)) return false;  // an open edge
+        }
     // Six times the enclosed volume, from the origin's tetrahedra: positive when the faces are
     // counter-clockwise seen from outside.
     double volume = 0;
