@@ -24,6 +24,7 @@ TEST(BackFaces, GlutsTorusIsAClosedSurfaceTheOpenOrSplitModelsAreNot) {
     holed.indices.resize(holed.indices.size() - 3);  // one triangle gone
     EXPECT_FALSE(closed_surface(holed));
     EXPECT_FALSE(closed_surface(Mesh{}));
+    EXPECT_EQ(mesh_box(make_builtin_model("torus", 8)).hi.x, 1.0f) << "the box the emulator tests";
     Mesh stray = make_builtin_model("torus", 8);
     stray.indices[0] = 1000000;  // no such vertex
     EXPECT_FALSE(closed_surface(stray));
@@ -32,7 +33,7 @@ TEST(BackFaces, GlutsTorusIsAClosedSurfaceTheOpenOrSplitModelsAreNot) {
 namespace {
 
 constexpr Viewport kView{0, 0, 640, 480};
-const glm::vec3 kLo(-1, -1, -0.25f), kHi(1, 1, 0.25f);  // the torus's box
+const Box kBox{{-1, -1, -0.25f}, {1, 1, 0.25f}};  // the torus's
 
 // The matrices the screen view draws the model under.
 TracedGlState drawn(const Scene& s) { return trace_gl_state(screen_calls(s, kView)); }
@@ -44,7 +45,7 @@ TEST(BackFaces, HiddenForTheTutorsTorusNotWhenMirroredCutOrSeenFromInside) {
     ASSERT_TRUE(drawn(s).draws_model);
     const auto hidden = [](const Scene& x) {
         const TracedGlState st = drawn(x);
-        return back_faces_hidden(kLo, kHi, st.modelview, st.projection);
+        return back_faces_hidden(kBox, st.modelview, st.projection);
     };
     EXPECT_TRUE(hidden(s));
     const float eye_distance = glm::length(glm::vec3(s.camera.eye[0], s.camera.eye[1], s.camera.eye[2]));
@@ -65,13 +66,13 @@ TEST(BackFaces, HiddenForTheTutorsTorusNotWhenMirroredCutOrSeenFromInside) {
 
 TEST(BackFaces, OnlyUnderProjectionsWhereCounterClockwiseIsFront) {
     const glm::mat4 mv = glm::translate(glm::mat4(1), glm::vec3(0, 0, -5));
-    EXPECT_TRUE(back_faces_hidden(kLo, kHi, mv, glm::perspective(glm::radians(45.0f), 1.3f, 1.0f, 20.0f)));
-    EXPECT_TRUE(back_faces_hidden(kLo, kHi, mv, glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, 1.0f, 20.0f)));
-    EXPECT_TRUE(back_faces_hidden(kLo, kHi, mv, glm::frustum(-0.5f, 1.0f, -0.4f, 0.6f, 1.0f, 20.0f)));
+    EXPECT_TRUE(back_faces_hidden(kBox, mv, glm::perspective(glm::radians(45.0f), 1.3f, 1.0f, 20.0f)));
+    EXPECT_TRUE(back_faces_hidden(kBox, mv, glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, 1.0f, 20.0f)));
+    EXPECT_TRUE(back_faces_hidden(kBox, mv, glm::frustum(-0.5f, 1.0f, -0.4f, 0.6f, 1.0f, 20.0f)));
     // Flipped on screen (a negative width), or with the depth axis the other way.
-    EXPECT_FALSE(back_faces_hidden(kLo, kHi, mv, glm::ortho(2.0f, -2.0f, -2.0f, 2.0f, 1.0f, 20.0f)));
-    EXPECT_FALSE(back_faces_hidden(kLo, kHi, mv, glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, -1.0f, -20.0f)));
+    EXPECT_FALSE(back_faces_hidden(kBox, mv, glm::ortho(2.0f, -2.0f, -2.0f, 2.0f, 1.0f, 20.0f)));
+    EXPECT_FALSE(back_faces_hidden(kBox, mv, glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, -1.0f, -20.0f)));
     // Rotated within the projection.
     EXPECT_FALSE(back_faces_hidden(
-        kLo, kHi, mv, glm::rotate(glm::mat4(1), 0.3f, glm::vec3(0, 0, 1)) * glm::perspective(0.8f, 1.0f, 1.0f, 20.0f)));
+        kBox, mv, glm::rotate(glm::mat4(1), 0.3f, glm::vec3(0, 0, 1)) * glm::perspective(0.8f, 1.0f, 1.0f, 20.0f)));
 }

@@ -31,11 +31,11 @@ glm::dvec3 nrm(const Mesh& m, size_t i) {
     return {m.normals[3 * i], m.normals[3 * i + 1], m.normals[3 * i + 2]};
 }
 
-struct Box {
+struct Bounds {
     glm::dvec3 lo{1e300}, hi{-1e300};
 };
-Box bounds(const Mesh& m) {
-    Box b;
+Bounds bounds(const Mesh& m) {
+    Bounds b;
     for (size_t i = 0; i < m.vertex_count(); ++i) {
         b.lo = glm::min(b.lo, pos(m, i));
         b.hi = glm::max(b.hi, pos(m, i));
@@ -71,7 +71,7 @@ void expect_well_formed(const Mesh& m, const std::string& what) {
 
 void expect_unitized(const Mesh& m, const std::string& what) {
     SCOPED_TRACE(what);
-    const Box b = bounds(m);
+    const Bounds b = bounds(m);
     const glm::dvec3 c = (b.lo + b.hi) * 0.5, h = (b.hi - b.lo) * 0.5;
     EXPECT_NEAR(c.x, 0, 1e-5);
     EXPECT_NEAR(c.y, 0, 1e-5);
@@ -282,7 +282,7 @@ TEST(BuiltinModels, TorusIsGlutSolidTorus) {
             }
         }
         // In the xy plane facing the viewer, not unitized: its outer radius is exactly 1.
-        const Box b = bounds(m);
+        const Bounds b = bounds(m);
         EXPECT_EQ(b.hi.x, 1.0);
         EXPECT_LE(b.hi.z, 0.25 + 1e-7);
         EXPECT_GE(b.lo.z, -0.25 - 1e-7);
@@ -298,7 +298,7 @@ TEST(BuiltinModels, TorusIsGlutSolidTorus) {
 namespace {
 
 struct TeapotFrame {
-    Box box;
+    Bounds box;
     glm::dvec3 lid_top;  // the vertex of greatest y
     double x_axis, z_axis;  // the vertical axis of revolution through the lid top
 };

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "core/state/scene.h"
 
 namespace gt {
@@ -32,6 +34,13 @@ struct Mesh {
     size_t vertex_count() const { return positions.size() / 3; }
     size_t triangle_count() const { return indices.size() / 3; }
 };
+
+// A mesh's bounding box in object coordinates; empty for a mesh without vertices.
+struct Box {
+    glm::vec3 lo{1}, hi{0};
+    bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z); }
+};
+Box mesh_box(const Mesh& m);
 
 // An error loading a model: what() is one line, "FILE:LINE: problem" where a line is known.
 struct ModelError : std::runtime_error {

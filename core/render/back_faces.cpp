@@ -47,9 +47,8 @@ bool closed_surface(const Mesh& m) {
     return volume > 0;
 }
 
-bool back_faces_hidden(const glm::vec3& lo, const glm::vec3& hi, const glm::mat4& modelview,
-                       const glm::mat4& projection) {
-    if (!(glm::determinant(glm::mat3(modelview)) > 0)) return false;  // mirrored: front faces turn clockwise
+bool back_faces_hidden(const Box& box, const glm::mat4& modelview, const glm::mat4& projection) {
+    if (box.empty() || !(glm::determinant(glm::mat3(modelview)) > 0)) return false;  // mirrored: front faces turn clockwise
     const glm::mat4& p = projection;  // p[column][row]
     // x and y scaled by positive factors without rotating them, z turned to face the eye:
     // gluPerspective, glFrustum and glOrtho, under which counter-clockwise on screen is front.
@@ -60,7 +59,8 @@ bool back_faces_hidden(const glm::vec3& lo, const glm::vec3& hi, const glm::mat4
     if (!axes || !(perspective || ortho)) return false;
     const glm::mat4 m = projection * modelview;
     for (int i = 0; i < 8; ++i) {
-        const glm::vec4 c = m * glm::vec4(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z, 1);
+        const glm::vec4 c =
+            m * glm::vec4(i & 1 ? box.hi.x : box.lo.x, i & 2 ? box.hi.y : box.lo.y, i & 4 ? box.hi.z : box.lo.z, 1);
         if (!(c.w > 0 && -c.w < c.z && c.z < c.w)) return false;  // behind the eye, or cut by the near or far plane
     }
     return true;

@@ -11,7 +11,6 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
 
 #include "core/models/mesh.h"
 
@@ -23,12 +22,11 @@ namespace gt {
 // a mesh whose faces do not share vertices (the cube's, each face with its own normals) are not.
 bool closed_surface(const Mesh& m);
 
-// Whether, with depth testing, back faces of a closed surface whose vertices lie in the box
-// [lo, hi] (object coordinates) cannot show under these matrices: the modelview keeps the
+// Whether, with depth testing, back faces of a closed surface whose vertices lie in `box`
+// (object coordinates) cannot show under these matrices: the modelview keeps the
 // surface's handedness (no mirroring glScalef), the projection is gluPerspective's or
 // glOrtho's kind (counter-clockwise on screen is front), and all of the box lies between the
 // near and far planes (the eye outside the surface, nothing cut open by the near plane).
-bool back_faces_hidden(const glm::vec3& lo, const glm::vec3& hi, const glm::mat4& modelview,
-                       const glm::mat4& projection);
+bool back_faces_hidden(const Box& box, const glm::mat4& modelview, const glm::mat4& projection);
 
 }  // namespace gt

@@ -14,7 +14,6 @@
 #include <string>
 #include <utility>
 
-#include <glm/common.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 
@@ -195,7 +194,7 @@ struct Gl33Renderer::MeshBuffers {
     // A built-in model that is a closed surface (back_faces.h), and its bounding box: where the
     // box shows its back faces cannot, they are culled.
     bool closed = false;
-    glm::vec3 lo{0}, hi{0};
+    Box box;
 };
 
 struct Gl33Renderer::Gpu {
@@ -356,11 +355,7 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
     // Only gltutor's own models: a file's mesh may pass through itself, where a closed surface
     // can show a back face nearest.
     b.closed = is_builtin_model(m.name) && closed_surface(b.mesh);
-    for (size_t i = 0; b.closed && i + 2 < b.mesh.positions.size(); i += 3) {
-        const glm::vec3 p(b.mesh.positions[i], b.mesh.positions[i + 1], b.mesh.positions[i + 2]);
-        b.lo = i == 0 ? p : glm::min(b.lo, p);
-        b.hi = i == 0 ? p : glm::max(b.hi, p);
-    }
+    if (b.closed) b.box = mesh_box(b.mesh);
     glGenVertexArrays(1, &b.vao);
     glBindVertexArray(b.vao);
     GLuint buffers[3];
@@ -450,7 +445,7 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
             // shows the back material's colour there.
             const bool cull = mb.closed && depth_test && polygon_mode == GL_FILL && !edges &&
                               !t.state().light_model.two_side &&
-                              back_faces_hidden(mb.lo, mb.hi, t.state().modelview, t.state().projection);
+                              back_faces_hidden(mb.box, t.state().modelview, t.state().projection);
             if (cull) glEnable(GL_CULL_FACE);
             for (const MeshGroup& g : mb.mesh.groups) {
                 // An OBJ group's material changes the current material, as glMaterialfv would.

@@ -13,16 +13,6 @@
 
 namespace gt::ui {
 
-Box mesh_box(const Mesh& m) {
-    Box b{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
-    for (size_t i = 0; i + 2 < m.positions.size(); i += 3) {
-        const glm::vec3 p(m.positions[i], m.positions[i + 1], m.positions[i + 2]);
-        b.lo = glm::min(b.lo, p);
-        b.hi = glm::max(b.hi, p);
-    }
-    return b;
-}
-
 namespace {
 
 // The pixels of the viewport that points under `m` (to clip coordinates) may reach, `margin`

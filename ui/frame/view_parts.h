@@ -18,13 +18,6 @@
 
 namespace gt::ui {
 
-// A mesh's bounding box in object coordinates; empty for a mesh without vertices.
-struct Box {
-    glm::vec3 lo{1}, hi{0};
-    bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z); }
-};
-Box mesh_box(const Mesh& m);
-
 // The pixels (top-left origin, in a framebuffer fb_h tall) that differ between the view drawn
 // for `before` and the same view drawn for `now`, each with its model's box: an empty
 // rectangle when none do. Unset when that is not known to be less than the whole view: the
