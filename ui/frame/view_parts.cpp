@@ -5,7 +5,6 @@
 #include <cmath>
 #include <vector>
 
-#include <glm/common.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "core/render/execute.h"
