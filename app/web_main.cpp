@@ -7,8 +7,8 @@
 // none and costs what a blank page costs. All input since the last frame goes into the next
 // one, at most one frame per animation frame. A build that would draw what is on screen draws
 // nothing (the canvas keeps its picture), and one that draws, draws only what changed
-// (ui/frame/damage.h), into a canvas that keeps its pixels (WebGL's preserveDrawingBuffer; see
-// Present). What a desktop does with paths and the clipboard, the page does the browser's way
+// (ui/frame/damage.h), into pixels that are kept; on software WebGL only the rectangles it
+// changed are then copied to the screen (app/web/page_present.h). What a desktop does with paths and the clipboard, the page does the browser's way
 // (AppOptions' hooks): a saved session, an export or a PNG is written into the page's memory
 // file system and offered as a download; Copy code goes to the system clipboard (ImGui's
 // clipboard functions are the page's); Open shows the browser's file chooser. The session is
@@ -33,6 +33,7 @@
 
 #include "app/glfw_keys.h"
 #include "app/web/gl_state_cache.h"
+#include "app/web/page_present.h"
 #include "core/lessons/lesson.h"
 #include "core/state/state_json.h"
 #include "ui/tutor_app.h"
@@ -105,16 +106,6 @@ EM_JS(void, js_keep_broken_session, (), {
     }
 });
 
-// The canvas's WebGL 2 context, made before GLFW asks for one (a canvas has one context: GLFW's
-// getContext then returns this one), for the one attribute GLFW cannot ask for: whether the
-// canvas keeps its pixels after the browser shows them. Opaque, no stencil, no antialiasing,
-// a depth buffer: what GLFW asks for.
-EM_JS(bool, js_make_context, (bool preserve_drawing_buffer), {
-    const c = Module.canvas;
-    return !!(c && c.getContext('webgl2', {alpha : false, depth : true, stencil : false, antialias : false,
-                                            preserveDrawingBuffer : preserve_drawing_buffer}));
-});
-
 // Emscripten's GLFW listens for gamepads, and a page that does makes the browser poll them
 // 60 times a second for as long as it is open (about 0.02 cores here, more than the rest of
 // an idle page). The tutor takes no gamepad input: the listeners go.
@@ -133,24 +124,11 @@ EM_JS(void, js_first_frame, (), {
 namespace gt {
 namespace {
 
-// How a frame reaches the screen. WebGL shows the canvas after each animation frame that drew
-// into it and, unless told to preserve it, then discards its pixels; a frame that draws only
-// what changed needs them kept.
-//   Preserve: the canvas keeps its pixels (preserveDrawingBuffer); frames draw into it what
-//     changed. The browser then copies the canvas to show it instead of swapping buffers.
-//   Blit: frames draw what changed into a framebuffer object the page keeps, which is copied
-//     whole into the canvas (glBlitFramebuffer) after each frame that drew.
-//   Whole: every frame drawn whole into the canvas (what the page did first).
-// Chosen with ?present=preserve|blit|whole (for measuring); preserve is the default, the
-// cheapest on software WebGL (SwiftShader) as measured by page_test.mjs --measure.
-enum class Present { Preserve, Blit, Whole };
-
 struct Page {
     GLFWwindow* win = nullptr;
     std::unique_ptr<ui::TutorApp> app;
-    Present present = Present::Preserve;
-    GLuint framebuffer = 0, colour = 0, depth = 0;  // Present::Blit's
-    int framebuffer_w = 0, framebuffer_h = 0;
+    std::optional<web::Present> asked_present;  // ?present=, else the presenter chooses
+    web::PagePresenter presenter;
     bool frame_requested = false;  // an animation frame is asked for
     bool input = true;  // an event since the last build
     bool only_motion = false;  // and every one of them a move of the pointer
@@ -278,36 +256,6 @@ void keep_session(bool now) {
     p.stored_session = std::move(json);
 }
 
-// Present::Blit's framebuffer, of the canvas's size, bound for the frame to draw into.
-void bind_kept_framebuffer(int w, int h) {
-    Page& p = page();
-    if (!p.framebuffer) {
-        glGenFramebuffers(1, &p.framebuffer);
-        glGenRenderbuffers(1, &p.colour);
-        glGenRenderbuffers(1, &p.depth);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, p.framebuffer);
-    if (w == p.framebuffer_w && h == p.framebuffer_h) return;
-    // RGB, as the canvas: the view cache copies from it and a PNG reads it back opaque.
-    glBindRenderbuffer(GL_RENDERBUFFER, p.colour);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGB8, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, p.depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, p.colour);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, p.depth);
-    p.framebuffer_w = w;
-    p.framebuffer_h = h;
-    p.app->invalidate();  // its pixels are new
-}
-
-void blit_to_canvas(int w, int h) {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glDisable(GL_SCISSOR_TEST);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, page().framebuffer);
-}
-
 void tick() {
     Page& p = page();
     fit_canvas();
@@ -317,7 +265,7 @@ void tick() {
     p.input = false;
     int fb_w = 1, fb_h = 1;
     glfwGetFramebufferSize(p.win, &fb_w, &fb_h);
-    if (p.present == Present::Blit) bind_kept_framebuffer(fb_w, fb_h);
+    if (p.presenter.begin_frame(fb_w, fb_h)) p.app->invalidate();  // its pixels are new
     bool drew = false;
     // A build whose input changed the scene during the layout (a click, a key; not a drag's
     // motion, applied before it) laid out some of it as it was before the change: it is built
@@ -346,7 +294,7 @@ void tick() {
     } catch (const std::exception& e) {
         emscripten_log(EM_LOG_ERROR, "gltutor: error: %s", e.what());
     }
-    if (drew && p.present == Present::Blit) blit_to_canvas(fb_w, fb_h);
+    if (drew) p.presenter.present(p.app->damage(), fb_w, fb_h);
     release_held_keys();
     p.quiet = drew ? 0 : p.quiet + 1;
     // A frame of a drag's moves alone, built once, leaves nothing to settle: the next build
@@ -415,10 +363,8 @@ ui::AppOptions options_from_page(int argc, char** argv) {
             fresh = v == "1";
         } else if (k == "model") {
             ao.model = v;
-        } else if (k == "present") {
-            if (v == "preserve") page().present = Present::Preserve;
-            if (v == "blit") page().present = Present::Blit;
-            if (v == "whole") page().present = Present::Whole;
+        } else if (k == "present") {  // for measuring: copy, preserve, blit or whole
+            page().asked_present = web::present_named(v);
         } else if (k == "lesson") {  // ?lesson=lecture11&step=4: the lesson panel on that step
             try {
                 ao.lesson = LessonOpen{load_lesson(v), 1};
@@ -444,7 +390,6 @@ ui::AppOptions options_from_page(int argc, char** argv) {
         }
     }
     ao.skip_unchanged_frames = true;
-    ao.preserved_framebuffer = page().present != Present::Whole;
     ao.file_written = [](const std::string& path) {
         if (!page().quiet_saves.erase(path)) js_download(path.c_str());
     };
@@ -490,6 +435,17 @@ EMSCRIPTEN_KEEPALIVE void gltutor_paste(const char* text) { gt::page().clipboard
 // Frames built so far (drawn or found unchanged): a page that sleeps builds none.
 EMSCRIPTEN_KEEPALIVE int gltutor_builds() { return gt::page().builds; }
 
+// How frames reach the screen (app/web/page_present.h): "copy", "preserve", "blit" or "whole".
+EMSCRIPTEN_KEEPALIVE const char* gltutor_present() {
+    switch (gt::page().presenter.mode()) {
+        case gt::web::Present::Copy: return "copy";
+        case gt::web::Present::Preserve: return "preserve";
+        case gt::web::Present::Blit: return "blit";
+        case gt::web::Present::Whole: return "whole";
+    }
+    return "";
+}
+
 // The page is being hidden or closed: keep the session now.
 EMSCRIPTEN_KEEPALIVE void gltutor_page_hidden() { gt::keep_session(true); }
 
@@ -505,20 +461,22 @@ int main(int argc, char** argv) {
     js_stop_gamepad_polling();
     Page& p = page();
     ui::AppOptions ao = options_from_page(argc, argv);
-    glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+    if (!p.presenter.make_context(p.asked_present, "#canvas")) {
+        emscripten_log(EM_LOG_ERROR, "gltutor: error: this browser offers no WebGL 2");
+        return 1;
+    }
+    ao.preserved_framebuffer = p.presenter.preserves();
+    // Copy's WebGL context is its own canvas's; GLFW's window is then the shown canvas, for input.
+    glfwWindowHint(GLFW_CLIENT_API, p.presenter.window_has_context() ? GLFW_OPENGL_ES_API : GLFW_NO_API);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
     glfwWindowHint(GLFW_ALPHA_BITS, 0);  // an opaque canvas: ImGui's blending must not show the page
     glfwWindowHint(GLFW_STENCIL_BITS, 0);
-    if (!js_make_context(p.present == Present::Preserve)) {
-        emscripten_log(EM_LOG_ERROR, "gltutor: error: this browser offers no WebGL 2");
-        return 1;
-    }
     double css_w = 1280, css_h = 800;
     emscripten_get_element_css_size("#canvas", &css_w, &css_h);
     p.win = glfwCreateWindow(static_cast<int>(css_w), static_cast<int>(css_h), "gltutor", nullptr, nullptr);
     if (!p.win) {
-        emscripten_log(EM_LOG_ERROR, "gltutor: error: this browser offers no WebGL 2");
+        emscripten_log(EM_LOG_ERROR, "gltutor: error: GLFW made no window on the page's canvas");
         return 1;
     }
     glfwMakeContextCurrent(p.win);

@@ -271,6 +271,22 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
         changed_pixels(read_png(work + "/page/drag_before.png"), read_png(work + "/page/drag_after.png"));
     std::cout << "[web] the drag changed " << changed << " pixels of the screen view\n";
     EXPECT_GT(changed, 2000);
+    // Software WebGL (Chromium's SwiftShader here) copies only what each frame changed into
+    // the canvas the page shows: after the drag, that canvas is the window the page drew,
+    // every pixel of it.
+    EXPECT_EQ(drag["present"], "copy");
+    const Image shown = read_png(work + "/page/drag_shown.png"), drawn = read_png(work + "/page/drag_window.png");
+    ASSERT_EQ(shown.width, drawn.width);
+    ASSERT_EQ(shown.height, drawn.height);
+    long differ = 0;
+    for (int y = 0; y < shown.height; ++y)
+        for (int x = 0; x < shown.width; ++x)
+            for (int k = 0; k < 3; ++k)
+                if (shown.at(x, y)[k] != drawn.at(x, y)[k]) {
+                    if (differ++ == 0) ADD_FAILURE() << "the shown canvas differs first at (" << x << ", " << y << ")";
+                    break;
+                }
+    EXPECT_EQ(differ, 0) << "pixels the browser shows that the page did not draw there";
 
     // Ctrl+C: the system clipboard holds exactly what `gltutor export` writes for that view.
     const json copied = json::parse(slurp(work + "/page/copied.json"));

@@ -9,7 +9,8 @@
 // WORK_DIR/states/*.json: states to open in the page (as the file chooser does); for each, the
 // page's screen view is saved as a PNG (as F12 does) into WORK_DIR/page/NAME.png, with the
 // layout it was drawn in (NAME.layout.json). Then, on the default lightmaterial state: a drag on
-// a number (drag.json, drag_before.png, drag_after.png) and Ctrl+C (copied.c, what reached the
+// a number (drag.json, drag_before.png, drag_after.png; drag_shown.png, what the browser shows
+// after it, beside drag_window.png, the whole window the page drew) and Ctrl+C (copied.c, what reached the
 // system clipboard). --measure: at 1280x800, the CPU of every Chromium process while the page
 // is idle, per pointer move over the command window's empty part (a hover) and per move of a
 // drag on material_Kd[0], each move followed by one animation frame, and frames drawn per move,
@@ -148,10 +149,11 @@ async function settled() {
     if (Date.now() - start > deadline) fail('the page never settles');
   }
 }
-// The screen view as F12 saves it: a PNG in the page's file system, read out of it.
-async function save_screen(name) {
+// The screen view as F12 saves it (or the whole window): a PNG in the page's file system, read
+// out of it.
+async function save_screen(name, whole_window = 0) {
   const file = `/test-${name}.png`;
-  await page.evaluate((f) => Module.ccall('gltutor_save_png', null, ['string', 'number'], [f, 0]), file);
+  await page.evaluate((f, w) => Module.ccall('gltutor_save_png', null, ['string', 'number'], [f, w]), file, whole_window);
   await page.waitForFunction((f) => {
     try { return Module.FS.stat(f).size > 0; } catch (e) { return false; }
   }, {timeout: deadline}, file).catch(() => fail('no PNG of ' + name));
@@ -202,9 +204,14 @@ if (!noTests && !lessonOnly) {
   await settled();
   l = await layout();
   const after = span(l, 'material.front.diffuse', 0);
+  // What the browser shows after the drag's frames, each of which drew only what it changed,
+  // beside what the page drew (the whole window as its GL context holds it).
+  await page.screenshot({path: path.join(out, 'drag_shown.png')});
+  await save_screen('drag_window', 1);
   await save_screen('drag_after');
   fs.writeFileSync(path.join(out, 'drag.json'), JSON.stringify({
     before: kd.text, after: after.text, undo_depth: l.undo_depth, state: await state(),
+    present: await page.evaluate(() => Module.ccall('gltutor_present', 'string', [], [])),
   }));
 
   await page.keyboard.down('Control');
