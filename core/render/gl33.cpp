@@ -7,6 +7,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "core/models/vertex_order.h"
 #include "core/render/back_faces.h"
 #include "core/render/execute.h"
 #include "core/render/glmath.h"
@@ -195,6 +197,11 @@ struct Gl33Renderer::MeshBuffers {
     // box shows its back faces cannot, they are culled.
     bool closed = false;
     Box box;
+    // A closed surface's triangles in the order SwiftShader's vertex cache shades fewest vertices
+    // in (vertex_order.h; GLUT's torus is kept in GLUT's order otherwise), drawn when its back
+    // faces are culled: with those left out and the depth test on, two triangles drawn meet at
+    // a pixel only along a shared edge, where one covers it, so their order cannot change it.
+    GLuint culled = 0;
 };
 
 struct Gl33Renderer::Gpu {
@@ -287,8 +294,8 @@ void Gl33Renderer::set_sources(std::string vertex, std::string fragment) {
 
 void Gl33Renderer::delete_buffers(const MeshBuffers& b) {
     glDeleteVertexArrays(1, &b.vao);
-    const GLuint buffers[4] = {b.positions, b.normals, b.indices, b.edges};
-    glDeleteBuffers(b.edges ? 4 : 3, buffers);
+    const GLuint buffers[5] = {b.positions, b.normals, b.indices, b.culled, b.edges};
+    glDeleteBuffers(b.edges ? 5 : 4, buffers);
 }
 
 std::size_t Gl33Renderer::cached_models() const { return gpu_->meshes.size(); }
@@ -376,6 +383,18 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.mesh.indices.size() * sizeof(uint32_t)),
                  b.mesh.indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
+    glGenBuffers(1, &b.culled);  // a name even when not closed: delete_buffers deletes it
+    if (b.closed) {
+        std::vector<uint32_t> ordered(b.mesh.indices.size());
+        for (const MeshGroup& g : b.mesh.groups) {
+            const std::vector<uint32_t> o = order_for_vertex_cache(b.mesh.indices, g.first_index, g.index_count);
+            std::copy(o.begin(), o.end(), ordered.begin() + g.first_index);
+        }
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.culled);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(ordered.size() * sizeof(uint32_t)),
+                     ordered.data(), GL_STATIC_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     return gpu_->meshes.add(key, std::move(b), delete_buffers);
 }
@@ -439,13 +458,13 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
                 glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(e.size() * sizeof(uint32_t)), e.data(),
                              GL_STATIC_DRAW);
             }
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : mb.indices);
             // Back faces that cannot show are left out (glCullFace's GL_BACK, glFrontFace's CCW).
             // Not when lit on both sides: where a back face ties a front one at a silhouette, it
             // shows the back material's colour there.
             const bool cull = mb.closed && depth_test && polygon_mode == GL_FILL && !edges &&
                               !t.state().light_model.two_side &&
                               back_faces_hidden(mb.box, t.state().modelview, t.state().projection);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : cull ? mb.culled : mb.indices);
             if (cull) glEnable(GL_CULL_FACE);
             for (const MeshGroup& g : mb.mesh.groups) {
                 // An OBJ group's material changes the current material, as glMaterialfv would.
