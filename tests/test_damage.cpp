@@ -48,6 +48,25 @@ TEST(Damage, SimplifiedRectanglesCoverEveryPixelOnceAndAreFew) {
     }
 }
 
+// A copy that costs as much per rectangle as join_below pixels: two rectangles whose union adds
+// fewer are joined, whatever the count allows; two farther apart are not.
+TEST(Damage, RectanglesJoinWhileAUnionAddsFewerPixelsThanAsked) {
+    // A drag of a colour: the number and its swatch on one line of code, the model far away.
+    std::vector<PixelRect> rects = {{1024, 224, 1056, 256}, {1216, 224, 1280, 256}, {271, 89, 523, 342}};
+    std::vector<PixelRect> kept = rects;
+    gt::ui::simplify_rects(kept, 8);
+    EXPECT_EQ(kept.size(), 3u) << "without join_below only the count joins";
+    gt::ui::simplify_rects(rects, 8, 32768);  // the line's union adds 256 x 32 less both: 5120 pixels
+    ASSERT_EQ(rects.size(), 2u);
+    EXPECT_EQ(rects[0], (PixelRect{1024, 224, 1280, 256}));
+    EXPECT_EQ(rects[1], (PixelRect{271, 89, 523, 342}));
+    std::vector<PixelRect> two = {{0, 0, 10, 10}, {0, 20, 10, 30}};  // the union adds 100 pixels
+    gt::ui::simplify_rects(two, 8, 100);
+    EXPECT_EQ(two.size(), 2u) << "fewer than join_below, not as many";
+    gt::ui::simplify_rects(two, 8, 101);
+    EXPECT_EQ(two.size(), 1u);
+}
+
 TEST(Damage, SubtractLeavesExactlyThePixelsOutsideTheOther) {
     std::mt19937 rng(8);
     for (int round = 0; round < 300; ++round) {

@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "ui/frame/damage.h"
+
 namespace gt::web {
 
 namespace {
@@ -68,6 +70,11 @@ EM_JS(void, js_put_pixels, (const unsigned char* rgba, int x, int y, int w, int 
 });
 
 constexpr const char* kDrawnCanvas = "gltutor-gl";
+
+// A rectangle read back costs about what this many more pixels do (a wait for the GPU process
+// each): rectangles closer than that are read back as one (the number dragged and its colour
+// swatch on one line of code, say).
+constexpr long long kPixelsPerReadBack = 32768;
 
 }  // namespace
 
@@ -146,7 +153,11 @@ void PagePresenter::present(const std::vector<Viewport>& changed, int fb_w, int 
     }
     if (mode_ != Present::Copy) return;
     glPixelStorei(GL_PACK_ALIGNMENT, 4);  // RGBA rows: always a multiple of 4 bytes
-    for (const Viewport& v : changed) {
+    std::vector<ui::PixelRect> rects;
+    for (const Viewport& v : changed) rects.push_back(ui::to_pixels(v, fb_h));
+    ui::simplify_rects(rects, rects.size(), kPixelsPerReadBack);
+    for (const ui::PixelRect& r : rects) {
+        const Viewport v = ui::to_viewport(r, fb_h);
         const int x0 = std::clamp(v.x, 0, fb_w), y0 = std::clamp(v.y, 0, fb_h);
         const int x1 = std::clamp(v.x + v.width, 0, fb_w), y1 = std::clamp(v.y + v.height, 0, fb_h);
         const int w = x1 - x0, h = y1 - y0;
@@ -156,8 +167,8 @@ void PagePresenter::present(const std::vector<Viewport>& changed, int fb_w, int 
         flipped_.resize(rows_.size());
         glReadPixels(x0, y0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows_.data());
         // GL's rows run bottom up, a canvas's top down.
-        for (int r = 0; r < h; ++r)
-            std::memcpy(flipped_.data() + row * static_cast<size_t>(r), rows_.data() + row * static_cast<size_t>(h - 1 - r), row);
+        for (int y = 0; y < h; ++y)
+            std::memcpy(flipped_.data() + row * static_cast<size_t>(y), rows_.data() + row * static_cast<size_t>(h - 1 - y), row);
         js_put_pixels(flipped_.data(), x0, fb_h - y1, w, h);
     }
 }

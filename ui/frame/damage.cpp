@@ -156,7 +156,7 @@ std::vector<PixelRect> tiles_to_rects(const std::vector<uint8_t>& dirty, int col
     return done;
 }
 
-void simplify_rects(std::vector<PixelRect>& rects, size_t max_count) {
+void simplify_rects(std::vector<PixelRect>& rects, size_t max_count, long long join_below) {
     rects.erase(std::remove_if(rects.begin(), rects.end(), [](const PixelRect& r) { return r.empty(); }), rects.end());
     if (rects.size() > 64) { // scattered: one rectangle around all of them
         PixelRect all;
@@ -179,7 +179,7 @@ void simplify_rects(std::vector<PixelRect>& rects, size_t max_count) {
                 if (added < best)
                     best = added, bi = i, bj = j;
             }
-        if (!overlap && rects.size() <= max_count)
+        if (!overlap && rects.size() <= max_count && !(best < join_below))
             return;
         rects[bi] = rects[bi].united(rects[bj]);
         rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(bj));

@@ -63,8 +63,10 @@ std::vector<PixelRect> tiles_to_rects(const std::vector<uint8_t>& dirty, int col
                                       int fb_h);
 
 // At most max_count rectangles covering all of `rects`: the pair whose union adds the least
-// area is joined until few enough are left. Overlapping rectangles are joined first, so no
-// pixel is covered twice (a pixel drawn twice would blend ImGui's text twice).
-void simplify_rects(std::vector<PixelRect>& rects, size_t max_count);
+// area is joined until few enough are left, and while a union adds fewer than join_below
+// pixels (for a copy that costs as much per rectangle as that many pixels). Overlapping
+// rectangles are joined first, so no pixel is covered twice (a pixel drawn twice would blend
+// ImGui's text twice).
+void simplify_rects(std::vector<PixelRect>& rects, size_t max_count, long long join_below = 0);
 
 } // namespace gt::ui
