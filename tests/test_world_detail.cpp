@@ -39,10 +39,17 @@ TEST(WorldViewDetail, ASmallModelIsDrawnWithFewerTriangles) {
     Scene big = teapot(28);
     big.model_scale = {1, 3, 1};
     EXPECT_EQ(world_view_tessellation(big, kWorld, cam), 28);
-    // GLUT's torus and a file's model are drawn as they are.
+    // GLUT's torus (its outer radius 1, 45 pixels there): a ring of m sides strays
+    // 45 (1 - cos(pi / m)) pixels from the circle, under half a pixel from 22 sides. Fewer
+    // asked for are drawn as they are; zoomed in, the scene's own.
     Scene torus = teapot(28);
     torus.model = ModelChoice{"torus", 28};
-    EXPECT_EQ(world_view_tessellation(torus, kWorld, cam), 28);
+    EXPECT_EQ(world_view_tessellation(torus, kWorld, cam), 22);
+    torus.model.tessellation = 12;
+    EXPECT_EQ(world_view_tessellation(torus, kWorld, cam), 12);
+    torus.model.tessellation = 28;
+    EXPECT_EQ(world_view_tessellation(torus, kWorld, near), 28);
+    // A file's model is drawn as it is.
     Scene al = teapot(28);
     al.model = ModelChoice{"al", 28};
     EXPECT_EQ(world_view_tessellation(al, kWorld, cam), 28);
@@ -82,4 +89,12 @@ TEST(WorldViewDetail, TheWorldViewShowsThatTessellationsPixels) {
     WorldCamera near = cam;
     near.distance = 2.5f;
     EXPECT_GT(differing(world(teapot(28), near), world(teapot(lod), near)), 50);
+    // GLUT's torus too: drawn there with the sides its size needs, which differ close up.
+    Scene torus = teapot(28);
+    torus.model = ModelChoice{"torus", 28};
+    Scene coarse = torus;
+    coarse.model.tessellation = world_view_tessellation(torus, {0, 0, w, h}, cam);
+    ASSERT_LT(coarse.model.tessellation, 28);
+    EXPECT_EQ(differing(world(torus, cam), world(coarse, cam)), 0) << coarse.model.tessellation;
+    EXPECT_GT(differing(world(torus, near), world(coarse, near)), 50);
 }

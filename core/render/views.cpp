@@ -51,13 +51,24 @@ glm::mat4 model_matrix(const Scene& s) {
 
 int world_view_tessellation(const Scene& s, const Viewport& vp, const WorldCamera& cam) {
     const int n = s.model.tessellation;
-    if (!is_own_tessellation(s.model.name)) return n;
+    const bool torus = s.model.name == "torus";
+    if (!torus && !is_own_tessellation(s.model.name)) return n;
     // The built-in models are unitized into [-1, 1]^3 about the origin, their largest half-size
-    // 1, times glScalef's largest factor: that half-size on screen, in pixels, at the world
-    // camera's distance, through the world view's own projection (its [1][1]: 1 / tan(fovy/2)).
+    // 1 (GLUT's torus is not, but its outer radius is 1 too), times glScalef's largest factor:
+    // that half-size on screen, in pixels, at the world camera's distance, through the world
+    // view's own projection (its [1][1]: 1 / tan(fovy/2)).
     const float scale = std::max({std::abs(s.model_scale[0]), std::abs(s.model_scale[1]), std::abs(s.model_scale[2])});
     const float distance = std::max(cam.distance, 1e-3f);
     const float pixels = scale * cam.projection(1.0f)[1][1] / distance * 0.5f * static_cast<float>(vp.height);
+    if (torus) {
+        // GLUT's torus: as many sides as keep its outline within half a pixel of the
+        // circle (a ring of m sides and of radius R pixels strays R (1 - cos(pi / m)) pixels
+        // from it). A coarse torus the student asked for is drawn as it is.
+        constexpr float kStray = 0.5f, kPi = 3.14159265f;
+        if (!(pixels > kStray)) return std::min(n, 3);
+        const float sides = std::ceil(kPi / std::acos(1.0f - kStray / pixels));
+        return sides >= static_cast<float>(n) ? n : std::max(static_cast<int>(sides), std::min(n, 3));
+    }
     constexpr float kFull = 128;  // the half-size in pixels from which the scene's own is drawn
     if (!(pixels < kFull)) return n;
     return std::clamp(static_cast<int>(std::ceil(static_cast<float>(n) * pixels / kFull)), std::min(n, 4), n);

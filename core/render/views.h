@@ -33,8 +33,9 @@ struct Viewport {
 // the scene's own when the model is large there, fewer when it is small (in proportion to its
 // size on screen; full from a half-size of 128 pixels), so that a small model is not drawn with
 // more triangles than pixels (on software GL each triangle costs about the same, whatever its
-// size). Only the models gltutor tessellates itself: GLUT's torus and a file's model are drawn
-// as they are.
+// size). The models gltutor tessellates itself, and GLUT's torus with as many sides as keep its
+// outline within half a pixel of the circle (never more than the scene's own); a file's model
+// is drawn as it is.
 int world_view_tessellation(const Scene& s, const Viewport& vp, const WorldCamera& cam);
 
 // The command list the screen view executes for this viewport (what the echo shows).
