@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -275,18 +276,24 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
     // the canvas the page shows: after the drag, that canvas is the window the page drew,
     // every pixel of it.
     EXPECT_EQ(drag["present"], "copy");
-    const Image shown = read_png(work + "/page/drag_shown.png"), drawn = read_png(work + "/page/drag_window.png");
-    ASSERT_EQ(shown.width, drawn.width);
-    ASSERT_EQ(shown.height, drawn.height);
-    long differ = 0;
-    for (int y = 0; y < shown.height; ++y)
-        for (int x = 0; x < shown.width; ++x)
-            for (int k = 0; k < 3; ++k)
-                if (shown.at(x, y)[k] != drawn.at(x, y)[k]) {
-                    if (differ++ == 0) ADD_FAILURE() << "the shown canvas differs first at (" << x << ", " << y << ")";
-                    break;
-                }
-    EXPECT_EQ(differ, 0) << "pixels the browser shows that the page did not draw there";
+    for (const char* when : {"drag", "resized"}) {
+        const Image shown = read_png(work + "/page/" + when + "_shown.png");
+        const Image drawn = read_png(work + "/page/" + when + "_window.png");
+        ASSERT_EQ(shown.width, drawn.width) << when;
+        ASSERT_EQ(shown.height, drawn.height) << when;
+        long differ = 0;
+        std::string first;
+        for (int y = 0; y < shown.height; ++y)
+            for (int x = 0; x < shown.width; ++x)
+                if (std::memcmp(shown.at(x, y), drawn.at(x, y), 3) != 0 && differ++ == 0)
+                    first = " first at (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+        EXPECT_EQ(differ, 0) << when << ": pixels the browser shows that the page did not draw there" << first;
+    }
+    // Larger than before: drawn to its bottom right corner (the command window's backdrop, as
+    // at the first size), where a canvas left at the old size would have nothing.
+    const Image resized = read_png(work + "/page/resized_shown.png"), before = read_png(work + "/page/drag_shown.png");
+    ASSERT_EQ(resized.width, 1440) << "the page took the new size";
+    EXPECT_EQ(std::memcmp(resized.at(resized.width - 2, resized.height - 2), before.at(before.width - 2, before.height - 2), 3), 0);
 
     // Ctrl+C: the system clipboard holds exactly what `gltutor export` writes for that view.
     const json copied = json::parse(slurp(work + "/page/copied.json"));

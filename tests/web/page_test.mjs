@@ -10,7 +10,8 @@
 // page's screen view is saved as a PNG (as F12 does) into WORK_DIR/page/NAME.png, with the
 // layout it was drawn in (NAME.layout.json). Then, on the default lightmaterial state: a drag on
 // a number (drag.json, drag_before.png, drag_after.png; drag_shown.png, what the browser shows
-// after it, beside drag_window.png, the whole window the page drew) and Ctrl+C (copied.c, what reached the
+// after it, beside drag_window.png, the whole window the page drew; resized_*.png, the same
+// after a resize) and Ctrl+C (copied.c, what reached the
 // system clipboard). --measure: at 1280x800, the CPU of every Chromium process while the page
 // is idle, per pointer move over the command window's empty part (a hover) and per move of a
 // drag on material_Kd[0], each move followed by one animation frame, and frames drawn per move,
@@ -208,6 +209,13 @@ if (!noTests && !lessonOnly) {
   // beside what the page drew (the whole window as its GL context holds it).
   await page.screenshot({path: path.join(out, 'drag_shown.png')});
   await save_screen('drag_window', 1);
+  // And after a resize of the page, which gives both canvases a new size.
+  await page.setViewport({width: 1440, height: 900});
+  await settled();
+  await page.screenshot({path: path.join(out, 'resized_shown.png')});
+  await save_screen('resized_window', 1);
+  await page.setViewport({width: 1280, height: 800});
+  await settled();
   await save_screen('drag_after');
   fs.writeFileSync(path.join(out, 'drag.json'), JSON.stringify({
     before: kd.text, after: after.text, undo_depth: l.undo_depth, state: await state(),
