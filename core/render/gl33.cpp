@@ -295,7 +295,7 @@ void Gl33Renderer::set_sources(std::string vertex, std::string fragment) {
 void Gl33Renderer::delete_buffers(const MeshBuffers& b) {
     glDeleteVertexArrays(1, &b.vao);
     const GLuint buffers[5] = {b.positions, b.normals, b.indices, b.culled, b.edges};
-    glDeleteBuffers(b.edges ? 5 : 4, buffers);
+    glDeleteBuffers(5, buffers);  // GL skips the names that are 0 (none made)
 }
 
 std::size_t Gl33Renderer::cached_models() const { return gpu_->meshes.size(); }
@@ -383,8 +383,8 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.mesh.indices.size() * sizeof(uint32_t)),
                  b.mesh.indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
-    glGenBuffers(1, &b.culled);  // a name even when not closed: delete_buffers deletes it
     if (b.closed) {
+        glGenBuffers(1, &b.culled);
         std::vector<uint32_t> ordered(b.mesh.indices.size());
         for (const MeshGroup& g : b.mesh.groups) {
             const std::vector<uint32_t> o = order_for_vertex_cache(b.mesh.indices, g.first_index, g.index_count);
