@@ -9,10 +9,11 @@
 // nothing (the canvas keeps its picture), and one that draws, draws only what changed
 // (ui/frame/damage.h), into pixels that are kept; on software WebGL only the rectangles it
 // changed are then copied to the screen (app/web/page_present.h). What a desktop does with
-// paths and the clipboard, the page does the browser's way (AppOptions' hooks): a saved session, an export or a PNG is written into the page's memory
-// file system and offered as a download; Copy code goes to the system clipboard (ImGui's
-// clipboard functions are the page's); Open shows the browser's file chooser. The session is
-// kept in the browser's storage as it changes, and comes back on the next visit.
+// paths and the clipboard, the page does the browser's way (AppOptions' hooks): a saved
+// session, an export or a PNG is written into the page's memory file system and offered as a
+// download; Copy code goes to the system clipboard (ImGui's clipboard functions are the
+// page's); Open shows the browser's file chooser. The session is kept in the browser's storage
+// as it changes, and comes back on the next visit.
 //
 // The page's script (app/web/gltutor.html) and the tests reach the app through the
 // gltutor_* functions below.
