@@ -1,12 +1,14 @@
 // back_faces.cpp: see back_faces.h.
 #include "core/render/back_faces.h"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 namespace gt {
@@ -64,6 +66,37 @@ bool back_faces_hidden(const Box& box, const glm::mat4& modelview, const glm::ma
         if (!(c.w > 0 && -c.w < c.z && c.z < c.w)) return false;  // behind the eye, or cut by the near or far plane
     }
     return true;
+}
+
+std::vector<uint32_t> facing_triangles(const Mesh& m, const std::vector<uint32_t>& indices, size_t first, size_t count,
+                                       const glm::mat4& mvp, int width, int height) {
+    const glm::dmat4 mat(mvp);
+    const size_t vertices = m.positions.size() / 3;
+    // Each vertex in window coordinates (pixels), as GL's viewport transform puts it.
+    std::vector<glm::dvec2> at(vertices);
+    bool in_front = true;
+    for (size_t v = 0; v < vertices; ++v) {
+        const glm::dvec4 c = mat * glm::dvec4(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2], 1.0);
+        in_front = in_front && c.w > 0;
+        at[v] = {(c.x / c.w + 1) * 0.5 * width, (c.y / c.w + 1) * 0.5 * height};
+    }
+    std::vector<uint32_t> kept;
+    kept.reserve(count);
+    for (size_t t = first; t + 2 < first + count; t += 3) {
+        const uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
+        if (!in_front || a >= vertices || b >= vertices || c >= vertices) {
+            kept.insert(kept.end(), {a, b, c});
+            continue;
+        }
+        const glm::dvec2 ab = at[b] - at[a], ac = at[c] - at[a];
+        const double twice_area = ab.x * ac.y - ab.y * ac.x;  // > 0: counter-clockwise, a front face
+        // Moving each corner by up to an eighth of a pixel in x and y moves a side by up to
+        // sqrt(2)/4 of a pixel, and twice the area by less than 3/8 of the two sides' lengths and
+        // 1/8 more; a little more for the GPU's own rounding of the transform.
+        const double slack = 0.375 * (std::hypot(ab.x, ab.y) + std::hypot(ac.x, ac.y)) + 0.13;
+        if (twice_area > -slack) kept.insert(kept.end(), {a, b, c});
+    }
+    return kept;
 }
 
 }  // namespace gt

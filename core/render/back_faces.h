@@ -10,6 +10,10 @@
 // edge's vertices (and so its normals). Pure functions; the emulator (gl33.cpp) applies them.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
 #include <glm/mat4x4.hpp>
 
 #include "core/models/mesh.h"
@@ -28,5 +32,14 @@ bool closed_surface(const Mesh& m);
 // glOrtho's kind (counter-clockwise on screen is front), and all of the box lies between the
 // near and far planes (the eye outside the surface, nothing cut open by the near plane).
 bool back_faces_hidden(const Box& box, const glm::mat4& modelview, const glm::mat4& projection);
+
+// Where back_faces_hidden holds: the triangles of indices[first, first + count) that can face
+// the eye in a viewport of width x height pixels under `mvp` (projection * modelview), in their
+// order. A triangle is left out when its corners turn clockwise on the screen by more than the
+// rasteriser's rounding of them (to an eighth of a pixel, and then some) could undo: GL would
+// cull it (glCullFace(GL_BACK)), so the picture is the same, and software GL does not shade
+// the vertices only the back faces use (about half of a torus's) nor set up those triangles.
+std::vector<uint32_t> facing_triangles(const Mesh& m, const std::vector<uint32_t>& indices, size_t first, size_t count,
+                                       const glm::mat4& mvp, int width, int height);
 
 }  // namespace gt

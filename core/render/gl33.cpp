@@ -21,6 +21,7 @@
 #include "core/models/vertex_order.h"
 #include "core/render/back_faces.h"
 #include "core/render/execute.h"
+#include "core/render/facing_indices.h"
 #include "core/render/glmath.h"
 #include "core/render/mesh_cache.h"
 #include "core/code/export.h"
@@ -201,7 +202,8 @@ struct Gl33Renderer::MeshBuffers {
     // in (vertex_order.h; GLUT's torus is kept in GLUT's order otherwise), drawn when its back
     // faces are culled: with those left out and the depth test on, two triangles drawn meet at
     // a pixel only along a shared edge, where one covers it, so their order cannot change it.
-    GLuint culled = 0;
+    std::vector<uint32_t> ordered;  // drawn as those that can face the eye (facing_indices.h)
+    FacingIndices facing;
 };
 
 struct Gl33Renderer::Gpu {
@@ -236,6 +238,7 @@ struct Gl33Renderer::Gpu {
     // The per-vertex program for this state: its variant, else the per-vertex program.
     std::pair<GLuint, Locations*> per_vertex_for(const TracedGlState& st);
     MeshCache<MeshBuffers> meshes;
+    Viewport viewport;  // the view being drawn's (begin())
     // The overlay's program and its one streamed buffer; built with the main program.
     GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
     GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
@@ -294,8 +297,9 @@ void Gl33Renderer::set_sources(std::string vertex, std::string fragment) {
 
 void Gl33Renderer::delete_buffers(const MeshBuffers& b) {
     glDeleteVertexArrays(1, &b.vao);
-    const GLuint buffers[5] = {b.positions, b.normals, b.indices, b.culled, b.edges};
-    glDeleteBuffers(5, buffers);  // GL skips the names that are 0 (none made)
+    const GLuint buffers[4] = {b.positions, b.normals, b.indices, b.edges};
+    glDeleteBuffers(4, buffers);  // GL skips the names that are 0 (none made)
+    b.facing.release();
 }
 
 std::size_t Gl33Renderer::cached_models() const { return gpu_->meshes.size(); }
@@ -384,16 +388,11 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
                  b.mesh.indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
     if (b.closed) {
-        glGenBuffers(1, &b.culled);
-        std::vector<uint32_t> ordered(b.mesh.indices.size());
+        b.ordered.resize(b.mesh.indices.size());
         for (const MeshGroup& g : b.mesh.groups) {
             const std::vector<uint32_t> o = order_for_vertex_cache(b.mesh.indices, g.first_index, g.index_count);
-            std::copy(o.begin(), o.end(), ordered.begin() + g.first_index);
+            std::copy(o.begin(), o.end(), b.ordered.begin() + g.first_index);
         }
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.culled);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(ordered.size() * sizeof(uint32_t)),
-                     ordered.data(), GL_STATIC_DRAW);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     return gpu_->meshes.add(key, std::move(b), delete_buffers);
@@ -464,16 +463,25 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
             const bool cull = mb.closed && depth_test && polygon_mode == GL_FILL && !edges &&
                               !t.state().light_model.two_side &&
                               back_faces_hidden(mb.box, t.state().modelview, t.state().projection);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : cull ? mb.culled : mb.indices);
-            if (cull) glEnable(GL_CULL_FACE);
-            for (const MeshGroup& g : mb.mesh.groups) {
+            const std::vector<FacingIndices::Range>* facing = nullptr;  // and with them out, those facing away
+            if (cull) {
+                mb.facing.buffer(mb.mesh, mb.ordered, t.state().projection * t.state().modelview, gpu_->viewport.width,
+                                 gpu_->viewport.height, &facing);  // and binds it
+                glEnable(GL_CULL_FACE);
+            } else {
+                glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : mb.indices);
+            }
+            for (size_t gi = 0; gi < mb.mesh.groups.size(); ++gi) {
+                const MeshGroup& g = mb.mesh.groups[gi];
                 // An OBJ group's material changes the current material, as glMaterialfv would.
                 if (obj_materials && g.material) {
                     t.set_material(GL_FRONT_AND_BACK, *g.material);
                     upload_materials(*u, t.state());
                 }
-                const size_t first = edges ? 2 * size_t{g.first_index} : g.first_index;
-                const GLsizei count = static_cast<GLsizei>(edges ? 2 * g.index_count : g.index_count);
+                const size_t first = facing ? (*facing)[gi].first : edges ? 2 * size_t{g.first_index} : g.first_index;
+                const GLsizei count =
+                    static_cast<GLsizei>(facing ? (*facing)[gi].count : edges ? 2 * g.index_count : g.index_count);
+                if (count == 0) continue;
                 glDrawElements(edges ? GL_LINES : GL_TRIANGLES, count, GL_UNSIGNED_INT,
                                reinterpret_cast<const void*>(first * sizeof(uint32_t)));
             }
@@ -526,6 +534,7 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::begin(const Scene& s, const Viewport& v
     if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
     MeshBuffers& mb = buffers(s.model);
     begin_view(vp, scissor_, polygon_mode_);
+    gpu_->viewport = vp;
     return mb;
 }
 

@@ -1,0 +1,52 @@
+// facing_indices.cpp: see facing_indices.h.
+#include "core/render/facing_indices.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+
+#include "core/render/back_faces.h"
+
+namespace gt {
+
+unsigned FacingIndices::buffer(const Mesh& m, const std::vector<uint32_t>& ordered, const glm::mat4& mvp, int width,
+                               int height, const std::vector<Range>** groups) {
+    ++uses_;
+    for (View& v : views_)
+        if (v.buffer && v.mvp == mvp && v.width == width && v.height == height) {
+            v.last_used = uses_;
+            *groups = &v.groups;
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, v.buffer);
+            return v.buffer;
+        }
+    // The view drawn least lately makes way.
+    View& v = *std::min_element(views_.begin(), views_.end(),
+                                [](const View& a, const View& b) { return a.last_used < b.last_used; });
+    std::vector<uint32_t> kept;
+    kept.reserve(ordered.size());
+    v.groups.clear();
+    for (const MeshGroup& g : m.groups) {
+        const std::vector<uint32_t> facing = facing_triangles(m, ordered, g.first_index, g.index_count, mvp, width, height);
+        v.groups.push_back({kept.size(), facing.size()});
+        kept.insert(kept.end(), facing.begin(), facing.end());
+    }
+    if (!v.buffer) glGenBuffers(1, &v.buffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, v.buffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(std::max<size_t>(kept.size(), 1) * sizeof(uint32_t)),
+                 kept.empty() ? nullptr : kept.data(), GL_DYNAMIC_DRAW);
+    v.mvp = mvp;
+    v.width = width;
+    v.height = height;
+    v.last_used = uses_;
+    *groups = &v.groups;
+    return v.buffer;
+}
+
+void FacingIndices::release() const {
+    for (const View& v : views_)
+        if (v.buffer) glDeleteBuffers(1, &v.buffer);
+}
+
+}  // namespace gt
