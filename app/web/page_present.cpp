@@ -4,7 +4,10 @@
 // canvas that only presents a frame per pointer move costs about 8 ms more than a move that
 // presents nothing; reading back and putting into a 2D canvas the rectangles a drag changes
 // costs about 4. Reading them back through one pixel-pack buffer (one wait instead of one a
-// rectangle) and drawImage from the WebGL canvas (a copy of all of it) both cost more.
+// rectangle) and drawImage from the WebGL canvas (a copy of all of it) both cost more. So does
+// reading them into a pixel-pack buffer and fetching them an animation frame later, once a
+// fence says they are there (no wait at all): about 4 ms more a drag move here, all of it in
+// the GPU process, though a bare WebGL page drawing a torus gains 2 ms from it.
 #include "app/web/page_present.h"
 
 #include <GLES3/gl3.h>
