@@ -194,10 +194,8 @@ struct Gl33Renderer::MeshBuffers {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0;
     GLuint edges = 0;  // each triangle's three edges as GL_LINES (no glPolygonMode), made on first use
     Mesh mesh;
-    // A built-in model that is a closed surface (back_faces.h), and its bounding box: where the
-    // box shows its back faces cannot, they are culled.
-    bool closed = false;
-    Box box;
+    bool closed = false;  // a built-in closed surface (back_faces.h): where its box shows its
+    Box box;              //   back faces cannot, they are culled
     // A closed surface's triangles in the order SwiftShader's vertex cache shades fewest vertices
     // in (vertex_order.h; GLUT's torus is kept in GLUT's order otherwise), drawn when its back
     // faces are culled: with those left out and the depth test on, two triangles drawn meet at
