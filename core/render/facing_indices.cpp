@@ -11,15 +11,14 @@
 
 namespace gt {
 
-unsigned FacingIndices::buffer(const Mesh& m, const std::vector<uint32_t>& ordered, const glm::mat4& mvp, int width,
-                               int height, const std::vector<Range>** groups) {
+const std::vector<FacingIndices::Range>& FacingIndices::bind(const Mesh& m, const std::vector<uint32_t>& ordered,
+                                                             const glm::mat4& mvp, int width, int height) {
     ++uses_;
     for (View& v : views_)
         if (v.buffer && v.mvp == mvp && v.width == width && v.height == height) {
             v.last_used = uses_;
-            *groups = &v.groups;
             glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, v.buffer);
-            return v.buffer;
+            return v.groups;
         }
     // The view drawn least lately makes way.
     View& v = *std::min_element(views_.begin(), views_.end(),
@@ -40,8 +39,7 @@ unsigned FacingIndices::buffer(const Mesh& m, const std::vector<uint32_t>& order
     v.width = width;
     v.height = height;
     v.last_used = uses_;
-    *groups = &v.groups;
-    return v.buffer;
+    return v.groups;
 }
 
 void FacingIndices::release() const {

@@ -22,12 +22,12 @@ class FacingIndices {
     struct Range {
         size_t first = 0, count = 0;  // in indices
     };
-    // The GL_ELEMENT_ARRAY_BUFFER to draw `m` with, bound, under `mvp` (projection * modelview) in a
-    // viewport of width x height pixels, its triangles those of `ordered` (m's indices, each
-    // group's in the order to draw it) that can face the eye; `groups` gets each of m.groups'
-    // range in it. A GL context current, the same one every call.
-    unsigned buffer(const Mesh& m, const std::vector<uint32_t>& ordered, const glm::mat4& mvp, int width, int height,
-                    const std::vector<Range>** groups);
+    // Binds as the GL_ELEMENT_ARRAY_BUFFER the indices to draw `m` with under `mvp` (projection
+    // * modelview) in a viewport of width x height pixels: the triangles of `ordered` (m's
+    // indices, each group's in the order to draw it) that can face the eye. Returns each of
+    // m.groups' range in it. A GL context current, the same one every call.
+    const std::vector<Range>& bind(const Mesh& m, const std::vector<uint32_t>& ordered, const glm::mat4& mvp, int width,
+                                   int height);
     // Deletes the buffers made (with their context current).
     void release() const;
 

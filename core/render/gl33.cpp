@@ -463,8 +463,8 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
                               back_faces_hidden(mb.box, t.state().modelview, t.state().projection);
             const std::vector<FacingIndices::Range>* facing = nullptr;  // and with them out, those facing away
             if (cull) {
-                mb.facing.buffer(mb.mesh, mb.ordered, t.state().projection * t.state().modelview, gpu_->viewport.width,
-                                 gpu_->viewport.height, &facing);  // and binds it
+                facing = &mb.facing.bind(mb.mesh, mb.ordered, t.state().projection * t.state().modelview,
+                                         gpu_->viewport.width, gpu_->viewport.height);
                 glEnable(GL_CULL_FACE);
             } else {
                 glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : mb.indices);
