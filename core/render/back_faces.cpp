@@ -68,27 +68,31 @@ bool back_faces_hidden(const Box& box, const glm::mat4& modelview, const glm::ma
     return true;
 }
 
-std::vector<uint32_t> facing_triangles(const Mesh& m, const std::vector<uint32_t>& indices, size_t first, size_t count,
-                                       const glm::mat4& mvp, int width, int height) {
+WindowPositions window_positions(const Mesh& m, const glm::mat4& mvp, int width, int height) {
     const glm::dmat4 mat(mvp);
     const size_t vertices = m.positions.size() / 3;
-    // Each vertex in window coordinates (pixels), as GL's viewport transform puts it.
-    std::vector<glm::dvec2> at(vertices);
-    bool in_front = true;
+    WindowPositions w;
+    w.at.resize(vertices);
     for (size_t v = 0; v < vertices; ++v) {
         const glm::dvec4 c = mat * glm::dvec4(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2], 1.0);
-        in_front = in_front && c.w > 0;
-        at[v] = {(c.x / c.w + 1) * 0.5 * width, (c.y / c.w + 1) * 0.5 * height};
+        w.in_front = w.in_front && c.w > 0;
+        w.at[v] = {(c.x / c.w + 1) * 0.5 * width, (c.y / c.w + 1) * 0.5 * height};  // GL's viewport transform
     }
+    return w;
+}
+
+std::vector<uint32_t> facing_triangles(const WindowPositions& w, const std::vector<uint32_t>& indices, size_t first,
+                                       size_t count) {
+    const size_t vertices = w.at.size();
     std::vector<uint32_t> kept;
     kept.reserve(count);
     for (size_t t = first; t + 2 < first + count; t += 3) {
         const uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
-        if (!in_front || a >= vertices || b >= vertices || c >= vertices) {
+        if (!w.in_front || a >= vertices || b >= vertices || c >= vertices) {
             kept.insert(kept.end(), {a, b, c});
             continue;
         }
-        const glm::dvec2 ab = at[b] - at[a], ac = at[c] - at[a];
+        const glm::dvec2 ab = w.at[b] - w.at[a], ac = w.at[c] - w.at[a];
         const double twice_area = ab.x * ac.y - ab.y * ac.x;  // > 0: counter-clockwise, a front face
         // Moving each corner by up to an eighth of a pixel in x and y moves a side by up to
         // sqrt(2)/4 of a pixel, and twice the area by less than 3/8 of the two sides' lengths and
@@ -97,6 +101,11 @@ std::vector<uint32_t> facing_triangles(const Mesh& m, const std::vector<uint32_t
         if (twice_area > -slack) kept.insert(kept.end(), {a, b, c});
     }
     return kept;
+}
+
+std::vector<uint32_t> facing_triangles(const Mesh& m, const std::vector<uint32_t>& indices, size_t first, size_t count,
+                                       const glm::mat4& mvp, int width, int height) {
+    return facing_triangles(window_positions(m, mvp, width, height), indices, first, count);
 }
 
 }  // namespace gt

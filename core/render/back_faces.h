@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 
 #include "core/models/mesh.h"
 
@@ -41,5 +42,15 @@ bool back_faces_hidden(const Box& box, const glm::mat4& modelview, const glm::ma
 // the vertices only the back faces use (about half of a torus's) nor set up those triangles.
 std::vector<uint32_t> facing_triangles(const Mesh& m, const std::vector<uint32_t>& indices, size_t first, size_t count,
                                        const glm::mat4& mvp, int width, int height);
+
+// The same in two steps, for a mesh of several groups: where its vertices fall on the screen
+// (once a view), then each group's triangles that can face the eye.
+struct WindowPositions {
+    std::vector<glm::dvec2> at;  // each vertex in window coordinates (pixels)
+    bool in_front = true;        // every vertex in front of the eye (w > 0)
+};
+WindowPositions window_positions(const Mesh& m, const glm::mat4& mvp, int width, int height);
+std::vector<uint32_t> facing_triangles(const WindowPositions& at, const std::vector<uint32_t>& indices, size_t first,
+                                       size_t count);
 
 }  // namespace gt

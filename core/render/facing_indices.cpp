@@ -26,8 +26,9 @@ const std::vector<FacingIndices::Range>& FacingIndices::bind(const Mesh& m, cons
     std::vector<uint32_t> kept;
     kept.reserve(ordered.size());
     v.groups.clear();
+    const WindowPositions at = window_positions(m, mvp, width, height);
     for (const MeshGroup& g : m.groups) {
-        const std::vector<uint32_t> facing = facing_triangles(m, ordered, g.first_index, g.index_count, mvp, width, height);
+        const std::vector<uint32_t> facing = facing_triangles(at, ordered, g.first_index, g.index_count);
         v.groups.push_back({kept.size(), facing.size()});
         kept.insert(kept.end(), facing.begin(), facing.end());
     }

@@ -236,7 +236,6 @@ struct Gl33Renderer::Gpu {
     // The per-vertex program for this state: its variant, else the per-vertex program.
     std::pair<GLuint, Locations*> per_vertex_for(const TracedGlState& st);
     MeshCache<MeshBuffers> meshes;
-    Viewport viewport;  // the view being drawn's (begin())
     // The overlay's program and its one streamed buffer; built with the main program.
     GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
     GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
@@ -398,7 +397,7 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
 
 const Mesh& Gl33Renderer::mesh(const ModelChoice& m) { return buffers(m).mesh; }
 
-void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuffers& mb,
+void Gl33Renderer::run(const Scene& s, const Viewport& vp, const std::vector<GlCall>& calls, MeshBuffers& mb,
                        std::optional<glm::mat4> modelview_base, const glm::mat4* projection, bool draw_model) {
     const bool obj_materials = draws_obj_materials(s);
     GLuint in_use = gpu_->program;
@@ -463,8 +462,8 @@ void Gl33Renderer::run(const Scene& s, const std::vector<GlCall>& calls, MeshBuf
                               back_faces_hidden(mb.box, t.state().modelview, t.state().projection);
             const std::vector<FacingIndices::Range>* facing = nullptr;  // and with them out, those facing away
             if (cull) {
-                facing = &mb.facing.bind(mb.mesh, mb.ordered, t.state().projection * t.state().modelview,
-                                         gpu_->viewport.width, gpu_->viewport.height);
+                facing = &mb.facing.bind(mb.mesh, mb.ordered, t.state().projection * t.state().modelview, vp.width,
+                                         vp.height);
                 glEnable(GL_CULL_FACE);
             } else {
                 glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges ? mb.edges : mb.indices);
@@ -532,12 +531,11 @@ Gl33Renderer::MeshBuffers& Gl33Renderer::begin(const Scene& s, const Viewport& v
     if (!ready()) throw std::runtime_error("the GLSL 3.30 emulator does not build: " + log_);
     MeshBuffers& mb = buffers(s.model);
     begin_view(vp, scissor_, polygon_mode_);
-    gpu_->viewport = vp;
     return mb;
 }
 
 void Gl33Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
-    run(s, screen_calls(s, vp), begin(s, vp), std::nullopt, nullptr, true);
+    run(s, vp, screen_calls(s, vp), begin(s, vp), std::nullopt, nullptr, true);
     end_view(polygon_mode_);
 }
 
@@ -551,7 +549,7 @@ void Gl33Renderer::draw_world_view(const Scene& s, const Viewport& vp, const Wor
     MeshBuffers& mb = begin(ws, vp);
     const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(vp.height, 1));
     const glm::mat4 projection = cam.projection(aspect);
-    run(ws, screen_calls(ws, vp), mb, cam.view() * glm::inverse(view_matrix(s.camera)), &projection, show_model);
+    run(ws, vp, screen_calls(ws, vp), mb, cam.view() * glm::inverse(view_matrix(s.camera)), &projection, show_model);
     fill_polygons(polygon_mode_);
     draw_overlay(world_overlay(s, screen_aspect), projection * cam.view());
     end_view(polygon_mode_);

@@ -123,8 +123,9 @@ private:
     static void delete_buffers(const MeshBuffers& b);  // a mesh's vertex array and buffers
     MeshBuffers& buffers(const ModelChoice& m);
     MeshBuffers& begin(const Scene& s, const Viewport& vp);  // the program built, a fresh raster state
-    void run(const Scene& s, const std::vector<GlCall>& calls, MeshBuffers& mb, std::optional<glm::mat4> modelview_base,
-             const glm::mat4* projection, bool draw_model);
+    // Draws `calls` (s lowered) into the viewport vp that begin() set up.
+    void run(const Scene& s, const Viewport& vp, const std::vector<GlCall>& calls, MeshBuffers& mb,
+             std::optional<glm::mat4> modelview_base, const glm::mat4* projection, bool draw_model);
     void draw_overlay(const std::vector<OverlayBatch>& batches, const glm::mat4& view_projection);
 };
 
