@@ -411,7 +411,7 @@ if (!noTests && !noLesson) {
 // ---- measurements ---------------------------------------------------------------------------
 if (measure) {
   // The CPU of every Chromium process (browser, renderer, GPU: software WebGL runs in the last),
-  // from /proc, in ms, by process type.
+  // from /proc, in ms, by process type, and two parts of the GPU process's by thread.
   const processes = () => {
     const root = String(browser.process().pid);
     const all = fs.readdirSync('/proc').filter((p) => /^\d+$/.test(p));
@@ -432,15 +432,29 @@ if (measure) {
       return m ? (m[1] === 'gpu-process' ? 'gpu' : m[1]) : 'browser';
     } catch (e) { return 'gone'; }
   };
+  const ticks = (stat) => {  // utime + stime of a /proc .../stat, in ms (10 ms ticks)
+    const f = stat.slice(stat.lastIndexOf(') ') + 2).split(' ');
+    return (Number(f[11]) + Number(f[12])) * 10;
+  };
+  // Of the GPU process, by its threads' names: software WebGL's rasteriser (SwiftShader's
+  // worker threads, "Thread<00>", ...) and the display compositor (viz).
+  const gpuThread = (name) => (/^Thread<\d+>$/.test(name) ? 'gpu rasteriser' : /^VizCompositor/.test(name) ? 'gpu compositor' : null);
   const cpu = () => {
     const by = {all: 0};
     for (const p of processes()) {
       try {
-        const f = fs.readFileSync(`/proc/${p}/stat`, 'utf8').split(') ')[1].split(' ');
-        const ms = (Number(f[11]) + Number(f[12])) * 10;  // utime + stime, in 10 ms ticks
+        const ms = ticks(fs.readFileSync(`/proc/${p}/stat`, 'utf8'));
         const k = kind(p);
         by[k] = (by[k] || 0) + ms;
         by.all += ms;
+        if (k !== 'gpu') continue;
+        for (const t of fs.readdirSync(`/proc/${p}/task`)) {
+          try {
+            const st = fs.readFileSync(`/proc/${p}/task/${t}/stat`, 'utf8');
+            const part = gpuThread(st.slice(st.indexOf('(') + 1, st.lastIndexOf(')')));
+            if (part) by[part] = (by[part] || 0) + ticks(st);
+          } catch (e) {}  // a thread that ended meanwhile
+        }
       } catch (e) {}
     }
     return by;
@@ -545,6 +559,8 @@ if (measure) {
     ['drag, ms per move', (r) => r.drag.ms_per_move.all, 1],
     ['  of which renderer', (r) => r.drag.ms_per_move.renderer || 0, 1],
     ['  of which gpu', (r) => r.drag.ms_per_move.gpu || 0, 1],
+    ['    its rasteriser', (r) => r.drag.ms_per_move['gpu rasteriser'] || 0, 1],
+    ['    its compositor', (r) => r.drag.ms_per_move['gpu compositor'] || 0, 1],
     ['  of which browser', (r) => r.drag.ms_per_move.browser || 0, 1],
     ['drag, frames per move', (r) => r.drag.frames_per_move, 2],
     ['drag, UI builds per move', (r) => r.drag.builds_per_move, 2],
