@@ -135,8 +135,9 @@ async function load(query, dir = '') {
 }
 const layout = async () => JSON.parse(await page.evaluate(() => Module.ccall('gltutor_layout_json', 'string', [], [])));
 const frames = () => page.evaluate(() => Module.ccall('gltutor_frames', 'number', [], []));
-// UI builds so far (a frame is built once, or twice when an edit came in the middle of its layout).
-const builds = () => page.evaluate(() => Module.ccall('gltutor_builds', 'number', [], []));
+// UI builds so far (a frame is built once, or twice when an edit came in the middle of its layout);
+// NaN from a build of the page that did not count them (an older --baseline).
+const builds = () => page.evaluate(() => (Module._gltutor_builds ? Module.ccall('gltutor_builds', 'number', [], []) : NaN));
 const state = async () => JSON.parse(await page.evaluate(() => Module.ccall('gltutor_state_json', 'string', [], [])));
 // Waits until the page has drawn and stopped drawing (no frame in 300 ms): the UI settled.
 async function settled() {
@@ -498,7 +499,15 @@ if (measure) {
   }
   async function measurePage(dir, query) {
     const first_frame = await load('fresh=1' + query, dir);
-    await settled();
+    // A build from before the page drew on demand (a --baseline) draws every animation frame and
+    // never settles: for it, settling is a second's wait.
+    let settle = settled;
+    if (dir) {
+      const f0 = await frames();
+      await sleep(1000);
+      if ((await frames()) - f0 > 20) settle = () => sleep(1000);
+    }
+    await settle();
     const idle_cost = await idle();
     const l = await layout();
     // The command window's empty part: below its last line of code, clear of the help line.
@@ -507,16 +516,16 @@ if (measure) {
                                         .map((s) => s.rect[1] + s.rect[3]));
     const hy = Math.min(codeBottom + 60, codeBottom + (c[1] + c[3] - codeBottom) / 2);
     const hover = await moveCost(c[0] + c[2] / 2, hy);
-    await settled();
+    await settle();
     const s = span(l, 'material.front.diffuse', 0);
     const [sx, sy] = centre(s.rect);
     await page.mouse.move(sx, sy);
-    await settled();
+    await settle();
     await page.mouse.down();
-    await settled();
+    await settle();
     const drag = await moveCost(sx, sy);
     await page.mouse.up();
-    await settled();
+    await settle();
     return {first_frame, idle: idle_cost, hover, drag};
   }
   async function measureReference(file) {
