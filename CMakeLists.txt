@@ -107,12 +107,12 @@ if(GLTUTOR_UI_SOURCES)
 endif()
 
 # ---- executables -----------------------------------------------------------------------------
-add_executable(gltutor-headless app/headless_main.cpp app/cli.cpp app/lesson_commands.cpp app/headless.cpp)
+add_executable(gltutor-headless app/headless_main.cpp app/cli.cpp app/lesson_commands.cpp app/shader_commands.cpp app/headless.cpp)
 target_link_libraries(gltutor-headless PRIVATE gltutor_core PkgConfig::OSMESA CLI11::CLI11)
 target_compile_definitions(gltutor-headless PRIVATE GLTUTOR_HEADLESS=1)
 
 file(GLOB GLTUTOR_WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/window*.cpp)
-add_executable(gltutor app/main.cpp app/cli.cpp app/lesson_commands.cpp app/glfw_keys.cpp ${GLTUTOR_WINDOW_SOURCES})
+add_executable(gltutor app/main.cpp app/cli.cpp app/lesson_commands.cpp app/shader_commands.cpp app/glfw_keys.cpp ${GLTUTOR_WINDOW_SOURCES})
 target_link_libraries(gltutor PRIVATE gltutor_core CLI11::CLI11 glfw OpenGL::GL)
 target_compile_definitions(gltutor PRIVATE GLTUTOR_HELPER_FROM_BINDIR="${GLTUTOR_HELPER_FROM_BINDIR}")
 if(GLTUTOR_HAVE_UI)
@@ -197,7 +197,7 @@ endif()
 # ---- fuzzers (clang, libFuzzer): -DGLTUTOR_FUZZ=ON in a build of their own -----------------
 option(GLTUTOR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(GLTUTOR_FUZZ)
-  foreach(target fuzz_state fuzz_obj)
+  foreach(target fuzz_state fuzz_obj fuzz_glsl)
     add_executable(${target} tests/fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE gltutor_core)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

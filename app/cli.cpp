@@ -2,6 +2,7 @@
 #include "cli.h"
 
 #include "app/lesson_commands.h"
+#include "app/shader_commands.h"
 
 #include <unistd.h>
 
@@ -69,11 +70,17 @@ Scene initial_scene(const std::string& tutor, const std::string& state_path, con
 // a student learned on one works on the others.
 struct SceneOptions {
     std::string tutor = "lightmaterial", state_path, model, view = "screen";
+    std::string vertex_shader, fragment_shader;  // files: the student's shader over the state's
     CLI::Option* tutor_option = nullptr;
 
     // Typed, not the default: the window then shows this tutor whatever the session says.
     bool tutor_named() const { return tutor_option && tutor_option->count() > 0; }
-    Scene scene() const { return initial_scene(tutor, state_path, model); }
+    Scene scene() const {
+        Scene s = initial_scene(tutor, state_path, model);
+        if (!vertex_shader.empty() || !fragment_shader.empty())
+            s.shader = shader_from_files(vertex_shader, fragment_shader, s.shader);
+        return s;
+    }
     bool world_view() const {
         if (view != "screen" && view != "world")
             throw BadInput("--view " + view + ": legal: screen, world");
@@ -90,6 +97,11 @@ void add_scene_options(CLI::App& cmd, SceneOptions& so, bool with_view) {
         ->type_name("FILE");
     cmd.add_option("--model", so.model, "A built-in model (see gltutor models) or an OBJ file")
         ->type_name("NAME|FILE.obj");
+    cmd.add_option("--vertex-shader", so.vertex_shader,
+                   "Draw with this GLSL vertex shader (the other stage: the state's, or the start it belongs with)")
+        ->type_name("FILE");
+    cmd.add_option("--fragment-shader", so.fragment_shader, "Draw with this GLSL fragment shader")
+        ->type_name("FILE");
     if (with_view)
         cmd.add_option("--view", so.view, "screen or world")
             ->type_name("VIEW")
@@ -290,6 +302,8 @@ int run_command(int argc, char** argv) {
     inspect->add_option("--at", i_at, "The pixel X,Y (origin top left)")->required();
 
     add_lesson_commands(app, lessons);  // lesson list|show, grade
+    ShaderCommands shaders;
+    add_shader_commands(app, shaders);  // shader check
 
     try {
         app.parse(argc, argv);
@@ -322,6 +336,12 @@ int run_command(int argc, char** argv) {
             std::cout << window_gl_report();
             exec_headless(argv[0], {"--headless-gl-info"});
 #endif
+        }
+        if (const auto status = run_shader_commands(shaders)) {
+#ifndef GLTUTOR_HEADLESS
+            if (*status == kRunInHeadless) exec_headless(argc, argv);
+#endif
+            return *status;
         }
         if (const auto status = run_lesson_commands(lessons)) {
 #ifndef GLTUTOR_HEADLESS
@@ -406,6 +426,8 @@ int run_command(int argc, char** argv) {
                 rq.scene = r_scene.scene();
             }
             rq.world = r_scene.world_view();
+            if (!r_scene.vertex_shader.empty()) rq.vertex_name = r_scene.vertex_shader;
+            if (!r_scene.fragment_shader.empty()) rq.fragment_name = r_scene.fragment_shader;
             if (r_pipeline != "fixed" && r_pipeline != "gl33")
                 throw BadInput("--pipeline " + r_pipeline + ": legal: fixed, gl33");
             rq.gl33 = r_pipeline == "gl33";
@@ -427,6 +449,8 @@ int run_command(int argc, char** argv) {
         if (window_scene.tutor_named()) wo.tutor = tutor_from(window_scene.tutor);
         if (!window_scene.state_path.empty()) wo.state_path = window_scene.state_path;
         if (!window_scene.model.empty()) wo.model = window_scene.model;
+        if (!window_scene.vertex_shader.empty() || !window_scene.fragment_shader.empty())
+            wo.shader = window_scene.scene().shader;
         if (!screenshot.empty()) wo.screenshot = screenshot;
         if (!save_state.empty()) wo.save_state_on_exit = save_state;
         if (!window_size.empty()) parse_size(window_size, wo.width, wo.height);

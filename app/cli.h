@@ -16,6 +16,7 @@ struct WindowOptions {
     std::optional<Tutor> tutor;  // named on the command line: it wins over the last session
     std::optional<std::string> state_path;
     std::optional<std::string> model;
+    std::optional<StudentShader> shader;  // --vertex-shader / --fragment-shader, read and checked
     bool lecture = false;
     std::optional<std::string> screenshot;
     int frames = 3;

@@ -36,6 +36,7 @@ std::optional<ui::Key> tutor_key(int key, int action, int mods) {
     case GLFW_KEY_T: return Key::T;
     case GLFW_KEY_C: return Key::C;
     case GLFW_KEY_V: return Key::V;
+    case GLFW_KEY_H: return Key::H;
     case GLFW_KEY_ESCAPE: return Key::Escape;
     case GLFW_KEY_F5: return Key::Lecture;
     case GLFW_KEY_F11: return Key::Fullscreen;

@@ -1,11 +1,14 @@
 // headless.cpp: `gltutor render` through an OSMesa context; no display needed.
 #include "headless.h"
 
+#include <algorithm>
+
 #include <GL/gl.h>
 
 #include <iostream>
 
 #include "app/cli.h"
+#include "app/shader_commands.h"
 #include "core/render/gl33.h"
 #include "core/image/image.h"
 #include "core/models/mesh.h"
@@ -50,6 +53,19 @@ int headless_render(const RenderRequest& rq) {
     } catch (const ModelError& e) {
         std::cerr << "gltutor: error: " << e.what() << "\n";
         return kExitBadInput;
+    }
+    if (rq.scene.shader.active()) {
+        // The student's code runs from here on: bounded in time and memory, and a shader that
+        // does not build is an error at its lines, not a picture drawn without it.
+        limit_student_code(10, rq.fragment_name);
+        const StudentPrograms::Drawn drawn = renderer.student_program(rq.scene.shader);
+        if (!drawn.current) {
+            for (const GlslDiagnostic& d : drawn.build->diagnostics) {
+                const std::string& name = d.stage == ShaderStage::Vertex ? rq.vertex_name : rq.fragment_name;
+                std::cerr << "gltutor: error: " << name << ":" << std::max(d.line, 1) << ": " << d.message << "\n";
+            }
+            return kExitBadInput;
+        }
     }
     const Viewport vp{0, 0, rq.width, rq.height};
     if (rq.world)

@@ -15,6 +15,8 @@ struct RenderRequest {
     bool gl33 = false;
     int width = 512, height = 512;
     std::string out;
+    // What a student shader's messages name: its file, or the state's field.
+    std::string vertex_name = "shader.vertex", fragment_name = "shader.fragment";
 };
 
 // Renders and writes the PNG atomically; returns the exit status (2 on bad input).

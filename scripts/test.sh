@@ -42,18 +42,19 @@ echo "== fuzzers"
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLTUTOR_FUZZ=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$sanitized_flags" -DCMAKE_C_FLAGS_RELWITHDEBINFO="$sanitized_flags" \
   -DGLTUTOR_TESTS=OFF -DGLTUTOR_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$jobs" --target fuzz_state fuzz_obj
+cmake --build build-fuzz -j"$jobs" --target fuzz_state fuzz_obj fuzz_glsl
 seconds=${GLTUTOR_FUZZ_SECONDS:-60}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/state" "$work/obj"
+mkdir -p "$work/state" "$work/obj" "$work/glsl"
 cp tests/fuzz/corpus/state/* "$work/state/"
 cp tests/fuzz/corpus/obj/* tests/data/bad_obj/* "$work/obj/"
+cp tests/fuzz/corpus/glsl/* "$work/glsl/"
 # A budget per input, not only crashes: one input may take 2 s and the process 1 GB (ASan's
 # quarantine included; a 60 s run peaks near 500 MB). Before the nesting limit a 16 KB state of
 # 8 000 nested brackets took 2.9 s and 290 MB here, so a regression of that kind fails as a
 # timeout or an out-of-memory, not only as a crash.
-for f in state obj; do
+for f in state obj glsl; do
   echo "-- fuzz_$f for ${seconds}s"
   build-fuzz/fuzz_$f -max_total_time="$seconds" -max_len=16384 -timeout=2 -rss_limit_mb=1024 \
     -print_final_stats=1 "$work/$f" 2>&1 |

@@ -27,6 +27,7 @@ void CommandPanel::draw(TutorApp& app) {
         static const char* keys[] = {" (m)", " (l)", " (s)"};
         if (p == Page::AllCode) return " (c)";
         if (p == Page::ShaderVersion) return " (v)";
+        if (p == Page::Shader) return " (h)";
         return app.tutor() == Tutor::LightMaterial && i < 3 ? keys[i] : "";
     };
     std::vector<std::pair<Page, std::string>> tabs;
@@ -47,10 +48,20 @@ void CommandPanel::draw(TutorApp& app) {
         ImGui::SameLine();
         ImGui::TextDisabled("|");
         ImGui::SameLine();
-        for (Page p : {Page::AllCode, Page::ShaderVersion}) tabs.emplace_back(p, std::string(page_title(p)) + tab_key(p, 0));
+        for (Page p : {Page::AllCode, Page::ShaderVersion, Page::Shader}) tabs.emplace_back(p, std::string(page_title(p)) + tab_key(p, 0));
     }
     draw_page_tabs(app, tabs);
     const float help_h = 2 * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
+    if (ts.page == Page::Shader) {
+        // The student's GLSL: an editor, not printed code (ui/shader/shader_page.h).
+        ImGui::BeginChild("##shader_page", ImVec2(0, -help_h), false, ImGuiWindowFlags_NoScrollbar);
+        shown_ = {};
+        ShaderPageContext ctx{ts.editor,
+                              [&app](const StudentShader& sh) { return app.renderer().student_program(sh); },
+                              app.code_style(layout.code_scale), ImGui::GetTime()};
+        ts.shader_page.draw(ctx);
+        ImGui::EndChild();
+    } else {
     ImGui::BeginChild("##code", ImVec2(0, -help_h), false, ImGuiWindowFlags_HorizontalScrollbar);
     shown_ = page_code(ts.scene(), ts.page, app.screen_viewport(), {ts.light, ts.lecture_lines});
     float scale = layout.code_scale;
@@ -67,6 +78,7 @@ void CommandPanel::draw(TutorApp& app) {
                   std::string(tutor_name(app.tutor())) + "/" + page_key(ts.page) + "/light" +
                       std::to_string(ts.light) + (ts.lecture_lines ? "/lecture" : ""));
     ImGui::EndChild();
+    }
     ImGui::Separator();
     ImGui::PushTextWrapPos(0);
     const CodePalette pal = code_palette(lecture);

@@ -64,7 +64,7 @@ void MenuBar::draw(TutorApp& app) {
              for (Page p : tutor_pages(app.tutor())) {
                  const char* shortcut = p == Page::Material ? "m" : p == Page::LightModel ? "l"
                                       : p == Page::Spotlight ? "s" : p == Page::AllCode ? "c"
-                                      : p == Page::ShaderVersion ? "v" : nullptr;
+                                      : p == Page::ShaderVersion ? "v" : p == Page::Shader ? "h" : nullptr;
                  if (ImGui::MenuItem(page_title(p), shortcut, ts.page == p)) app.set_page(p);
              }
          }},

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "core/render/gl33.h"
+#include "core/shader/shader_starts.h"
 
 namespace gt::ui {
 
@@ -17,11 +18,12 @@ const char* page_title(Page p) {
     case Page::Position: return "Light position";
     case Page::AllCode: return "All code";
     case Page::ShaderVersion: return "Shader version";
+    case Page::Shader: return "Shader";
     }
     return "";
 }
 
-bool is_whole_program(Page p) { return p == Page::AllCode || p == Page::ShaderVersion; }
+bool is_whole_program(Page p) { return p == Page::AllCode || p == Page::ShaderVersion || p == Page::Shader; }
 
 const char* page_key(Page p) {
     switch (p) {
@@ -31,13 +33,14 @@ const char* page_key(Page p) {
     case Page::Position: return "position";
     case Page::AllCode: return "all_code";
     case Page::ShaderVersion: return "shader_version";
+    case Page::Shader: return "shader";
     }
     return "";
 }
 
 bool parse_page_key(const std::string& key, Page& out) {
     for (Page p : {Page::Material, Page::LightModel, Page::Spotlight, Page::Position, Page::AllCode,
-                   Page::ShaderVersion})
+                   Page::ShaderVersion, Page::Shader})
         if (key == page_key(p)) {
             out = p;
             return true;
@@ -47,8 +50,8 @@ bool parse_page_key(const std::string& key, Page& out) {
 
 std::vector<Page> tutor_pages(Tutor t) {
     if (t == Tutor::LightMaterial)
-        return {Page::Material, Page::LightModel, Page::Spotlight, Page::AllCode, Page::ShaderVersion};
-    return {Page::Position, Page::AllCode, Page::ShaderVersion};
+        return {Page::Material, Page::LightModel, Page::Spotlight, Page::AllCode, Page::ShaderVersion, Page::Shader};
+    return {Page::Position, Page::AllCode, Page::ShaderVersion, Page::Shader};
 }
 
 void append_code(CodeText& dst, const CodeText& src, const char* separator) {
@@ -189,6 +192,14 @@ CodeText page_code(const Scene& s, Page page, const Viewport& screen_view, const
     // with two decimals.
     if (page == Page::AllCode) return print_code(all);
     if (page == Page::ShaderVersion) return shader_version_code(all);
+    if (page == Page::Shader) {
+        // The page is an editor (ui/shader/shader_page.h), not printed code: its text is given
+        // only so that the layout makes room for it as for the whole program.
+        CodeText code;
+        code.text = s.shader.active() ? s.shader.fragment : shader_start(ShaderStart::LecturePhong).fragment;
+        code.line_call.assign(static_cast<size_t>(std::count(code.text.begin(), code.text.end(), '\n')) + 1, -1);
+        return code;
+    }
     const PrintOptions po = page_print_options();
     if (page == Page::Position) {
         // The viewing transform and the light position, in the order they execute: the lesson
@@ -217,7 +228,8 @@ CodeText page_code(const Scene& s, Page page, const Viewport& screen_view, const
         break;
     case Page::Position:
     case Page::AllCode:
-    case Page::ShaderVersion: break;
+    case Page::ShaderVersion:
+    case Page::Shader: break;
     }
     append_code(code, print_code(own, po));
     if (opt.lecture_lines) append_code(code, lecture_code(all, opt.light));

@@ -22,6 +22,7 @@ enum class Page {
     Position,    // lightposition: light position and gluLookAt, in the order they run
     AllCode,     // both tutors: the whole program the screen view runs, as the snippet export
     ShaderVersion,  // both tutors: the same program in OpenGL 3.3 core and GLSL 3.30 (core/render/gl33.h)
+    Shader,         // both tutors: the student's own GLSL (ui/shader/shader_page.h)
 };
 // The pages that show the whole program (scaled to fit rather than measured for the layout).
 bool is_whole_program(Page p);

@@ -64,8 +64,9 @@ void Shortcuts::key(TutorApp& app, Key k) {
     case Key::Undo: app.undo(false); break;
     case Key::Redo: app.undo(true); break;
     case Key::C:
-    case Key::V: {
-        const Page whole = k == Key::C ? Page::AllCode : Page::ShaderVersion;
+    case Key::V:
+    case Key::H: {
+        const Page whole = k == Key::C ? Page::AllCode : k == Key::V ? Page::ShaderVersion : Page::Shader;
         if (ts.page == whole)
             app.set_page(is_whole_program(ts.page_before_all_code) ? tutor_pages(app.tutor()).front()
                                                                    : ts.page_before_all_code);
@@ -105,6 +106,7 @@ void Shortcuts::window() {
         {"drag / wheel in the world view", "orbit / zoom"},
         {"m  l  s  c", "lightmaterial pages: material, light model, spotlight, all code"},
         {"v", "the shader version: the same code in OpenGL 3.3 core and GLSL, line by line"},
+        {"h", "the Shader page: write your own GLSL (Ctrl+Enter: compile now)"},
         {"s  (lightposition)", "swap gluLookAt and glLightfv: the light moves with the eye"},
         {"m  (lightposition)", "the model in the world view on or off"},
         {"t", "the other tutor"},

@@ -11,6 +11,7 @@ enum class Key {
     M, L, S, R, T, Escape, Lecture /* F5 */, Fullscreen /* F11 */, Undo, Redo,
     C,              // the "All code" page, and back
     V,              // the "Shader version" page, and back
+    H,              // the "Shader" page (the student's GLSL), and back
     ResetAll,       // Shift+R: the whole tutor, not just the page
     SaveSession,    // Ctrl+S
     OpenFile,       // Ctrl+O: a session, or one tutor's state file

@@ -127,6 +127,7 @@ void TutorApp::apply_fonts_if_needed() {
 void TutorApp::set_page(Page p) {
     TutorState& ts = active();
     if (ts.page == p) return;
+    if (ts.page == Page::Shader) ts.shader_page.commit(ts.editor);  // what was typed is kept
     if (is_whole_program(p) && !is_whole_program(ts.page)) ts.page_before_all_code = ts.page;
     command_.cancel(ts.editor);  // the number being dragged is not on the new page
     ts.page = p;
@@ -155,6 +156,10 @@ void TutorApp::reset_page() {
     TutorState& ts = active();
     command_.cancel(ts.editor);
     ts.editor.end();
+    if (ts.page == Page::Shader) {
+        ts.shader_page.reset(ts.editor);  // the start chosen last
+        return;
+    }
     // The numbers printed on the page, now or at the start (a light that is off shows fewer).
     std::set<std::pair<std::string, int>> shown;
     for (const Scene* s : {&ts.scene(), static_cast<const Scene*>(&ts.initial)})
@@ -368,6 +373,12 @@ void TutorApp::draw_views_only(int fb_width, int fb_height) {
 
 void TutorApp::build_ui() {
     command_.apply_drag_motion(active().editor);  // before anything shows the value
+    // A student's shader that does not build: the last of theirs that did draws instead.
+    if (const StudentShader& sh = active().scene().shader; sh.active()) {
+        const StudentPrograms::Drawn drawn = renderer().student_program(sh);
+        active().shader_page.observe(sh, drawn.current);
+        renderer().set_student_fallback(active().shader_page.last_good());
+    }
     {
         PanelContext pc = panel_context();
         lecture_panel_.update(pc, ImGui::GetIO().DeltaTime);  // the orbit's step, before the code is printed

@@ -36,6 +36,7 @@
 #include "ui/lessons/lesson_panel.h"
 #include "ui/menu_bar.h"
 #include "ui/pages.h"
+#include "ui/shader/shader_page.h"
 #include "ui/shortcuts.h"
 #include "ui/theme.h"
 #include "ui/tutor_views.h"
@@ -91,6 +92,7 @@ struct TutorState {
     int light = 0;                // the light the pages show and edit (GL_LIGHT0 + light)
     bool lecture_lines = false;   // the pages print the lecture's lines too (once used, kept)
     std::string last_good_model;  // the model to fall back to when a new one fails to load
+    ShaderPage shader_page;        // the student's GLSL being typed, its tab and mode
     CodeSize code_extent{};        // the largest code of its pages so far, at code scale 1
     float code_extent_font_px = 0; //   measured in this font size
 };
@@ -138,7 +140,9 @@ public:
     Requests& requests() { return requests_; }
     // Timed animation (a changed line's highlight fading, an orbiting light): the platform
     // draws frames paced to the display's refresh while this is true.
-    bool animating() const { return command_.highlighting() || lecture_panel_.animating(); }
+    bool animating() const {
+        return command_.highlighting() || lecture_panel_.animating() || active().shader_page.pending();
+    }
     // The UI has not settled yet without further input: a window is still appearing (ImGui
     // measures it unseen first), a pixel is to be read back for the inspector, a file is to be
     // loaded or a PNG written. The platform builds another frame.

@@ -90,15 +90,21 @@ void model_rotation(Builder& b, const Scene& s) {
     }
 }
 
-// The model drawn once, by fixed function or by the Phong program.
-void draw_with(Builder& b, const Scene& s, bool phong) {
-    if (phong) {
-        b.add(GlFn::UseProgram).v[0] = 1;
-        // GLSL 1.20 has no built-in for these three switches: the program takes them as uniforms.
+// Who draws the model: fixed function, gltutor's per-pixel Phong program, or the student's own
+// (GlCall::v[0] of UseProgram: 0, 1, 2).
+enum class Program { Fixed = 0, Phong = 1, Student = 2 };
+
+// The model drawn once, by fixed function or by a program.
+void draw_with(Builder& b, const Scene& s, Program program) {
+    if (program != Program::Fixed) {
+        b.add(GlFn::UseProgram).v[0] = static_cast<float>(program);
+        // GLSL 1.20 has no built-in for these three switches: the program takes them as uniforms
+        // (a student's program that declares none of them ignores them).
         auto uni = [&](const char* name, float v, const char* path) {
             GlCall& c = b.add(GlFn::Uniform1i);
             c.n = 1;
             c.v[0] = v;
+            c.v[1] = static_cast<float>(program);
             c.array_name = name;
             c.param_path = path;
         };
@@ -109,12 +115,15 @@ void draw_with(Builder& b, const Scene& s, bool phong) {
         uni("lights_enabled", static_cast<float>(mask), "");
     }
     b.add(GlFn::DrawModel);
-    if (phong) b.add(GlFn::UseProgram).v[0] = 0;
+    if (program != Program::Fixed) b.add(GlFn::UseProgram).v[0] = 0;
 }
 
 void draw_shaded(Builder& b, const Scene& s, const LowerOptions& opt) {
+    // A student's shader draws the model whatever `shading` says, but in the split view, whose
+    // left half stays GL's own (Gouraud) beside it.
+    const Program per_pixel = s.shader.active() ? Program::Student : Program::Phong;
     if (s.shading != Shading::Split) {
-        draw_with(b, s, s.shading == Shading::Phong);
+        draw_with(b, s, s.shader.active() || s.shading == Shading::Phong ? per_pixel : Program::Fixed);
         return;
     }
     // Left half fixed-function Gouraud, right half per-pixel Phong, on the same viewport.
@@ -127,9 +136,9 @@ void draw_shaded(Builder& b, const Scene& s, const LowerOptions& opt) {
     };
     b.add(GlFn::Enable, GL_SCISSOR_TEST);
     scissor(opt.viewport_x, half);
-    draw_with(b, s, false);
+    draw_with(b, s, Program::Fixed);
     scissor(opt.viewport_x + half, opt.viewport_width - half);
-    draw_with(b, s, true);
+    draw_with(b, s, per_pixel);
     scissor(opt.viewport_x, opt.viewport_width);
 }
 

@@ -37,8 +37,8 @@ enum class GlFn : uint8_t {
     PolygonOffset,  // v0 factor, v1 units
     Color3f,        // v0..2 (unlit drawing: the wireframe overlay)
     DrawModel,      // draw_model(): the model's triangles (a display list of vertex arrays)
-    UseProgram,     // v0 != 0: the per-pixel Phong program; 0: fixed function
-    Uniform1i,      // array_name = uniform name, v0 = value (Phong program's switches)
+    UseProgram,     // v0: 0 fixed function, 1 the per-pixel Phong program, 2 the student's
+    Uniform1i,      // array_name = uniform name, v0 = value, v1 = which program (as UseProgram)
     Scissor,        // v0..3 = x, y, width, height (the Gouraud | Phong split)
 };
 

@@ -40,6 +40,11 @@ std::string format_float(float v, bool round_trip, int decimals) {
 
 namespace {
 
+// The C name of the program a UseProgram call's v[0] (or a Uniform1i's v[1]) names.
+const char* program_name(float which) {
+    return which == 2 ? "student_program" : which != 0 ? "phong_program" : "0";
+}
+
 struct Out {
     const PrintOptions& opt;
     CodeText code;
@@ -251,9 +256,9 @@ void print_call(Out& o, const std::vector<GlCall>& calls, size_t i) {
         o.put(");\n");
         break;
     case GlFn::DrawModel: o.put("draw_model();\n"); break;
-    case GlFn::UseProgram: o.put(c.v[0] != 0 ? "glUseProgram(phong_program);\n" : "glUseProgram(0);\n"); break;
+    case GlFn::UseProgram: o.put(std::string("glUseProgram(") + program_name(c.v[0]) + ");\n"); break;
     case GlFn::Uniform1i:
-        o.put("glUniform1i(glGetUniformLocation(phong_program, \"" + c.array_name + "\"), ");
+        o.put(std::string("glUniform1i(glGetUniformLocation(") + program_name(c.v[1]) + ", \"" + c.array_name + "\"), ");
         if (c.param_path.empty())
             o.put(std::to_string(static_cast<int>(c.v[0])));
         else

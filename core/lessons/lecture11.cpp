@@ -10,9 +10,13 @@
 // with the target's values and fails at its start.
 #include "core/lessons/builtin_lessons.h"
 
+#include <string>
+
 namespace gt {
 
-const char* lecture11_json() {
+namespace {
+
+const char* lecture11_base_json() {
     return R"json({
   "gltutor_lesson": 1,
   "title": "Lecture 11: OpenGL lighting",
@@ -227,7 +231,7 @@ const char* lecture11_json() {
     },
     {
       "title": "Shaders",
-      "text": "Everything so far, fixed function did for you. Since OpenGL 3.1 core there is no fixed function: you write the equation yourself, in GLSL. Press v for the Shader version: the same program as OpenGL 3.3 core code, every fixed-function call shown above the code that replaces it, the numbers still draggable, and below it the GLSL that evaluates emission, ambient, diffuse and specular from uniforms named after the arrays you dragged.\n\nHere the left half is Gouraud (per vertex) and the right half per-pixel Phong, on the same coarse teapot.",
+      "text": "Everything so far, fixed function did for you. Since OpenGL 3.1 core there is no fixed function: you write the equation yourself, in GLSL. Press v for the Shader version: the same program as OpenGL 3.3 core code, every fixed-function call shown above the code that replaces it, the numbers still draggable, and below it the GLSL that evaluates emission, ambient, diffuse and specular from uniforms named after the arrays you dragged.\n\nHere the left half is Gouraud (per vertex) and the right half per-pixel Phong, on the same coarse teapot. The next steps hand you the shader itself, on the Shader page (h): you write the equation, and gltutor compares your picture with GL's.",
       "state": {
         "model": { "name": "teapot", "tessellation": 6 }, "rotation": [15, -25, 0], "shading": "split",
         "lights": [ { "position": [0, 1, 3, 1] } ],
@@ -236,6 +240,18 @@ const char* lecture11_json() {
     }
   ]
 })json";
+}
+
+}  // namespace
+
+const char* lecture11_json() {
+    // The shader exercises (lecture11_shaders.cpp) follow "Shaders", the last step above.
+    static const std::string text = [] {
+        std::string base = lecture11_base_json();
+        const size_t end = base.rfind("\n  ]\n}");
+        return base.substr(0, end) + lecture11_shader_steps() + base.substr(end);
+    }();
+    return text.c_str();
 }
 
 }  // namespace gt

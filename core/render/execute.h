@@ -25,6 +25,8 @@ struct ExecuteOptions {
     std::function<void()> draw_model;
     // The per-pixel Phong program (0: not available, so its calls fall back to fixed function).
     unsigned phong_program = 0;
+    // The student's program (core/shader/student_program.h); 0 likewise.
+    unsigned student_program = 0;
 };
 
 void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt = {});

@@ -13,6 +13,9 @@ namespace gt {
 
 void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt) {
     GLenum matrix_mode = GL_MODELVIEW;
+    auto program_for = [&](float which) {
+        return which == 2 ? opt.student_program : which != 0 ? opt.phong_program : 0u;
+    };
     for (const GlCall& c : calls) {
         if (opt.skip_projection && c.section == GlSection::Projection) continue;
         if (opt.skip_setup && c.section == GlSection::Setup) continue;
@@ -60,13 +63,15 @@ void execute(const std::vector<GlCall>& calls, const ExecuteOptions& opt) {
         case GlFn::DrawModel:
             if (opt.draw_model) opt.draw_model();
             break;
-        case GlFn::UseProgram:
-            if (opt.phong_program) glUseProgram(c.v[0] != 0 ? opt.phong_program : 0);
+        case GlFn::UseProgram: {
+            // A program that is not available (0) leaves the model to fixed function.
+            const unsigned p = program_for(c.v[0]);
+            if (p || c.v[0] == 0) glUseProgram(p);
             break;
+        }
         case GlFn::Uniform1i:
-            if (opt.phong_program)
-                glUniform1i(glGetUniformLocation(opt.phong_program, c.array_name.c_str()),
-                            static_cast<GLint>(c.v[0]));
+            if (const unsigned p = program_for(c.v[1]))
+                glUniform1i(glGetUniformLocation(p, c.array_name.c_str()), static_cast<GLint>(c.v[0]));
             break;
         case GlFn::Scissor:
             glScissor(static_cast<GLint>(c.v[0]), static_cast<GLint>(c.v[1]),

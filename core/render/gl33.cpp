@@ -595,3 +595,18 @@ void Gl33Renderer::draw_overlay(const std::vector<OverlayBatch>& batches, const 
 }
 
 }  // namespace gt
+
+namespace gt {
+
+StudentPrograms::Drawn Gl33Renderer::student_program(const StudentShader& shader) {
+    static StudentBuild not_here = [] {
+        StudentBuild b;
+        b.diagnostics.push_back({ShaderStage::Fragment, 0,
+                                 "this renderer does not draw a student's shader yet: the per-pixel program draws instead"});
+        return b;
+    }();
+    (void)shader;
+    return {0, false, &not_here};
+}
+
+}  // namespace gt

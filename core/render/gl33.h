@@ -27,6 +27,7 @@
 #include "core/code/gl_calls.h"
 #include "core/models/mesh.h"
 #include "core/render/views.h"
+#include "core/shader/student_program.h"
 #include "core/state/scene.h"
 
 namespace gt {
@@ -103,6 +104,11 @@ public:
     std::string phong_fragment_source() const { return fs_; }
     // Changes whenever the program or cached geometry change, as Renderer::generation().
     unsigned generation() const { return generation_; }
+
+    // As Renderer::student_program. The page does not draw a student's shader yet: the model is
+    // drawn by the per-pixel program instead, and the build says so.
+    StudentPrograms::Drawn student_program(const StudentShader& shader);
+    void set_student_fallback(const StudentShader&) {}
 
     // As Renderer::set_scissor: while set, a view draws only inside this rectangle.
     void set_scissor(const std::optional<Viewport>& r) { scissor_ = r; }

@@ -42,7 +42,10 @@ void Renderer::clear_cache() {
     if (phong_program_) glDeleteProgram(phong_program_);
     phong_program_ = 0;
     phong_tried_ = false;
+    student_.clear();
 }
+
+StudentPrograms::Drawn Renderer::student_program(const StudentShader& shader) { return student_.get(shader); }
 
 unsigned Renderer::phong_program() {
     if (!phong_tried_) {
@@ -133,6 +136,7 @@ void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
     const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
     eo.draw_model = [list] { glCallList(list); };
     if (s.shading != Shading::FixedFunction) eo.phong_program = phong_program();
+    if (s.shader.active()) eo.student_program = student_program(s.shader).program;
     execute(screen_calls(s, vp), eo);
     glUseProgram(0);
     end_viewport();
@@ -181,6 +185,7 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
     if (show_model) eo.draw_model = [list] { glCallList(list); };
     if (ws.shading == Shading::Phong) eo.phong_program = phong_program();
+    if (ws.shader.active()) eo.student_program = student_program(ws.shader).program;
     execute(screen_calls(ws, vp), eo);
     glUseProgram(0);
 

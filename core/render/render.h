@@ -14,6 +14,7 @@
 #include "core/state/scene.h"
 #include "core/render/mesh_cache.h"
 #include "core/render/views.h"
+#include "core/shader/student_program.h"
 
 namespace gt {
 
@@ -46,7 +47,7 @@ public:
     void clear_cache();
     // Changes whenever the programs or cached geometry change (new shader sources, a cleared
     // cache): pictures drawn under another generation may differ.
-    unsigned generation() const { return generation_; }
+    unsigned generation() const { return generation_ + student_.generation(); }
 
     // The per-pixel Phong program, built on first use. 0 when it failed to compile or link:
     // Phong calls then fall back to fixed function and phong_log() says why.
@@ -57,12 +58,19 @@ public:
     std::string phong_vertex_source() const { return phong_vs_; }
     std::string phong_fragment_source() const { return phong_fs_; }
 
+    // The student's program for this shader (the scene's `shader`), built when its source
+    // changes; while it does not build, the last one that did draws (StudentPrograms).
+    StudentPrograms::Drawn student_program(const StudentShader& shader);
+    // What draws in place of a student's shader that does not build (StudentPrograms).
+    void set_student_fallback(const StudentShader& instead) { student_.set_fallback(instead); }
+
     // The command list the screen view executes for this viewport (what the echo shows).
     static std::vector<GlCall> screen_calls(const Scene& s, const Viewport& vp);
 
 private:
     unsigned phong_program_ = 0;
     unsigned generation_ = 0;
+    StudentPrograms student_;
     bool phong_tried_ = false;
     std::optional<Viewport> scissor_;
     std::string phong_log_;

@@ -211,6 +211,20 @@ std::vector<ParamDesc> build_table() {
         p.kind = ParamKind::String;
         p.help = "The model drawn: a model's name (gltutor models) or a path to a .obj file.";
         p.text = [](Scene& s) { return &s.model.name; };
+        p.text_legal = "a model name or a path to a .obj file";
+        t.push_back(std::move(p));
+    }
+    // A student's program (core/shader/): the whole source of one stage is one value, free or
+    // locked as a whole in an exercise.
+    for (const bool vertex : {true, false}) {
+        ParamDesc p;
+        p.path = vertex ? "shader.vertex" : "shader.fragment";
+        p.kind = ParamKind::String;
+        p.help = vertex ? "The student's vertex shader (GLSL): where each vertex goes and what it passes on."
+                        : "The student's fragment shader (GLSL): the colour of each pixel.";
+        p.text = vertex ? +[](Scene& s) { return &s.shader.vertex; } : +[](Scene& s) { return &s.shader.fragment; };
+        p.text_legal = "GLSL source of at most 65536 bytes: no #version (GLSL 1.10), #version 110, 120 or 330";
+        p.optional_text = true;
         t.push_back(std::move(p));
     }
     {
@@ -239,7 +253,7 @@ std::vector<ParamDesc> build_table() {
 std::string ParamDesc::range_text() const {
     switch (kind) {
     case ParamKind::Bool: return "true or false";
-    case ParamKind::String: return "a model name or a path to a .obj file";
+    case ParamKind::String: return text_legal;
     case ParamKind::Choice: {
         std::string r = "one of ";
         for (size_t i = 0; i < choices.size(); ++i) r += (i ? ", " : "") + choices[i];

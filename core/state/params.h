@@ -35,6 +35,10 @@ struct ParamDesc {
     bool cutoff_special = false;           // spot cutoff: [0, 90] or exactly 180
     std::vector<std::string> choices;      // Choice: legal names, index = stored value
     int light = -1;                        // which light this belongs to, or -1
+    // String rows: what is legal, in words; optional_text: may be empty (a student shader's
+    // stage), and is then left out of the state file.
+    std::string text_legal;
+    bool optional_text = false;
 
     // Accessors: exactly one is set, matching kind.
     std::function<float*(Scene&)> floats;

@@ -93,6 +93,17 @@ struct ModelChoice {
     bool operator==(const ModelChoice&) const = default;
 };
 
+// A student's GLSL program (README: Student shaders). Empty: the model is drawn as `shading`
+// says. Set: the screen view (and the world view's model) is drawn with this program, which in
+// the lecture's dialect reads the very lighting state the command window shows. Checked, bounded
+// and compiled by core/shader/; here it is only text.
+struct StudentShader {
+    std::string vertex;
+    std::string fragment;
+    bool active() const { return !vertex.empty() || !fragment.empty(); }
+    bool operator==(const StudentShader&) const = default;
+};
+
 enum class Tutor { LightMaterial, LightPosition };
 
 struct Scene {
@@ -112,6 +123,7 @@ struct Scene {
     Terms terms{};
     bool normalize = false;        // glEnable(GL_NORMALIZE)
     Vec3 model_scale{1, 1, 1};     // glScalef on the model: non-unit normals without GL_NORMALIZE
+    StudentShader shader{};        // a student's program; inactive by default
     bool operator==(const Scene&) const = default;
 };
 

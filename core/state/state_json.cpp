@@ -23,6 +23,8 @@
 #include "core/state/json_document.h"
 #include "core/state/state_json_parts.h"
 #include "core/state/params.h"
+#include "core/shader/glsl_source.h"
+#include "core/shader/shader_starts.h"
 #include "core/image/image.h"
 #include "core/code/printer.h"
 
@@ -316,7 +318,7 @@ void apply_leaf(Scene& s, const ParamDesc& p, const json& v, const Located& loc)
         loc.fail(path, describe(v) + " is not allowed; legal: " + p.range_text());
     }
     case ParamKind::String:
-        if (!v.is_string() || v.get<std::string>().empty())
+        if (!v.is_string() || (v.get<std::string>().empty() && !p.optional_text))
             loc.fail(path, "expected a non-empty string, got " + describe(v) + "; legal: " + p.range_text());
         *p.text(s) = v.get<std::string>();
         return;
@@ -346,7 +348,17 @@ void apply_node(Scene& s, const json& node, const std::string& path, const Locat
         apply_node(s, it.value(), path.empty() ? it.key() : path + "." + it.key(), loc, containers);
 }
 
-void validate_scene(const Scene& s, const Located& loc) {
+void validate_scene(Scene& s, const Located& loc) {
+    // A student's shader is hostile text: refused here, before any driver sees it, with the
+    // stage's line ("field shader.fragment: line 3: #extension is not allowed ...").
+    for (const ShaderStage stage : {ShaderStage::Vertex, ShaderStage::Fragment}) {
+        const std::string& src = stage == ShaderStage::Vertex ? s.shader.vertex : s.shader.fragment;
+        if (src.empty()) continue;
+        if (auto d = check_glsl(src, stage))
+            loc.fail(std::string("shader.") + stage_name(stage),
+                     (d->line > 0 ? "line " + std::to_string(d->line) + ": " : std::string()) + d->message);
+    }
+    complete_student_shader(s.shader);
     if (s.camera.znear >= s.camera.zfar)
         loc.fail("camera.far", "must be greater than camera.near (" + json_number(s.camera.znear) + ")");
     if (s.camera.eye == s.camera.center)
@@ -374,7 +386,10 @@ std::string scene_to_json(const Scene& scene) {
         case ParamKind::Bool: v = *p.flag(s); break;
         case ParamKind::Int: v = p.get_int(s); break;
         case ParamKind::Choice: v = p.choices[static_cast<size_t>(p.get_int(s))]; break;
-        case ParamKind::String: v = *p.text(s); break;
+        case ParamKind::String:
+            if (p.optional_text && p.text(s)->empty()) continue;  // no student shader: no field
+            v = *p.text(s);
+            break;
         }
         set_at_path(root, p.path, std::move(v));
     }

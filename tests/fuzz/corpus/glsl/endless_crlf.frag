@@ -1,0 +1,5 @@
+void main() {
+    for (;;) {}
+    while (true) {}
+    gl_FragColor = vec4(1.0);
+}
