@@ -29,6 +29,19 @@ int render_gl33(const RenderRequest& rq) {
         std::cerr << "gltutor: error: the GLSL 3.30 emulator does not build here:\n" << renderer.log();
         return 1;
     }
+    if (rq.scene.shader.active()) {
+        // As headless_render: the student's code bounded, and a shader that does not build an
+        // error at its lines (the translation's lines mapped back: the same as the desktop's).
+        limit_student_code(10, rq.fragment_name);
+        const StudentPrograms::Drawn drawn = renderer.student_program(rq.scene.shader);
+        if (!drawn.current) {
+            for (const GlslDiagnostic& d : drawn.build->diagnostics) {
+                const std::string& name = d.stage == ShaderStage::Vertex ? rq.vertex_name : rq.fragment_name;
+                std::cerr << "gltutor: error: " << name << ":" << std::max(d.line, 1) << ": " << d.message << "\n";
+            }
+            return kExitBadInput;
+        }
+    }
     try {
         renderer.draw_screen_view(rq.scene, {0, 0, rq.width, rq.height});
     } catch (const ModelError& e) {

@@ -23,6 +23,7 @@
 #include <emscripten/html5.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -449,6 +450,19 @@ EMSCRIPTEN_KEEPALIVE const char* gltutor_present() {
 
 // The page is being hidden or closed: keep the session now.
 EMSCRIPTEN_KEEPALIVE void gltutor_page_hidden() { gt::keep_session(true); }
+
+// What the page's renderer makes of a student's shader, as the Shader page builds it: whether
+// it built, and each diagnostic at the student's own line (the page's test holds them to the
+// desktop's), as JSON: {"built": true|false, "diagnostics": [{"stage", "line", "message"}]}.
+EMSCRIPTEN_KEEPALIVE const char* gltutor_shader_build(const char* vertex, const char* fragment) {
+    const gt::StudentPrograms::Drawn d = gt::page().app->renderer().student_program({vertex, fragment});
+    nlohmann::json j{{"built", d.current}, {"diagnostics", nlohmann::json::array()}};
+    if (d.build)
+        for (const gt::GlslDiagnostic& g : d.build->diagnostics)
+            j["diagnostics"].push_back({{"stage", gt::stage_name(g.stage)}, {"line", g.line}, {"message", g.message}});
+    gt::page().layout = j.dump();
+    return gt::page().layout.c_str();
+}
 
 }  // extern "C"
 

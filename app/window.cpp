@@ -179,6 +179,7 @@ int run_window(const WindowOptions& opt) {
     }
     for (const std::string& n : notes) ao.startup_note += (ao.startup_note.empty() ? "" : " ") + n;
     ao.model = opt.model;
+    ao.shader = opt.shader;
     ao.lecture = opt.lecture;
     if (opt.lesson) ao.lesson = LessonOpen{load_lesson(*opt.lesson), opt.lesson_step};
 

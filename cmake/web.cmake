@@ -30,7 +30,8 @@ set(GLTUTOR_WEB_FONT_DIR "/usr/share/fonts/truetype/dejavu" CACHE PATH "DejaVu f
 set(web_flags -fexceptions)
 add_compile_options(${web_flags})
 add_compile_definitions(GLTUTOR_FONT="/fonts/DejaVuSansMono.ttf" IMGUI_IMPL_OPENGL_ES3)
-include_directories(${PROJECT_SOURCE_DIR} ${GLTUTOR_IMGUI_SOURCE_DIR})
+# misc/cpp: imgui_stdlib.h, the std::string InputText the Shader page edits the student's GLSL with.
+include_directories(${PROJECT_SOURCE_DIR} ${GLTUTOR_IMGUI_SOURCE_DIR} ${GLTUTOR_IMGUI_SOURCE_DIR}/misc/cpp)
 include_directories(SYSTEM ${host_include})
 
 add_library(web_imgui STATIC
@@ -38,6 +39,7 @@ add_library(web_imgui STATIC
   ${GLTUTOR_IMGUI_SOURCE_DIR}/imgui_draw.cpp
   ${GLTUTOR_IMGUI_SOURCE_DIR}/imgui_tables.cpp
   ${GLTUTOR_IMGUI_SOURCE_DIR}/imgui_widgets.cpp
+  ${GLTUTOR_IMGUI_SOURCE_DIR}/misc/cpp/imgui_stdlib.cpp
   ${GLTUTOR_IMGUI_SOURCE_DIR}/backends/imgui_impl_glfw.cpp
   ${GLTUTOR_IMGUI_SOURCE_DIR}/backends/imgui_impl_opengl3.cpp)
 target_compile_options(web_imgui PRIVATE -w)  # not ours to warn about

@@ -274,7 +274,7 @@ TEST(CliConventions, ManPageListsEverySubcommandThatHelpLists) {
     ASSERT_EQ(help.status, 0) << help.err;
     const std::vector<std::string> listed = help_subcommands(help.out);
     ASSERT_EQ(listed,
-              (std::vector<std::string>{"render", "state", "models", "export", "sweep", "inspect", "lesson", "grade"}))
+              (std::vector<std::string>{"render", "state", "models", "export", "sweep", "inspect", "lesson", "grade", "shader"}))
         << help.out;
 
     const std::string page_path = std::string(GLTUTOR_BINARY_DIR) + "/gltutor.1";

@@ -41,7 +41,7 @@ std::string write_answers(const std::string& name, const Lesson& l, int solved, 
 TEST(LessonCli, ListAndShow) {
     const auto list = run(gltutor() + " lesson list");
     ASSERT_EQ(list.status, 0) << list.err;
-    EXPECT_EQ(list.out.rfind("lecture11\t20 steps, 14 exercises\tLecture 11: OpenGL lighting\n", 0), 0u) << list.out;
+    EXPECT_EQ(list.out.rfind("lecture11\t23 steps, 17 exercises\tLecture 11: OpenGL lighting\n", 0), 0u) << list.out;
 
     const auto show = run(gltutor() + " lesson show lecture11");
     ASSERT_EQ(show.status, 0) << show.err;
@@ -51,7 +51,7 @@ TEST(LessonCli, ListAndShow) {
     const auto js = run(gltutor() + " lesson show lecture11 --format json");
     ASSERT_EQ(js.status, 0) << js.err;
     const auto j = nlohmann::json::parse(js.out);
-    EXPECT_EQ(j["exercises"], 14);
+    EXPECT_EQ(j["exercises"], 17);
     EXPECT_EQ(j["steps"][2]["free"][0], "shade_model");
     EXPECT_EQ(j["steps"][2]["exercise"], true);
 
@@ -62,7 +62,7 @@ TEST(LessonCli, ListAndShow) {
     write_text(copy, source.out);
     const auto again = run(gltutor() + " lesson show " + copy);
     ASSERT_EQ(again.status, 0) << again.err;
-    EXPECT_NE(again.out.find("20 steps, 14 exercises"), std::string::npos);
+    EXPECT_NE(again.out.find("23 steps, 17 exercises"), std::string::npos);
 }
 
 TEST(LessonCli, RenderTheStartOrTheTargetOfAStep) {
@@ -78,9 +78,9 @@ TEST(LessonCli, RenderTheStartOrTheTargetOfAStep) {
     r = run(gltutor() + " render --lesson lecture11 --step 1 --target --out " + path_in_temp("x.png"));
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--target: step 1 of lecture11 is not an exercise"), std::string::npos) << r.err;
-    r = run(gltutor() + " render --lesson lecture11 --step 21 --out " + path_in_temp("x.png"));
+    r = run(gltutor() + " render --lesson lecture11 --step 24 --out " + path_in_temp("x.png"));
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("--step 21: lecture11 has no such step; legal: 1..20"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--step 24: lecture11 has no such step; legal: 1..23"), std::string::npos) << r.err;
     r = run(gltutor() + " render --lesson lecture11 --step 2 --state x.json --out " + path_in_temp("x.png"));
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("no --tutor, --state or --model with it"), std::string::npos) << r.err;
@@ -143,7 +143,7 @@ TEST(LessonCli, GradeSolvedHalfAndUntouchedAnswersWithTheirVerdicts) {
     EXPECT_EQ(res[2]["exercises"], n);
     for (const auto& s : res[2]["steps"]) EXPECT_FALSE(s["answered"].get<bool>());
 
-    EXPECT_NE(res[3]["error"].get<std::string>().find(broken + ":3: field answers[0].step: 99 is not a step of this lesson; legal: 1..20"),
+    EXPECT_NE(res[3]["error"].get<std::string>().find(broken + ":3: field answers[0].step: 99 is not a step of this lesson; legal: 1..23"),
               std::string::npos) << res[3].dump();
     EXPECT_EQ(res[3]["steps"].size(), 0u);
     EXPECT_NE(res[4]["error"].get<std::string>().find("answers for another lesson, \"Lecture 12: textures\", not for \"Lecture 11: OpenGL lighting\""),
@@ -183,7 +183,7 @@ TEST(LessonCli, TheWindowsLessonOptionsAreCheckedBeforeAWindowOpens) {
     // No display is needed: a bad lesson or step fails first, as a bad --state does.
     auto r = run("DISPLAY= " + gltutor() + " --lesson lecture11 --step 0");
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("--step 0: lecture11 has no such step; legal: 1..20"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--step 0: lecture11 has no such step; legal: 1..23"), std::string::npos) << r.err;
     r = run("DISPLAY= " + gltutor() + " --lesson nope.json");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("nope.json: not a built-in lesson"), std::string::npos) << r.err;

@@ -14,12 +14,16 @@
 #include <iomanip>
 #include <iostream>
 #include <random>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "core/image/image.h"
 #include "core/lessons/answers.h"
 #include "core/lessons/lesson.h"
+#include "core/render/offscreen.h"
+#include "core/render/render.h"
+#include "core/shader/shader_starts.h"
 #include "core/state/params.h"
 #include "core/state/state_json.h"
 #include "export_test_util.h"
@@ -52,6 +56,39 @@ struct Named {
     std::string name;
     Scene scene;
 };
+
+// A fragment shader whose loop never ends: bound_loops cuts it, and paints the pixel magenta.
+const char* kForeverFragment = "varying vec3 eye_normal;\nvoid main()\n{\n    for (;;) {}\n"
+                               "    gl_FragColor = vec4(0.0, 1.0, 0.0, 1.0);\n}\n";
+
+// Broken shaders (the lecture's Phong with one stage changed) whose errors the page must put at
+// the desktop's lines.
+std::vector<std::pair<std::string, StudentShader>> broken_shaders() {
+    const StudentShader lecture = shader_start(ShaderStart::LecturePhong);
+    std::vector<std::pair<std::string, StudentShader>> out;
+    out.push_back({"undeclared", {lecture.vertex, "varying vec3 eye_point;\nvarying vec3 eye_normal;\nvoid main()\n"
+                                                  "{\n    gl_FragColor = vec4(undeclared_colour, 1.0);\n}\n"}});
+    out.push_back({"type_after_version_120",
+                   {lecture.vertex, "// a comment first\n#version 120\nvarying vec3 eye_normal;\nvoid main() {\n"
+                                    "    vec4 c = gl_FrontLightProduct[0].diffuse;\n    vec3 wrong = c;\n"
+                                    "    gl_FragColor = c;\n}\n"}});
+    out.push_back({"in_a_loop", {lecture.vertex, "varying vec3 eye_normal;\nvoid main() {\n    vec4 c = vec4(0.0);\n"
+                                                 "    for (int i = 0; i < 2; ++i) {\n        c += gl_LightSource[i].diffuse;\n"
+                                                 "        c += not_a_function(i);\n    }\n    gl_FragColor = c;\n}\n"}});
+    out.push_back({"vertex_stage", {"varying vec3 eye_point;\nvarying vec3 eye_normal;\n\nvoid main()\n{\n"
+                                    "    eye_point = vec3(gl_ModelViewMatrix * gl_Vertex);\n"
+                                    "    eye_normal = normalize(gl_NormalMatrix * normal_typo);\n"
+                                    "    gl_Position = ftransform();\n}\n",
+                                    lecture.fragment}});
+    return out;
+}
+
+long magenta_pixels(const Image& im) {
+    long n = 0;
+    for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x) n += im.at(x, y)[0] >= 254 && im.at(x, y)[1] <= 1 && im.at(x, y)[2] >= 254;
+    return n;
+}
 
 // The states the page is held to: both tutors' defaults and the classic models, a spotlight,
 // two-sided lighting, flat shading, 8 lights, and the rest of what the lighting pages reach.
@@ -124,6 +161,22 @@ std::vector<Named> web_scenes() {
         s.polygon_mode = PolygonMode::FillAndLine;
         s.shade_model = ShadeModel::Flat;
         out.push_back({"flat_wireframe_overlay", s});
+    }
+    // Students' shaders, drawn by the emulator's translation of the lecture's dialect: the
+    // lecture's Phong, lecture11's two lights in a loop, and a loop that never ends (cut by the
+    // loop bound: magenta), with states after it that the page must still open and draw.
+    {
+        Scene s = default_scene(Tutor::LightMaterial);
+        s.model = {"teapot", 12};
+        s.rotation = {15, -25, 0};
+        s.lights[0].position = {1, 1.5f, 3, 1};
+        s.front.specular = {1, 1, 1, 1};
+        s.front.shininess = 20;
+        s.shader = shader_start(ShaderStart::LecturePhong);
+        out.push_back({"shader_lecture_phong", s});
+        s.shader.fragment = kForeverFragment;
+        out.push_back({"shader_for_ever", s});
+        out.push_back({"shader_lecture11_two_lights", *load_lesson("lecture11").steps.at(22).target});
     }
     std::mt19937 rng(1414);
     for (int i = 0; i < 2; ++i) {
@@ -234,6 +287,9 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
     for (size_t i = 0; i < scenes.size(); ++i) {
         write_text(work + "/states/" + file_name(i, scenes[i]) + ".json", scene_to_json(scenes[i].scene));
     }
+    std::filesystem::create_directories(work + "/shaders");
+    for (const auto& [name, sh] : broken_shaders())
+        write_text(work + "/shaders/" + name + ".json", json{{"vertex", sh.vertex}, {"fragment", sh.fragment}}.dump());
     const RunResult r = run("cd " + std::string(GLTUTOR_SOURCE_DIR) + "/tests/web && timeout 900 node page_test.mjs " +
                             web_dir() + " " + work + " --no-lesson");
     ASSERT_EQ(r.status, 0) << r.out << r.err << slurp(work + "/page/console.txt");
@@ -259,6 +315,39 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
         }
         EXPECT_LE(d.mean, 0.5) << name;
         EXPECT_LE(d.interior, 2) << name;
+        // A student's shader: per pixel in float on both sides, within 1/255 away from edges.
+        if (scenes[i].scene.shader.active()) {
+            EXPECT_LE(d.interior, 1) << name;
+        }
+        if (scenes[i].name == "shader_for_ever") {
+            EXPECT_GT(magenta_pixels(page), 1000) << name << ": the loop is cut and the pixel painted";
+        }
+    }
+
+    // The same broken shaders through the desktop's renderer (Mesa's compatibility context)
+    // and the page's (the translation, on WebGL 2): the same lines, the student's own names.
+    {
+        OffscreenContext ctx(16, 16);
+        Renderer desktop;
+        for (const auto& [name, sh] : broken_shaders()) {
+            const json page = json::parse(slurp(work + "/page/" + name + ".build.json"));
+            const StudentPrograms::Drawn d = desktop.student_program(sh);
+            std::set<std::pair<std::string, int>> want, got;
+            for (const GlslDiagnostic& g : d.build->diagnostics)
+                if (g.message.rfind("warning: ", 0) != 0) want.insert({stage_name(g.stage), g.line});
+            for (const json& g : page["diagnostics"]) {
+                std::cout << "[web] " << name << ": " << g["stage"].get<std::string>() << " shader, line " << g["line"]
+                          << ": " << g["message"].get<std::string>() << "\n";
+                EXPECT_EQ(g["message"].get<std::string>().find("gltutor_"), std::string::npos) << g.dump();
+                if (g["message"].get<std::string>().rfind("warning: ", 0) != 0)
+                    got.insert({g["stage"].get<std::string>(), g["line"].get<int>()});
+            }
+            EXPECT_FALSE(d.current) << name;
+            EXPECT_FALSE(page["built"].get<bool>()) << name;
+            EXPECT_EQ(want.size(), 1u) << name;
+            EXPECT_EQ(got, want) << name << ": " << page.dump();
+        }
+        desktop.clear_cache();
     }
 
     // The drag: 60 pixels to the right on the diffuse red, as on the desktop (Window.Dragging...).

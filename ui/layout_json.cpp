@@ -71,6 +71,29 @@ std::string layout_json(const TutorApp& app) {
         menus.push_back({{"label", m.label}, {"rect", rect_json(m.rect)}, {"folded", m.folded}, {"open", m.open}});
     j["menus"] = menus;
     j["builds"] = app.frames_built();
+    if (ts.page == Page::Shader) {
+        // The Shader page: its controls, the GLSL literals and swatches it drew, its messages.
+        const ShaderPage& sp = ts.shader_page;
+        nlohmann::json sh;
+        sh["numbers_mode"] = sp.numbers_mode();
+        sh["tab"] = stage_name(sp.tab());
+        sh["pending"] = sp.pending();
+        sh["last_good"] = sp.drawing_last_good();
+        sh["editor"] = rect_json(sp.editor_rect());
+        for (const auto& [label, r] : sp.controls()) sh["controls"][label] = rect_json(r);
+        auto hits = [](const std::vector<ShaderPage::LiteralHit>& v) {
+            nlohmann::json a = nlohmann::json::array();
+            for (const auto& h : v) a.push_back({{"rect", rect_json(h.rect)}, {"line", h.line}, {"text", h.text}});
+            return a;
+        };
+        sh["literals"] = hits(sp.literal_hits());
+        sh["swatches"] = hits(sp.swatch_hits());
+        nlohmann::json d = nlohmann::json::array();
+        for (const GlslDiagnostic& g : sp.diagnostics())
+            d.push_back({{"stage", stage_name(g.stage)}, {"line", g.line}, {"message", g.message}});
+        sh["diagnostics"] = d;
+        j["shader_page"] = sh;
+    }
     if (const LessonPanel& lp = app.lesson_panel(); lp.is_open()) {  // the lesson's step, score and widgets
         json items = json::object();
         for (const auto& [id, r] : lp.items()) items[id] = rect_json(r);

@@ -18,7 +18,7 @@ const char* page_title(Page p) {
     case Page::Position: return "Light position";
     case Page::AllCode: return "All code";
     case Page::ShaderVersion: return "Shader version";
-    case Page::Shader: return "Shader";
+    case Page::Shader: return "Your shader";
     }
     return "";
 }

@@ -49,11 +49,13 @@ TutorApp::TutorApp(const AppOptions& opt)
         // r and Shift+R go back to the start: the defaults, or the state and model named.
         Scene start = opt.state && opt.state->tutor == t ? *opt.state : default_scene(t);
         if (opt.model && t == active_) start.model.name = *opt.model;
+        if (opt.shader && t == active_) start.shader = *opt.shader;
         Scene s = start;
         if (opt.session && !(opt.state && opt.state->tutor == t)) {
-            // Where the student left off, with the model named on the command line.
+            // Where the student left off, with the model and shader named on the command line.
             s = opt.session->scenes[static_cast<size_t>(t)];
             if (opt.model && t == active_) s.model.name = *opt.model;
+            if (opt.shader && t == active_) s.shader = *opt.shader;
         }
         auto ts = std::make_unique<TutorState>(s);
         ts->initial = start;
@@ -66,10 +68,24 @@ TutorApp::TutorApp(const AppOptions& opt)
                 ts->page = p;
             ts->light = opt.session->selected_lights[static_cast<size_t>(t)];
         }
+        if (opt.shader && t == active_) ts->page = Page::Shader;
         ts->last_good_model = default_scene(t).model.name;
         tutors_[static_cast<int>(t)] = std::move(ts);
     }
     if (!opt.startup_note.empty()) set_status(opt.startup_note);
+    // A shader this window cannot build (another machine's driver, a session saved mid-typing)
+    // starts off, and says why; one undo step brings it back to be fixed.
+    for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition}) {
+        TutorState& ts = state(t);
+        if (!ts.scene().shader.active()) continue;
+        const StudentPrograms::Drawn d = renderer().student_program(ts.scene().shader);
+        if (d.current) continue;
+        Scene off = ts.scene();
+        off.shader = {};
+        const std::string why = d.build && !d.build->diagnostics.empty() ? describe(d.build->diagnostics[0]) : "it did not build";
+        ts.editor.replace(off, "shader off: it did not build");
+        set_status(std::string(tutor_name(t)) + "'s shader did not build here (" + why + "): it is off; Ctrl+Z brings it back.");
+    }
     lesson_panel_.attach({[this](Tutor t) -> TutorState& { return state(t); }, [this](Tutor t) { set_tutor(t); },
                           [this](const std::string& s) { set_status(s); }, [this](const std::string& s) { set_note(s); },
                           [this] { command_.cancel(active().editor); },

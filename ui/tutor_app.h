@@ -47,6 +47,7 @@ struct AppOptions {
     std::optional<Tutor> tutor;         // the tab to show, else the state's, the session's, lightmaterial
     std::optional<Scene> state;         // a loaded state, for the tutor it names
     std::optional<std::string> model;   // a model for the starting tutor
+    std::optional<StudentShader> shader;  // a student's shader for it (--fragment-shader ...)
     bool lecture = false;
     float content_scale = 1;            // the monitor's (HiDPI)
     std::string font_path = GLTUTOR_FONT;

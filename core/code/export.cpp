@@ -64,10 +64,25 @@ using namespace export_parts;
 
 namespace {
 
-bool uses_phong(const std::vector<GlCall>& calls) {
+// Whether the list draws with gltutor's per-pixel Phong program (1) or the student's (2): the
+// UseProgram calls' v[0], as core/code/gl_calls.cpp emits them.
+bool uses_program(const std::vector<GlCall>& calls, float which) {
     for (const GlCall& c : calls)
-        if (c.fn == GlFn::UseProgram && c.v[0] != 0) return true;
+        if (c.fn == GlFn::UseProgram && c.v[0] == which) return true;
     return false;
+}
+bool uses_phong(const std::vector<GlCall>& calls) { return uses_program(calls, 1); }
+bool uses_student_program(const std::vector<GlCall>& calls) { return uses_program(calls, 2); }
+
+// The student's shader for the GLUT program: checked and bounded, and of the lecture's dialect,
+// whose built-ins (gl_LightSource, ...) a compatibility context fills from the lighting code.
+ExportedShader glut_student_shader(const Scene& s) {
+    ExportedShader sh = exported_shader(s.shader);
+    if (sh.dialect == GlslDialect::Core330)
+        throw std::runtime_error(
+            "field shader: #version 330 needs the Shader version's uniforms, which only an OpenGL 3.3 "
+            "program sets: export --format gl33");
+    return sh;
 }
 
 bool draws_model(const std::vector<GlCall>& calls) {
@@ -268,6 +283,22 @@ std::string export_snippet(const Scene& s, const ExportOptions& opt) {
                       size_text(opt) +
                       " view: C99 for inside a function body (e.g. display()); draw_model() draws "
                       "your model. */\n";
+    if (uses_student_program(calls)) {
+        // The code says glUseProgram(student_program): say what that is, and show the sources
+        // it is built from (as a comment: a snippet declares nothing its reader must use).
+        // Never throws (the window's Ctrl+C copies it whatever the shader's state): the sources
+        // are only text in a comment here; what compiles them is the glut export's.
+        out += "/* student_program is the GL program built from this state's shader (shader.vertex and\n"
+               " * shader.fragment, below), with gltutor's bound on its loops; `gltutor export --format glut`\n"
+               " * writes a whole program that builds it (make_student_program) and prints the compiler's\n"
+               " * log if it does not compile.\n"
+               " *\n"
+               " * Vertex shader:\n" +
+               shader_as_comment(s.shader.vertex, "    ") +
+               " *\n"
+               " * Fragment shader:\n" +
+               shader_as_comment(s.shader.fragment, "    ") + " */\n";
+    }
     out += print_code(calls, po).text;
     return out;
 }
@@ -276,6 +307,10 @@ std::string export_glut_program(const Scene& s, const Mesh& mesh, const ExportOp
     check_size(opt);
     const auto calls = export_calls(s, opt.width, opt.height);
     const bool phong = uses_phong(calls);
+    const bool student = uses_student_program(calls);
+    // Checked before anything is written: a shader that fails its checks is an error, no program.
+    const std::optional<ExportedShader> student_shader =
+        student ? std::optional<ExportedShader>(glut_student_shader(s)) : std::nullopt;
     const bool need_draw_model = draws_model(calls);
     const bool perspective = has_perspective(calls);
     const std::string title =
@@ -294,13 +329,17 @@ std::string export_glut_program(const Scene& s, const Mesh& mesh, const ExportOp
            " *     cc -std=c99 -Wall -Wextra -Werror prog.c -lglut -lGLU -lGL -lm\n"
            " *     ./a.out             (Esc or q quits)\n"
            " */\n";
-    if (phong) out += "#define GL_GLEXT_PROTOTYPES 1  /* glCreateShader and friends (OpenGL 2.0) */\n";
+    if (phong || student) out += "#define GL_GLEXT_PROTOTYPES 1  /* glCreateShader and friends (OpenGL 2.0) */\n";
+    if (student) out += "#include <stdio.h>\n";
     out += "#include <stdlib.h>\n\n"
            "#include <GL/glut.h>\n\n"
            "/* The model: make_model() and its data are at the bottom of this file. */\n"
            "static void make_model(void);\n";
     if (need_draw_model) out += "static void draw_model(void);\n";
     if (phong) out += "static GLuint make_phong_program(void);\nstatic GLuint phong_program;\n";
+    if (student)
+        out += "/* Your shader (the sources are below the main function): the program draws the model. */\n"
+               "static GLuint make_student_program(void);\nstatic GLuint student_program;\n";
     if (perspective) out += "\nstatic int window_width = " + std::to_string(opt.width) +
                             ", window_height = " + std::to_string(opt.height) +
                             ";  /* kept up to date by reshape() */\n";
@@ -344,6 +383,7 @@ std::string export_glut_program(const Scene& s, const Mesh& mesh, const ExportOp
            "    glutCreateWindow(" + c_string(title) + ");\n"
            "    make_model();\n";
     if (phong) out += "    phong_program = make_phong_program();\n";
+    if (student) out += "    student_program = make_student_program();  /* exits if it does not build */\n";
     out += "    glutDisplayFunc(display);\n"
            "    glutReshapeFunc(reshape);\n"
            "    glutKeyboardFunc(keyboard);\n"
@@ -351,6 +391,7 @@ std::string export_glut_program(const Scene& s, const Mesh& mesh, const ExportOp
            "    return 0;\n"
            "}\n";
     if (phong) out += phong_code();
+    if (student_shader) out += student_program_code(*student_shader);
     out += model_code(s, mesh, need_draw_model);
     return out;
 }

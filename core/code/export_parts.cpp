@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/code/printer.h"
+#include "core/shader/glsl_source.h"
 
 namespace gt::export_parts {
 
@@ -155,6 +156,104 @@ std::string shader_literal(const char* name, const std::string& src) {
     if (src.empty()) out += "    \"\"\n";
     out.back() = ';';
     return out + "\n";
+}
+
+// ---- a student's shader ------------------------------------------------------------------
+
+ExportedShader exported_shader(const StudentShader& s) {
+    ExportedShader out;
+    for (const ShaderStage stage : {ShaderStage::Vertex, ShaderStage::Fragment}) {
+        const std::string& src = stage == ShaderStage::Vertex ? s.vertex : s.fragment;
+        // The very checks the renderer makes: text that fails them reaches no compiler, here
+        // no more than there.
+        if (auto d = check_glsl(src, stage)) {
+            std::string what = d->message;
+            for (char& ch : what)
+                if (ch == '\n' || ch == '\r') ch = ' ';
+            throw std::runtime_error(std::string("field shader.") + stage_name(stage) + ": " +
+                                     (d->line > 0 ? "line " + std::to_string(d->line) + ": " : std::string()) + what);
+        }
+        if (glsl_dialect(src) == GlslDialect::Core330) out.dialect = GlslDialect::Core330;
+        (stage == ShaderStage::Vertex ? out.vertex : out.fragment) = bound_loops(src, stage).text;
+    }
+    return out;
+}
+
+std::string student_program_code(const ExportedShader& sh) {
+    std::string out =
+        "\n/* ---- Your shader: the state's shader.vertex and shader.fragment ----\n"
+        " * As gltutor compiles them, which is your text with one change: each loop's condition C\n"
+        " * reads (C) && gltutor_loop(), a counter that stops every loop of one vertex or pixel after\n"
+        " * " + std::to_string(kGlslLoopBudget) +
+        " iterations in all, so that a loop which never ends cannot hang your machine (a pixel\n"
+        " * whose loops were cut is painted magenta). Nothing is added as a line of its own, so the\n"
+        " * compiler's line numbers are those of your source. */\n";
+    out += shader_literal("student_vertex_source", sh.vertex);
+    out += shader_literal("student_fragment_source", sh.fragment);
+    out += "/* One stage of your shader, compiled; if it does not compile, the compiler's log and exit. */\n"
+           "static GLuint compile_student_stage(GLenum stage, const char *source, const char *name)\n"
+           "{\n"
+           "    GLuint shader = glCreateShader(stage);\n"
+           "    GLint ok = 0;\n"
+           "    static char log[16384];\n\n"
+           "    glShaderSource(shader, 1, &source, NULL);\n"
+           "    glCompileShader(shader);\n"
+           "    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);\n"
+           "    if (!ok) {\n"
+           "        glGetShaderInfoLog(shader, sizeof log, NULL, log);\n"
+           "        fprintf(stderr, \"your %s does not compile:\\n%s\\n\", name, log);\n"
+           "        exit(1);\n"
+           "    }\n"
+           "    return shader;\n"
+           "}\n\n"
+           "/* Your program: both stages compiled and linked; if it does not link, the log and exit. */\n"
+           "static GLuint make_student_program(void)\n"
+           "{\n"
+           "    GLuint vs = compile_student_stage(GL_VERTEX_SHADER, student_vertex_source, \"vertex shader\");\n"
+           "    GLuint fs = compile_student_stage(GL_FRAGMENT_SHADER, student_fragment_source, \"fragment shader\");\n"
+           "    GLuint program = glCreateProgram();\n"
+           "    GLint ok = 0;\n"
+           "    static char log[16384];\n\n"
+           "    glAttachShader(program, vs);\n"
+           "    glAttachShader(program, fs);\n"
+           "    glLinkProgram(program);\n"
+           "    glDeleteShader(vs);\n"
+           "    glDeleteShader(fs);\n"
+           "    glGetProgramiv(program, GL_LINK_STATUS, &ok);\n"
+           "    if (!ok) {\n"
+           "        glGetProgramInfoLog(program, sizeof log, NULL, log);\n"
+           "        fprintf(stderr, \"your shader does not link:\\n%s\\n\", log);\n"
+           "        exit(1);\n"
+           "    }\n"
+           "    return program;\n"
+           "}\n";
+    return out;
+}
+
+std::string shader_as_comment(const std::string& src, const std::string& indent) {
+    std::string out;
+    size_t pos = 0;
+    while (pos < src.size()) {
+        size_t end = src.find('\n', pos);
+        if (end == std::string::npos) end = src.size();
+        std::string line;
+        for (size_t i = pos; i < end; ++i) {
+            const unsigned char ch = static_cast<unsigned char>(src[i]);
+            if (ch == '\r') continue;
+            // Tabs as blanks; other control characters and non-ASCII bytes as '?'.
+            line += ch == '\t' ? ' ' : (ch < 0x20 || ch >= 0x7f) ? '?' : static_cast<char>(ch);
+            // "*/" would end the comment, "/*" inside one is a -Wcomment warning, and a trigraph
+            // ("??/" at a line's end) a -Wtrigraphs one: each pair is split by a blank.
+            const size_t n = line.size();
+            if (n >= 2 && ((line[n - 2] == '*' && line[n - 1] == '/') || (line[n - 2] == '/' && line[n - 1] == '*') ||
+                           (line[n - 2] == '?' && line[n - 1] == '?')))
+                line.insert(n - 1, " ");
+        }
+        while (!line.empty() && line.back() == ' ') line.pop_back();
+        out += line.empty() ? " *\n" : " * " + indent + line + "\n";
+        pos = end + 1;
+    }
+    return out;
 }
 
 }  // namespace gt::export_parts

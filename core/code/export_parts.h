@@ -9,6 +9,7 @@
 
 #include "core/code/export.h"
 #include "core/models/mesh.h"
+#include "core/shader/glsl_source.h"
 #include "core/state/scene.h"
 
 namespace gt::export_parts {
@@ -42,5 +43,27 @@ ModelData model_data(const Scene& s, const Mesh& m);
 
 // The shader sources as C string literals, one line each.
 std::string shader_literal(const char* name, const std::string& src);
+
+// ---- a student's shader (the state's `shader`) --------------------------------------------
+
+// Both stages as an exported program compiles them, which is how gltutor's renderer compiles
+// them: the student's text checked (check_glsl) and its loops bounded (bound_loops), so that a
+// loop in the export cannot hang the student's machine either.
+struct ExportedShader {
+    std::string vertex, fragment;  // bound_loops' text, line for line the student's
+    GlslDialect dialect = GlslDialect::Lecture;  // Core330 when either stage is #version 330
+};
+// Throws std::runtime_error, one line naming the field and the line, when a stage fails
+// check_glsl: "field shader.fragment: line 3: #extension is not allowed ...".
+ExportedShader exported_shader(const StudentShader& s);
+
+// The C code that declares the two sources (student_vertex_source, student_fragment_source)
+// and defines make_student_program(): it compiles and links them, and on any error prints the
+// compiler's log to stderr and exits with status 1. Needs <stdio.h>, <stdlib.h> and GL 2.0.
+std::string student_program_code(const ExportedShader& sh);
+
+// The student's own text (not bounded) inside a C block comment, each line indented by
+// `indent`: nothing in it can end the comment or draw a warning from -Wall.
+std::string shader_as_comment(const std::string& src, const std::string& indent);
 
 }  // namespace gt::export_parts

@@ -168,24 +168,9 @@ void upload(Locations& u, const TracedGlState& st) {
     w.mat3(u.normal_matrix, glm::value_ptr(nm));
 }
 
-
-// The world view's overlay: unlit lines and points of one colour per batch.
-const char* overlay_vertex_main() {
-    return R"(uniform mat4 view_projection;
-uniform float point_size;
-layout(location = 0) in vec3 position;
-void main() {
-    gl_Position = view_projection * vec4(position, 1.0);
-    gl_PointSize = point_size;
-}
-)";
-}
-
-const char* overlay_fragment_main() {
-    return R"(uniform vec4 color;
-out vec4 frag_color;
-void main() { frag_color = color; }
-)";
+TracedGlState gouraud(TracedGlState st) {
+    st.per_pixel = false;
+    return st;
 }
 
 }  // namespace
@@ -236,6 +221,9 @@ struct Gl33Renderer::Gpu {
     // The per-vertex program for this state: its variant, else the per-vertex program.
     std::pair<GLuint, Locations*> per_vertex_for(const TracedGlState& st);
     MeshCache<MeshBuffers> meshes;
+    // The emulator's uniforms in students' #version 330 programs, while generation() stays.
+    std::map<GLuint, std::unique_ptr<Locations>> student_u;
+    unsigned student_u_generation = 0;
     // The overlay's program and its one streamed buffer; built with the main program.
     GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
     GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
@@ -268,6 +256,7 @@ Gl33Renderer::Gl33Renderer(bool polygon_mode)
         vs_ = gl33_vertex_source(kGlslEs300Header);
         fs_ = gl33_fragment_source(kGlslEs300Header);
     }
+    make_students();
 }
 
 Gl33Renderer::~Gl33Renderer() = default;  // GL objects die with their context
@@ -309,6 +298,8 @@ void Gl33Renderer::clear_cache() {
     if (gpu_->overlay_vbo) glDeleteBuffers(1, &gpu_->overlay_vbo);
     gpu_->overlay_vao = gpu_->overlay_vbo = 0;
     gpu_->u.reset();
+    gpu_->student_u.clear();
+    clear_students();
     tried_ = false;
     ++generation_;
 }
@@ -341,7 +332,7 @@ bool Gl33Renderer::ready() {
         }
         // The overlay takes the main program's version line (and precision statements).
         const std::string header = vs_.substr(0, vs_.find(gl33_lighting_source()));
-        const ShaderBuild o = build_program(header + overlay_vertex_main(), header + overlay_fragment_main());
+        const ShaderBuild o = build_program(header + gl33_overlay_vertex_main(), header + gl33_overlay_fragment_main());
         if (!o.program) log_ += o.log;
         gpu_->overlay = o.program;
         if (o.program) {
@@ -400,6 +391,12 @@ const Mesh& Gl33Renderer::mesh(const ModelChoice& m) { return buffers(m).mesh; }
 void Gl33Renderer::run(const Scene& s, const Viewport& vp, const std::vector<GlCall>& calls, MeshBuffers& mb,
                        std::optional<glm::mat4> modelview_base, const glm::mat4* projection, bool draw_model) {
     const bool obj_materials = draws_obj_materials(s);
+    // The student's program; 0 (none builds): fixed function draws the model, as on the desktop.
+    const GLuint student = s.shader.active() ? student_program(s.shader).program : 0;
+    if (gpu_->student_u_generation != generation()) gpu_->student_u.clear();  // a program name reused
+    gpu_->student_u_generation = generation();
+    float listed = 0;                      // the list's glUseProgram: 0 fixed, 1 Phong, 2 the student's
+    std::vector<const GlCall*> switches;   // its glUniform1i calls on the student's program
     GLuint in_use = gpu_->program;
     glUseProgram(in_use);
     glBindVertexArray(mb.vao);
@@ -427,6 +424,13 @@ void Gl33Renderer::run(const Scene& s, const Viewport& vp, const std::vector<GlC
 #endif
             break;
         case GlFn::PolygonOffset: glPolygonOffset(c.v[0], c.v[1]); break;
+        case GlFn::UseProgram:
+            listed = c.v[0];
+            switches.clear();
+            break;
+        case GlFn::Uniform1i:
+            if (c.v[1] == 2) switches.push_back(&c);
+            break;
         case GlFn::Scissor:
             glScissor(static_cast<GLint>(c.v[0]), static_cast<GLint>(c.v[1]), static_cast<GLsizei>(c.v[2]),
                       static_cast<GLsizei>(c.v[3]));
@@ -434,12 +438,22 @@ void Gl33Renderer::run(const Scene& s, const Viewport& vp, const std::vector<GlC
         case GlFn::DrawModel: {
             if (!draw_model) break;
             // Every uniform is uploaded at each draw, so either program can draw it.
-            const bool per_vertex = !t.state().per_pixel && gpu_->per_vertex;
-            const auto [p, locations] =
-                per_vertex ? gpu_->per_vertex_for(t.state()) : std::pair<GLuint, Locations*>{gpu_->program, gpu_->u.get()};
+            const bool by_student = listed == 2 && student;
+            const bool per_vertex = (!t.state().per_pixel || listed == 2) && gpu_->per_vertex;
+            auto student_locations = [&]() -> Locations* {  // a #version 330 program's: the emulator's names
+                if (!student_takes_emulator_uniforms(student)) return nullptr;
+                std::unique_ptr<Locations>& l = gpu_->student_u[student];
+                if (!l) l = std::make_unique<Locations>(student);
+                return l.get();
+            };
+            const auto [p, locations] = by_student  ? std::pair<GLuint, Locations*>{student, student_locations()}
+                                        : per_vertex ? gpu_->per_vertex_for(t.state())
+                                                     : std::pair<GLuint, Locations*>{gpu_->program, gpu_->u.get()};
             if (p != in_use) glUseProgram(in_use = p);
             u = locations;
-            upload(*u, t.state());
+            // A #version 330 student's program: Gouraud, as the Shader version page draws it.
+            if (u) upload(*u, by_student ? gouraud(t.state()) : t.state());
+            if (by_student) upload_student(p, t.state(), switches, false);
             const bool edges = !polygon_mode_ && polygon_mode == GL_LINE;
             if (edges && !mb.edges) {
                 std::vector<uint32_t> e;
@@ -457,7 +471,8 @@ void Gl33Renderer::run(const Scene& s, const Viewport& vp, const std::vector<GlC
             // Back faces that cannot show are left out (glCullFace's GL_BACK, glFrontFace's CCW).
             // Not when lit on both sides: where a back face ties a front one at a silhouette, it
             // shows the back material's colour there.
-            const bool cull = mb.closed && depth_test && polygon_mode == GL_FILL && !edges &&
+            // Nor under a student's vertex stage, which may put the vertices anywhere.
+            const bool cull = mb.closed && depth_test && polygon_mode == GL_FILL && !edges && !by_student &&
                               !t.state().light_model.two_side &&
                               back_faces_hidden(mb.box, t.state().modelview, t.state().projection);
             const std::vector<FacingIndices::Range>* facing = nullptr;  // and with them out, those facing away
@@ -473,7 +488,8 @@ void Gl33Renderer::run(const Scene& s, const Viewport& vp, const std::vector<GlC
                 // An OBJ group's material changes the current material, as glMaterialfv would.
                 if (obj_materials && g.material) {
                     t.set_material(GL_FRONT_AND_BACK, *g.material);
-                    upload_materials(*u, t.state());
+                    if (u) upload_materials(*u, t.state());
+                    if (by_student) upload_student(p, t.state(), switches, true);
                 }
                 const size_t first = facing ? (*facing)[gi].first : edges ? 2 * size_t{g.first_index} : g.first_index;
                 const GLsizei count =
@@ -592,21 +608,6 @@ void Gl33Renderer::draw_overlay(const std::vector<OverlayBatch>& batches, const 
 #endif
     glBindVertexArray(0);
     glUseProgram(0);
-}
-
-}  // namespace gt
-
-namespace gt {
-
-StudentPrograms::Drawn Gl33Renderer::student_program(const StudentShader& shader) {
-    static StudentBuild not_here = [] {
-        StudentBuild b;
-        b.diagnostics.push_back({ShaderStage::Fragment, 0,
-                                 "this renderer does not draw a student's shader yet: the per-pixel program draws instead"});
-        return b;
-    }();
-    (void)shader;
-    return {0, false, &not_here};
 }
 
 }  // namespace gt

@@ -32,6 +32,8 @@
 
 namespace gt {
 
+struct TracedGlState;  // core/render/execute.h
+
 // The version line (and precision statements) per target: desktop GLSL 3.30 core, and GLSL ES
 // 3.00 for WebGL 2, which takes the same source.
 inline constexpr const char* kGlsl330Header = "#version 330 core";
@@ -46,6 +48,9 @@ std::string gl33_fragment_source(const std::string& version_line = kGlsl330Heade
 const char* gl33_lighting_source();
 const char* gl33_vertex_main();
 const char* gl33_fragment_main();
+// The world view's overlay program (unlit lines and points), after the same version line.
+const char* gl33_overlay_vertex_main();
+const char* gl33_overlay_fragment_main();
 
 // Draws with the emulator in the current context, which must offer GLSL 3.30 (a 3.3 core
 // context, or a compatibility context of 3.0 or later with GLSL 3.30).
@@ -102,13 +107,17 @@ public:
     const std::string& phong_log() const { return log_; }
     std::string phong_vertex_source() const { return vs_; }
     std::string phong_fragment_source() const { return fs_; }
-    // Changes whenever the program or cached geometry change, as Renderer::generation().
-    unsigned generation() const { return generation_; }
+    // Changes whenever the program, a student's program or cached geometry change, as
+    // Renderer::generation().
+    unsigned generation() const;
 
-    // As Renderer::student_program. The page does not draw a student's shader yet: the model is
-    // drawn by the per-pixel program instead, and the build says so.
+    // As Renderer::student_program: the student's shader of the lecture's dialect translated to
+    // this renderer's GLSL (core/shader/glsl_translate.h), its built-ins uploaded from the
+    // command list's state at each draw (gl33_student.cpp); its diagnostics at the student's
+    // lines, as the desktop's. Programs are held as StudentPrograms holds them.
     StudentPrograms::Drawn student_program(const StudentShader& shader);
-    void set_student_fallback(const StudentShader&) {}
+    // What draws in place of a student's shader that does not build (StudentPrograms).
+    void set_student_fallback(const StudentShader& instead);
 
     // As Renderer::set_scissor: while set, a view draws only inside this rectangle.
     void set_scissor(const std::optional<Viewport>& r) { scissor_ = r; }
@@ -133,6 +142,21 @@ private:
     void run(const Scene& s, const Viewport& vp, const std::vector<GlCall>& calls, MeshBuffers& mb,
              std::optional<glm::mat4> modelview_base, const glm::mat4* projection, bool draw_model);
     void draw_overlay(const std::vector<OverlayBatch>& batches, const glm::mat4& view_projection);
+    // The students' programs (gl33_student.cpp).
+    struct Students;
+    struct StudentsDeleter {
+        void operator()(Students* s) const;
+    };
+    std::unique_ptr<Students, StudentsDeleter> students_;
+    void make_students();
+    void clear_students();
+    // Whether a student's program reads the emulator's own uniforms (a #version 330 shader, the
+    // Shader version's names) rather than the lecture's built-ins.
+    bool student_takes_emulator_uniforms(unsigned program) const;
+    // The lecture's built-ins for this draw (materials_only: after an OBJ group's material), and
+    // the command list's glUniform1i calls on the student's program.
+    void upload_student(unsigned program, const TracedGlState& st, const std::vector<const GlCall*>& switches,
+                        bool materials_only);
 };
 
 }  // namespace gt

@@ -1,5 +1,6 @@
 // gl33_source.cpp: the GLSL 3.30 source of the fixed-function emulator (core/render/gl33.h): the
-// lighting function the vertex and fragment shaders share, and their main()s. The uniforms are
+// lighting function the vertex and fragment shaders share, their main()s, and the world view's
+// overlay program. The uniforms are
 // named after the C arrays of the fixed-function program (light_pos, material_Kd, ...).
 #include <string>
 
@@ -144,6 +145,25 @@ void main() {
         frag_color = back ? back_color : front_color;
     }
 }
+)";
+}
+
+// The world view's overlay: unlit lines and points of one colour per batch.
+const char* gl33_overlay_vertex_main() {
+    return R"(uniform mat4 view_projection;
+uniform float point_size;
+layout(location = 0) in vec3 position;
+void main() {
+    gl_Position = view_projection * vec4(position, 1.0);
+    gl_PointSize = point_size;
+}
+)";
+}
+
+const char* gl33_overlay_fragment_main() {
+    return R"(uniform vec4 color;
+out vec4 frag_color;
+void main() { frag_color = color; }
 )";
 }
 

@@ -8,7 +8,8 @@
 //
 // WORK_DIR/states/*.json: states to open in the page (as the file chooser does); for each, the
 // page's screen view is saved as a PNG (as F12 does) into WORK_DIR/page/NAME.png, with the
-// layout it was drawn in (NAME.layout.json). Then, on the default lightmaterial state: a drag on
+// layout it was drawn in (NAME.layout.json). WORK_DIR/shaders/*.json: students' shaders the
+// page's renderer builds, what it said into WORK_DIR/page/NAME.build.json. Then, on the default lightmaterial state: a drag on
 // a number (drag.json, drag_before.png, drag_after.png; drag_shown.png, what the browser shows
 // after it, beside drag_window.png, the whole window the page drew; resized_*.png, the same
 // after a resize) and Ctrl+C (copied.c, what reached the
@@ -170,7 +171,20 @@ if (!noTests && !lessonOnly) {
   await load('fresh=1');
   await settled();
 
+  // ---- students' shaders built by the page's renderer: their diagnostics ----------------------
+  // WORK_DIR/shaders/NAME.json ({vertex, fragment}) -> page/NAME.build.json, what the Shader page
+  // would list: whether it built, and each message at the student's line.
+  const shadersDir = path.join(workDir, 'shaders');
+  for (const f of fs.existsSync(shadersDir) ? fs.readdirSync(shadersDir).sort() : []) {
+    const sh = JSON.parse(fs.readFileSync(path.join(shadersDir, f), 'utf8'));
+    const built = await page.evaluate(
+        (v, fr) => Module.ccall('gltutor_shader_build', 'string', ['string', 'string'], [v, fr]), sh.vertex, sh.fragment);
+    fs.writeFileSync(path.join(out, path.basename(f, '.json') + '.build.json'), built);
+  }
+
   // ---- states opened as the file chooser opens them -------------------------------------------
+  // (a student's shader among them, one whose loop never ends too: the page draws it, cut, and
+  // opens the next state after it)
   const statesDir = path.join(workDir, 'states');
   for (const f of fs.existsSync(statesDir) ? fs.readdirSync(statesDir).sort() : []) {
     const name = path.basename(f, '.json');

@@ -91,6 +91,7 @@ void ShaderPage::draw(ShaderPageContext& ctx) {
     if (pending() && ctx.now - last_key_ >= kRecompileDelay) commit(ed);
     literal_hits_.clear();
     swatch_hits_.clear();
+    controls_.clear();
     draw_toolbar(ctx);
     // What the renderer makes of the scene's shader: its messages, and whether it draws.
     diagnostics_.clear();
@@ -126,13 +127,19 @@ void ShaderPage::draw(ShaderPageContext& ctx) {
 
 void ShaderPage::draw_toolbar(ShaderPageContext& ctx) {
     Editor& ed = ctx.editor;
+    const auto note = [&](const std::string& label) {
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        controls_.emplace_back(label, Rect{a.x, a.y, b.x - a.x, b.y - a.y});
+    };
     // A start replaces both stages (one undo step); so does Off, back to fixed function.
     const char* current = ed.scene().shader.active() ? shader_starts()[static_cast<size_t>(start_)].label : "Off";
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Start from");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::CalcTextSize("The Shader version (GLSL 3.30)").x + ImGui::GetFrameHeight() * 2);
-    if (ImGui::BeginCombo("##start_from", current)) {
+    const bool combo = ImGui::BeginCombo("##start_from", current);
+    note("Start from");
+    if (combo) {
         for (const ShaderStartInfo& s : shader_starts())
             if (ImGui::Selectable(s.label, ed.scene().shader.active() && s.start == start_)) start_from(ed, s.start);
         if (ImGui::Selectable("Off (fixed function)", !ed.scene().shader.active())) turn_off(ed);
@@ -149,16 +156,19 @@ void ShaderPage::draw_toolbar(ShaderPageContext& ctx) {
                 tab_ = s;
             }
         }
+        note(s == ShaderStage::Vertex ? "Vertex shader" : "Fragment shader");
     }
     ImGui::SameLine();
     ImGui::TextDisabled("|");
     ImGui::SameLine();
     if (ImGui::Selectable("Edit", !numbers_mode_, 0, ImGui::CalcTextSize("Edit"))) numbers_mode_ = false;
+    note("Edit");
     ImGui::SameLine();
     if (ImGui::Selectable("Drag numbers", numbers_mode_, 0, ImGui::CalcTextSize("Drag numbers"))) {
         commit(ed);
         numbers_mode_ = true;
     }
+    note("Drag numbers");
     if (ed.is_locked(stage_param(tab_), 0)) {
         ImGui::SameLine();
         ImGui::TextDisabled("(locked in this exercise)");

@@ -77,6 +77,8 @@ public:
     const std::vector<LiteralHit>& literal_hits() const { return literal_hits_; }
     const std::vector<LiteralHit>& swatch_hits() const { return swatch_hits_; }
     Rect editor_rect() const { return editor_rect_; }
+    // The toolbar's controls by label ("Edit", "Drag numbers", "Vertex shader", ...).
+    const std::vector<std::pair<std::string, Rect>>& controls() const { return controls_; }
     const std::vector<GlslDiagnostic>& diagnostics() const { return diagnostics_; }
     bool drawing_last_good() const { return last_good_; }
 
@@ -105,6 +107,7 @@ private:
     int picker_colour_ = -1;             // the colour whose picker is open
     std::string picker_source_;
     std::vector<LiteralHit> literal_hits_, swatch_hits_;
+    std::vector<std::pair<std::string, Rect>> controls_;
     Rect editor_rect_{};
     std::vector<GlslDiagnostic> diagnostics_;
     bool last_good_ = false;
