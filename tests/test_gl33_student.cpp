@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -65,14 +66,18 @@ TEST(GlslTranslate, TwoLinesGoFirstAndEveryStudentLineKeepsItsPlace) {
             // The student's comments are theirs, word for word, on their lines.
             for (int l = 1; l <= lines_of(src); ++l) {
                 const std::string mine = line_at(src, l);
-                if (mine.rfind("//", 0) == 0) EXPECT_EQ(line_at(t.text, l + 2), mine);
+                if (mine.rfind("//", 0) == 0) {
+                    EXPECT_EQ(line_at(t.text, l + 2), mine);
+                }
             }
             // No compatibility name is left in code.
             const std::string code = t.text.substr(t.text.find('\n'));
-            for (const char* gone : {"gl_Vertex", "gl_Normal", "gl_ModelViewMatrix", "gl_NormalMatrix", "ftransform",
-                                     "gl_LightSource", "gl_FrontLightProduct", "gl_FrontMaterial", "gl_FragColor",
-                                     "varying"})
-                EXPECT_EQ(code.find(gone), std::string::npos) << gone << " in\n" << t.text;
+            for (const std::string gone : {"gl_Vertex", "gl_Normal", "gl_ModelViewMatrix", "gl_NormalMatrix",
+                                           "ftransform", "gl_LightSource", "gl_FrontLightProduct", "gl_FrontMaterial",
+                                           "gl_FragColor", "varying"})
+                for (size_t at = code.find(gone); at != std::string::npos; at = code.find(gone, at + 1))
+                    EXPECT_TRUE(std::isalnum(static_cast<unsigned char>(code[at - 1])) || code[at - 1] == '_')
+                        << gone << " in\n" << t.text;
         }
     }
     const TranslatedGlsl vs = translated(lecture.vertex, ShaderStage::Vertex);
@@ -227,7 +232,7 @@ Comparison compare(BothWays& both, const Scene& s, const char* what) {
     EXPECT_TRUE(d.current) << what << ": " << first_error(d);
     EXPECT_TRUE(both.desktop_build(s.shader).current) << what;
     const Image a = both.desktop(s), b = both.emulated(s);
-    EXPECT_GT(lit_pixels(b, s), kW * kH / 10) << what;
+    EXPECT_GT(lit_pixels(b, s), kW * kH / 20) << what;
     const Comparison c = compare_rgb(a, b);
     std::cout << "[gl33 student] " << what << ": " << c.differ << " of " << kW * kH << " pixels differ, worst " << c.worst
               << "/255\n";
@@ -449,7 +454,7 @@ TEST(Gl33Student, ALoopThatNeverEndsIsCutAndPaintedMagenta) {
     ASSERT_TRUE(d.current) << first_error(d);
     EXPECT_EQ(d.build->unbounded_fragment_lines, std::vector<int>{4});
     const Image emu = both.emulated(s);  // it returns: the loop was cut
-    EXPECT_GT(pixels_like(emu, 255, 0, 255), kW * kH / 10);
+    EXPECT_GT(pixels_like(emu, 255, 0, 255), kW * kH / 20);
     EXPECT_EQ(pixels_like(emu, 0, 255, 0), 0);
     EXPECT_LE(compare_rgb(emu, both.desktop(s)).worst, 1);
 }

@@ -58,7 +58,8 @@ void CommandPanel::draw(TutorApp& app) {
         shown_ = {};
         ShaderPageContext ctx{ts.editor,
                               [&app](const StudentShader& sh) { return app.renderer().student_program(sh); },
-                              app.code_style(layout.code_scale), ImGui::GetTime()};
+                              app.code_style(layout.code_scale), ImGui::GetTime(), &app.renderer(),
+                              app.lesson_panel().in_exercise()};
         ts.shader_page.draw(ctx);
         ImGui::EndChild();
     } else {

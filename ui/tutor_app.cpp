@@ -348,7 +348,12 @@ FrameInput TutorApp::frame_input() {
     const bool shader_page = active().page == Page::ShaderVersion;
     in.views = {views_.key(false, active(), screen, world, line_width, shader_page),
                 views_.key(true, active(), screen, world, line_width, shader_page)};
-    if (!in.views[0].gl33) in.views[0].compare = lesson_panel_.compare_key();  // an exercise: the target too
+    if (!in.views[0].gl33) {
+        in.views[0].compare = lesson_panel_.compare_key();  // an exercise: the target too
+        // The Shader page compares the student's shader with GL's own, when asked.
+        if (!in.views[0].compare && active().page == Page::Shader)
+            in.views[0].compare = active().shader_page.compare_key(active().scene());
+    }
     // The menu bar's and the command window's backgrounds are cleared rather than drawn by
     // ImGui (menu_bar.cpp and command_panel.cpp draw them transparent).
     const ImGuiStyle& style = ImGui::GetStyle();

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "core/code/export.h"
@@ -14,6 +15,7 @@
 #include "core/code/printer.h"
 #include "core/render/gl33.h"
 #include "core/render/render.h"
+#include "core/shader/glsl_source.h"
 
 #ifndef GLTUTOR_VERSION
 #define GLTUTOR_VERSION "dev"
@@ -306,6 +308,102 @@ std::string gl33_program_code() {
     return out;
 }
 
+// ---- a student's #version 330 shader ----------------------------------------------------
+
+// The student's shader for the OpenGL 3.3 program: checked and bounded, and of the 3.30 dialect
+// in both stages, which reads the emulator's uniforms by their names; the lecture's built-ins
+// (gl_LightSource, ftransform(), ...) exist only in a compatibility context.
+ExportedShader gl33_student_shader(const Scene& s) {
+    ExportedShader sh = exported_shader(s.shader);  // check_glsl first: its error wins
+    if (glsl_dialect(s.shader.vertex) != GlslDialect::Core330 || glsl_dialect(s.shader.fragment) != GlslDialect::Core330)
+        throw std::runtime_error("field shader: the lecture's dialect needs the compatibility profile: export --format glut");
+    return sh;
+}
+
+// use_program(): the emulator's program and the student's each keep uniforms of their own, where
+// fixed function kept one state for every draw. display() sets them in the program in use, so a
+// switch hands every uniform the two share by name over to the next program.
+std::string gl33_use_program_code() {
+    return "\n/* ---- Two programs, one lighting state ----\n"
+           " * Fixed function keeps one lighting state for every draw; each GLSL program keeps uniforms of\n"
+           " * its own. display() sets them in the program in use: your program draws the model, the\n"
+           " * emulator's draws what fixed function draws beside it (the Gouraud half of a split view, a\n"
+           " * wireframe on top). So a switch hands every uniform the two programs share, by name, over\n"
+           " * to the next one, and finds the next one's locations. */\n"
+           "static GLuint emulator_program, student_program, program_in_use;\n\n"
+           "static void use_program(GLuint next)\n"
+           "{\n"
+           "    GLint count = 0, i, k, size = 0, from, to;\n"
+           "    GLenum type;\n"
+           "    GLchar name[128], element[160];\n"
+           "    GLfloat f[16];\n"
+           "    GLint n[4];\n\n"
+           "    if (next == program_in_use)\n"
+           "        return;\n"
+           "    glUseProgram(next);\n"
+           "    glGetProgramiv(next, GL_ACTIVE_UNIFORMS, &count);\n"
+           "    for (i = 0; i < count; ++i) {\n"
+           "        char *bracket;\n\n"
+           "        glGetActiveUniform(next, (GLuint) i, sizeof name, NULL, &size, &type, name);\n"
+           "        bracket = strchr(name, '[');  /* an array is listed as name[0] */\n"
+           "        if (bracket)\n"
+           "            *bracket = '\\0';\n"
+           "        for (k = 0; k < size; ++k) {\n"
+           "            if (bracket)\n"
+           "                snprintf(element, sizeof element, \"%s[%d]\", name, (int) k);\n"
+           "            else\n"
+           "                snprintf(element, sizeof element, \"%s\", name);\n"
+           "            from = glGetUniformLocation(program_in_use, element);\n"
+           "            to = glGetUniformLocation(next, element);\n"
+           "            if (from < 0 || to < 0)\n"
+           "                continue;\n"
+           "            glGetUniformfv(program_in_use, from, f);\n"
+           "            glGetUniformiv(program_in_use, from, n);\n"
+           "            switch (type) {\n"
+           "            case GL_FLOAT: glUniform1fv(to, 1, f); break;\n"
+           "            case GL_FLOAT_VEC2: glUniform2fv(to, 1, f); break;\n"
+           "            case GL_FLOAT_VEC3: glUniform3fv(to, 1, f); break;\n"
+           "            case GL_FLOAT_VEC4: glUniform4fv(to, 1, f); break;\n"
+           "            case GL_FLOAT_MAT3: glUniformMatrix3fv(to, 1, GL_FALSE, f); break;\n"
+           "            case GL_FLOAT_MAT4: glUniformMatrix4fv(to, 1, GL_FALSE, f); break;\n"
+           "            case GL_INT: case GL_BOOL: glUniform1iv(to, 1, n); break;\n"
+           "            case GL_INT_VEC2: case GL_BOOL_VEC2: glUniform2iv(to, 1, n); break;\n"
+           "            case GL_INT_VEC3: case GL_BOOL_VEC3: glUniform3iv(to, 1, n); break;\n"
+           "            case GL_INT_VEC4: case GL_BOOL_VEC4: glUniform4iv(to, 1, n); break;\n"
+           "            default: break;  /* a kind the emulator has none of */\n"
+           "            }\n"
+           "        }\n"
+           "    }\n"
+           "    program_in_use = next;\n"
+           "    find_uniforms(next);\n"
+           "}\n";
+}
+
+// The printer's OpenGL 3.3 form of glUseProgram is the emulator's per_pixel switch; with a
+// student's shader (where no list holds gltutor's Phong program) each one is a switch of
+// programs instead. Every UseProgram call must be found, or the picture would not be the tutor's.
+std::string switch_programs(std::string body, const std::vector<GlCall>& calls) {
+    struct Swap {
+        float which;
+        const char *printed, *instead;
+    };
+    const Swap swaps[] = {
+        {2, "    /* glUseProgram(phong_program); */\n    glUniform1i(u_per_pixel, GL_TRUE);\n",
+         "    /* glUseProgram(student_program); */\n    use_program(student_program);  /* your shader draws the model */\n"},
+        {0, "    /* glUseProgram(0); */\n    glUniform1i(u_per_pixel, GL_FALSE);\n",
+         "    /* glUseProgram(0); */\n    use_program(emulator_program);  /* fixed function again: the emulator */\n"},
+    };
+    for (const Swap& sw : swaps) {
+        int expected = 0, found = 0;
+        for (const GlCall& c : calls) expected += c.fn == GlFn::UseProgram && c.v[0] == sw.which;
+        const std::string from = sw.printed, to = sw.instead;
+        for (size_t p = 0; (p = body.find(from, p)) != std::string::npos; p += to.size(), ++found)
+            body.replace(p, from.size(), to);
+        if (found != expected) throw std::logic_error("gl33 export: the printer's glUseProgram is not where expected");
+    }
+    return body;
+}
+
 // The model in buffers of a vertex array, and draw_model(), which sends the matrices.
 std::string gl33_model_code(const Scene& s, const Mesh& m) {
     const ModelData d = model_data(s, m);
@@ -378,6 +476,11 @@ std::string gl33_model_code(const Scene& s, const Mesh& m) {
 std::string export_gl33_program(const Scene& s, const Mesh& mesh, const ExportOptions& opt) {
     check_size(opt);
     const auto calls = export_calls(s, opt.width, opt.height);
+    const bool student = std::any_of(calls.begin(), calls.end(),
+                                     [](const GlCall& c) { return c.fn == GlFn::UseProgram && c.v[0] == 2; });
+    // Checked before anything is written: a shader that fails its checks is an error, no program.
+    const std::optional<ExportedShader> student_shader =
+        student ? std::optional<ExportedShader>(gl33_student_shader(s)) : std::nullopt;
     const std::string title =
         opt.window_title.empty() ? "gltutor: " + std::string(tutor_name(s.tutor)) + " tutor, OpenGL 3.3" : opt.window_title;
     const std::string tutor = tutor_name(s.tutor);
@@ -405,6 +508,7 @@ std::string export_gl33_program(const Scene& s, const Mesh& mesh, const ExportOp
            std::to_string(opt.height) + ";  /* the framebuffer's size, kept by reshape() */\n";
     out += gl33_matrix_code(calls);
     out += gl33_uniform_code();
+    if (student) out += gl33_use_program_code();
     out += "\n/* The model: make_model(), draw_model() and the data are at the bottom of this file. */\n"
            "static void make_model(void);\n"
            "static void draw_model(const GLfloat projection[16], const GLfloat modelview[16]);\n";
@@ -416,6 +520,7 @@ std::string export_gl33_program(const Scene& s, const Mesh& mesh, const ExportOp
     po.perspective_aspect = "(GLfloat) window_width / (GLfloat) window_height";
     std::string body = print_code(calls, po).text;
     for (size_t p; (p = body.find("    \n")) != std::string::npos;) body.erase(p, 4);
+    if (student) body = switch_programs(std::move(body), calls);
     out += "\n/* The tutor's code, call by call: the fixed-function call, then what replaces it. */\n"
            "static void display(void)\n"
            "{\n"
@@ -423,6 +528,7 @@ std::string export_gl33_program(const Scene& s, const Mesh& mesh, const ExportOp
     if (calls_have(calls, GlFn::PushMatrix)) out += "    GLfloat saved_modelview[16];\n";
     out += "\n" + body + "}\n";
     out += gl33_program_code();
+    if (student_shader) out += student_program_code(*student_shader);
     out += "\nstatic void reshape(GLFWwindow *window, int width, int height)\n"
            "{\n"
            "    (void) window;\n"
@@ -470,7 +576,10 @@ std::string export_gl33_program(const Scene& s, const Mesh& mesh, const ExportOp
            "        return 1;\n"
            "    }\n"
            "    glUseProgram(program);\n"
-           "    find_uniforms(program);\n"
+           "    find_uniforms(program);\n" +
+           std::string(student ? "    emulator_program = program_in_use = program;\n"
+                                 "    student_program = make_student_program();  /* exits if it does not build */\n"
+                               : "") +
            "    make_model();\n"
            "    while (!glfwWindowShouldClose(window)) {\n"
            "        display();\n"

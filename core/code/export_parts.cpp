@@ -182,11 +182,13 @@ ExportedShader exported_shader(const StudentShader& s) {
 std::string student_program_code(const ExportedShader& sh) {
     std::string out =
         "\n/* ---- Your shader: the state's shader.vertex and shader.fragment ----\n"
-        " * As gltutor compiles them, which is your text with one change: each loop's condition C\n"
-        " * reads (C) && gltutor_loop(), a counter that stops every loop of one vertex or pixel after\n"
-        " * " + std::to_string(kGlslLoopBudget) +
-        " iterations in all, so that a loop which never ends cannot hang your machine (a pixel\n"
-        " * whose loops were cut is painted magenta). Nothing is added as a line of its own, so the\n"
+        " * As gltutor compiles them: your text, with the loops bounded so that a loop which never\n"
+        " * ends cannot hang your machine. Each loop's condition C reads (C) && gltutor_loop(), a\n"
+        " * counter (defined on the line of your first declaration) that stops every loop of one\n"
+        " * vertex or pixel after " + std::to_string(kGlslLoopBudget) +
+        " iterations in all; in the fragment stage of the lecture's dialect\n"
+        " * your main is renamed gltutor_student_main and called from a main at the end, which paints\n"
+        " * a pixel whose loops were cut magenta. Nothing else changes, and no line moves: the\n"
         " * compiler's line numbers are those of your source. */\n";
     out += shader_literal("student_vertex_source", sh.vertex);
     out += shader_literal("student_fragment_source", sh.fragment);

@@ -130,6 +130,10 @@ constexpr Rename kBuiltins[] = {
     {"gl_Color", "gltutor_FrontColor", kFragment},
     {"gl_FragColor", "gltutor_FragColor", kFragment},
     {"gl_FragData", "gltutor_FragData", kFragment},
+    // GLSL 1.30's names for the stages' interfaces (GLSL ES 3.00 has no varying nor attribute).
+    {"attribute", "in", kVertex},
+    {"varying", "out", kVertex},
+    {"varying", "in", kFragment},
     // Undefined on the desktop, predefined (and not to be #undef'd) in GLSL ES: a lecture's
     // "#ifdef GL_ES / precision mediump float; / #endif" then reads as the desktop reads it.
     {"GL_ES", "gltutor_GL_ES", kBoth},
@@ -214,7 +218,7 @@ public:
             to = std::string(kWordPrefix) + std::string(w);
         if (!to.empty()) {
             edits.push_back({begin, begin + w.size(), to});
-            if (used.insert(to).second) renamed.emplace_back(to, std::string(w));
+            if (used.insert(to).second && to.starts_with("gltutor_")) renamed.emplace_back(to, std::string(w));
             return;
         }
         if (code && w.starts_with("gl_") && !listed(kKept, w) && reported_.insert(std::string(w)).second)

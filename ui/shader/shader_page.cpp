@@ -41,6 +41,74 @@ ImU32 with_alpha(unsigned colour, float a) {
 
 }  // namespace
 
+const char* shader_reference_label(ShaderReference r) {
+    switch (r) {
+    case ShaderReference::None: return "nothing";
+    case ShaderReference::FixedFunction: return "GL's fixed function (per vertex)";
+    case ShaderReference::EquationPerPixel: return "GL's equation per pixel";
+    }
+    return "";
+}
+
+Scene reference_scene(const Scene& s, ShaderReference r) {
+    Scene ref = s;
+    ref.shader = {};
+    ref.shading = r == ShaderReference::EquationPerPixel ? Shading::Phong : Shading::FixedFunction;
+    return ref;
+}
+
+std::optional<CompareKey> ShaderPage::compare_key(const Scene& scene) const {
+    if (reference_ == ShaderReference::None || !scene.shader.active()) return std::nullopt;
+    CompareKey k;
+    k.mode = compare_mode_;
+    k.target = reference_scene(scene, reference_);
+    return k;
+}
+
+void ShaderPage::draw_comparison(ShaderPageContext& ctx) {
+    if (ctx.in_exercise) return;  // the lesson panel compares with the exercise's target
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Compare with");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::CalcTextSize("GL's fixed function (per vertex)").x + ImGui::GetFrameHeight() * 2);
+    if (ImGui::BeginCombo("##reference", shader_reference_label(reference_))) {
+        for (ShaderReference r : {ShaderReference::None, ShaderReference::FixedFunction, ShaderReference::EquationPerPixel})
+            if (ImGui::Selectable(shader_reference_label(r), reference_ == r)) reference_ = r;
+        ImGui::EndCombo();
+    }
+    {
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        controls_.emplace_back("Compare with", Rect{a.x, a.y, b.x - a.x, b.y - a.y});
+    }
+    if (reference_ == ShaderReference::None) {
+        live_mean_.reset();
+        return;
+    }
+    for (int m = 0; m < kCompareModes; ++m) {
+        if (m) ImGui::SameLine();
+        const CompareMode mode = static_cast<CompareMode>(m);
+        if (ImGui::RadioButton(compare_mode_name(mode), compare_mode_ == mode)) compare_mode_ = mode;
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        controls_.emplace_back(compare_mode_name(mode), Rect{a.x, a.y, b.x - a.x, b.y - a.y});
+    }
+    // The live score: the mean difference from the reference over the model, as an exercise's.
+    const Scene& scene = ctx.editor.scene();
+    if (ctx.renderer && scene.shader.active() && (!live_for_ || !(*live_for_ == scene))) {
+        LessonStep step;
+        step.state = scene;
+        step.target = reference_scene(scene, reference_);
+        live_mean_ = scorer_.live_mean(*ctx.renderer, step, scene);
+        live_for_ = scene;
+    }
+    if (live_mean_)
+        ImGui::TextWrapped("Yours against %s: mean difference %.1f/255 over the model.%s",
+                           shader_reference_label(reference_), *live_mean_,
+                           reference_ == ShaderReference::FixedFunction
+                               ? " Per-pixel Phong never matches per-vertex Gouraud exactly: compare with GL's "
+                                 "equation per pixel to check your Phong."
+                               : "");
+}
+
 void ShaderPage::sync_from(const StudentShader& scene_shader) {
     if (scene_shader == synced_) return;
     // The scene's shader changed from outside (undo, a start, a lesson step, a file): it wins
@@ -109,6 +177,7 @@ void ShaderPage::draw(ShaderPageContext& ctx) {
                                     "warning: this loop never ends by itself: it stops after " +
                                         std::to_string(kGlslLoopBudget) + " iterations, and its pixels turn magenta"});
     }
+    if (active) draw_comparison(ctx);
     if (!active) {
         ImGui::TextWrapped("No shader: the model is drawn by OpenGL's fixed function (or the Phong program on p). "
                            "Start from a program above to write your own.");

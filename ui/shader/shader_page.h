@@ -23,6 +23,9 @@
 #include "core/state/editor.h"
 #include "ui/command_window.h"
 #include "ui/layout.h"
+#include "ui/lessons/compare_key.h"
+#include "ui/lessons/lesson_scorer.h"
+#include "ui/view_renderer.h"
 
 namespace gt::ui {
 
@@ -32,7 +35,18 @@ struct ShaderPageContext {
     std::function<StudentPrograms::Drawn(const StudentShader&)> build;
     CodeStyle style;
     double now = 0;                         // seconds, for the recompile's delay
+    // The renderer that scores the shader against a reference (nullptr: no live score).
+    ViewRenderer* renderer = nullptr;
+    bool in_exercise = false;               // the lesson compares with its target instead
 };
+
+// What a student's shader is compared with outside an exercise: GL's own pipeline per vertex
+// (Gouraud, which per-pixel Phong never matches exactly) or GL's equation per pixel (which a
+// correct Phong shader matches).
+enum class ShaderReference { None, FixedFunction, EquationPerPixel };
+const char* shader_reference_label(ShaderReference r);
+// The scene drawn as the reference: `s` without its shader, shaded as `r` says.
+Scene reference_scene(const Scene& s, ShaderReference r);
 
 class ShaderPage {
 public:
@@ -57,6 +71,13 @@ public:
         if (built) last_good_source_ = shader;
     }
     const StudentShader& last_good() const { return last_good_source_; }
+
+    // The screen view's comparison while the page compares (nullopt: it does not).
+    std::optional<CompareKey> compare_key(const Scene& scene) const;
+    ShaderReference reference() const { return reference_; }
+    void set_reference(ShaderReference r) { reference_ = r; }
+    void set_compare_mode(CompareMode m) { compare_mode_ = m; }
+    std::optional<double> live_mean() const { return live_mean_; }
 
     ShaderStage tab() const { return tab_; }
     void set_tab(ShaderStage s) { tab_ = s; }
@@ -88,6 +109,7 @@ private:
     void draw_editor(ShaderPageContext& ctx, float height);
     void draw_numbers(ShaderPageContext& ctx, float height);
     void draw_messages(ShaderPageContext& ctx);
+    void draw_comparison(ShaderPageContext& ctx);
     void set_stage_text(Editor& ed, ShaderStage stage, const std::string& text);
     std::string& buffer() { return buffer_[tab_ == ShaderStage::Vertex ? 0 : 1]; }
 
@@ -112,6 +134,11 @@ private:
     std::vector<GlslDiagnostic> diagnostics_;
     bool last_good_ = false;
     StudentShader last_good_source_;
+    ShaderReference reference_ = ShaderReference::None;
+    CompareMode compare_mode_ = CompareMode::SideBySide;
+    LessonScorer scorer_;                 // the live score against the reference
+    std::optional<double> live_mean_;
+    std::optional<Scene> live_for_;       // the scene the live score is of
 };
 
 }  // namespace gt::ui
