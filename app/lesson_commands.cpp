@@ -1,9 +1,24 @@
 // lesson_commands.cpp: `gltutor lesson list|show`, `gltutor grade`, and the --lesson options of
 // `render` and of the window. Bad input throws (app/cli.cpp prints it, exit status 2).
+//
+// grade runs a student's shader in a process of its own: each file whose answers draw one has
+// those steps graded by a child gltutor-headless (`grade --isolated-steps S -- FILE`, hidden),
+// which prints their grades as JSON on a pipe, under a wall-clock limit (SIGKILL after it) and
+// a memory limit (limit_student_code). A child that hangs or crashes is that file's error row.
 #include "app/lesson_commands.h"
 
+#include <fcntl.h>
 #include <malloc.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <cerrno>
+#include <cstring>
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +32,11 @@
 #include "app/cli.h"
 #include "core/lessons/lesson.h"
 #ifdef GLTUTOR_HEADLESS
+#include "app/shader_commands.h"
 #include "core/lessons/grade.h"
 #endif
+
+extern char** environ;
 
 namespace gt {
 
@@ -46,6 +64,10 @@ void add_lesson_commands(CLI::App& app, LessonCommands& lc) {
     lc.grade->add_option("--size", lc.grade_size, "The WIDTHxHEIGHT each picture is rendered at")->capture_default_str();
     lc.grade->add_option("--jobs", lc.grade_jobs, "Threads, each with its own OSMesa context (default: every core)")
         ->check(CLI::Range(1, 64));
+    // Hidden: the limit of a child that grades a student's shader (the tests shorten it), and
+    // what makes gltutor-headless that child.
+    lc.grade->add_option("--shader-seconds", lc.grade_shader_seconds)->check(CLI::Range(0.1, 3600.0))->group("");
+    lc.grade->add_option("--isolated-steps", lc.grade_isolated_steps)->delimiter(',')->group("");
 }
 
 void add_render_lesson_options(CLI::App& render, LessonCommands& lc) {
@@ -173,6 +195,177 @@ std::string grade_json(const Lesson& l, const std::vector<FileGrade>& grades) {
     return json{{"lesson", l.title}, {"results", results}}.dump(2) + "\n";
 }
 
+// ---- a student's shader in a process of its own -------------------------------------------
+
+// What a child process did.
+struct ChildRun {
+    std::string out, err;
+    bool timed_out = false;
+    bool too_much = false;  // wrote more than kMaxChildOutput: killed
+    int status = -1;        // its exit status, when it exited
+    int signal = 0;         // the signal that ended it, when one did
+};
+
+// Far above a report of 500 steps.
+constexpr size_t kMaxChildOutput = 16u << 20;
+
+// Runs this very executable with `args` (args[0] is its name), its standard output and error
+// read through pipes, and kills it (SIGKILL) once `seconds` of wall-clock time have passed.
+ChildRun run_self(const std::vector<std::string>& args, double seconds) {
+    // O_CLOEXEC: a child started meanwhile by another grading thread must not hold these pipes
+    // open (its parent would wait for its end as for this one's). dup2 clears it on 1 and 2.
+    int out_pipe[2], err_pipe[2];
+    if (::pipe2(out_pipe, O_CLOEXEC) != 0)
+        throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
+    if (::pipe2(err_pipe, O_CLOEXEC) != 0) {
+        const int saved = errno;
+        ::close(out_pipe[0]);
+        ::close(out_pipe[1]);
+        throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(saved));
+    }
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&fa, out_pipe[1], STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&fa, err_pipe[1], STDERR_FILENO);
+    std::vector<std::string> held = args;
+    std::vector<char*> argv;
+    for (std::string& a : held) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    // posix_spawn, not fork: safe in a process with many threads (OSMesa's among them).
+    const int rc = ::posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    ::close(out_pipe[1]);
+    ::close(err_pipe[1]);
+    if (rc != 0) {
+        ::close(out_pipe[0]);
+        ::close(err_pipe[0]);
+        throw std::runtime_error(std::string("cannot start the grading process: ") + std::strerror(rc));
+    }
+
+    using clock = std::chrono::steady_clock;
+    const auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds));
+    auto ms_left = [&] {
+        return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
+    };
+    ChildRun r;
+    pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
+    std::string* into[2] = {&r.out, &r.err};
+    int open = 2;
+    char buf[1 << 16];
+    while (open > 0 && !r.too_much) {
+        const auto left = ms_left();
+        if (left <= 0) {
+            r.timed_out = true;
+            break;
+        }
+        const int n = ::poll(fds, 2, static_cast<int>(std::min<long long>(left, 1000)));
+        if (n < 0 && errno != EINTR) break;
+        for (int k = 0; k < 2 && n > 0; ++k) {
+            if (fds[k].fd < 0 || !fds[k].revents) continue;
+            const ssize_t got = ::read(fds[k].fd, buf, sizeof buf);
+            if (got > 0) {
+                into[k]->append(buf, static_cast<size_t>(got));
+                r.too_much |= into[k]->size() > kMaxChildOutput;
+            } else if (got == 0 || (errno != EINTR && errno != EAGAIN)) {
+                ::close(fds[k].fd);
+                fds[k].fd = -1;  // poll passes it over
+                --open;
+            }
+        }
+    }
+    for (pollfd& p : fds)
+        if (p.fd >= 0) ::close(p.fd);
+    // Its pipes are closed; it may still be running (or hang on its way out): the same deadline.
+    int st = 0;
+    bool reaped = false;
+    while (!r.timed_out && !r.too_much) {
+        const pid_t w = ::waitpid(pid, &st, WNOHANG);
+        if (w == pid || (w < 0 && errno != EINTR)) {
+            reaped = w == pid;
+            break;
+        }
+        if (ms_left() <= 0) {
+            r.timed_out = true;
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (!reaped) {
+        if (r.timed_out || r.too_much) ::kill(pid, SIGKILL);
+        while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+        }
+    }
+    if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
+    if (WIFSIGNALED(st)) r.signal = WTERMSIG(st);
+    return r;
+}
+
+std::string seconds_text(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", s);
+    return buf;
+}
+
+// The steps of one file graded by a child gltutor-headless (grade --isolated-steps).
+IsolatedGrade grade_in_child(const LessonCommands& lc, const std::string& file, const std::vector<int>& steps) {
+    std::string list;
+    for (int s : steps) list += (list.empty() ? "" : ",") + std::to_string(s);
+    const ChildRun r = run_self({"gltutor-headless", "grade", "--lesson", lc.grade_lesson, "--size", lc.grade_size,
+                                 "--format", "json", "--jobs", "1", "--shader-seconds",
+                                 seconds_text(lc.grade_shader_seconds), "--isolated-steps", list, "--", file},
+                                lc.grade_shader_seconds);
+    IsolatedGrade g;
+    const std::string timeout = "timeout: the shader ran past " + seconds_text(lc.grade_shader_seconds) + " s";
+    if (r.timed_out) {
+        g.error = timeout;
+    } else if (r.too_much) {
+        g.error = "the grading process wrote more than " + std::to_string(kMaxChildOutput >> 20) + " MB";
+    } else if (r.signal) {
+        g.error = "crashed (signal " + std::to_string(r.signal) + ") while drawing the student's shader";
+    } else if (r.status != 0) {
+        // Its own error line (gltutor: error: ...), without the prefix; its alarm is a timeout.
+        std::string line = r.err;
+        while (!line.empty() && (line.back() == '
+' || line.back() == '')) line.pop_back();
+        line = line.substr(line.rfind('
+') == std::string::npos ? 0 : line.rfind('
+') + 1);
+        if (line.rfind("gltutor: error: ", 0) == 0) line = line.substr(16);
+        if (line.find("timeout") != std::string::npos)
+            g.error = timeout;
+        else
+            g.error = line.empty() ? "the grading process exited with status " + std::to_string(r.status)
+                                   : "the grading process failed: " + line;
+    } else {
+        FileGrade fg = read_isolated_report(r.out);  // throws: that file's error
+        if (!fg.error.empty())
+            g.error = fg.error;
+        else
+            g.steps = std::move(fg.steps);
+    }
+    return g;
+}
+
+// The child: this process grades `steps` of one file and prints the report (grade.h).
+int grade_isolated(const LessonCommands& lc, const Lesson& l, GradeRequest rq) {
+    if (lc.grade_files.size() != 1)
+        throw std::runtime_error("--isolated-steps grades one answers file; legal: exactly one FILE");
+    // The student's shader runs here: a backstop for the parent's wall-clock limit (should the
+    // parent be gone), a memory limit, and no core file of a crash in the lecturer's folder.
+    limit_student_code(static_cast<int>(std::ceil(lc.grade_shader_seconds)) + 5, lc.grade_files[0]);
+    struct rlimit no_core {};
+    ::setrlimit(RLIMIT_CORE, &no_core);
+    rq.files = lc.grade_files;
+    rq.threads = 1;
+    rq.only_steps = lc.grade_isolated_steps;
+    rq.isolated = true;
+    const auto grades = grade_answers(l, rq);
+    write_output("-", isolated_report(grades.at(0)));
+    return 0;
+}
+
 int grade(const LessonCommands& lc) {
     if (lc.grade_format != "text" && lc.grade_format != "json")
         throw std::runtime_error("--format " + lc.grade_format + ": legal: text, json");
@@ -183,9 +376,11 @@ int grade(const LessonCommands& lc) {
     // (a page fault per 4 KB, a sixth of the run). Kept in the heap, they are reused.
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    if (!lc.grade_isolated_steps.empty()) return grade_isolated(lc, l, rq);
     rq.files = lc.grade_files;
     rq.threads = lc.grade_jobs > 0 ? lc.grade_jobs
                                    : static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));
+    rq.isolate = [&lc](const std::string& file, const std::vector<int>& steps) { return grade_in_child(lc, file, steps); };
     const bool terminal = ::isatty(STDERR_FILENO) == 1;
     if (terminal)
         rq.progress = [](int done, int total) {

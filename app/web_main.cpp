@@ -116,6 +116,10 @@ EM_JS(void, js_stop_gamepad_polling, (), {
     window.removeEventListener('gamepaddisconnected', GLFW.onGamepadDisconnected, true);
 });
 
+// Whether the WebGL context is lost (app/web/gltutor.html): nothing is drawn until the page
+// starts again with a new one.
+EM_JS(bool, js_context_lost, (), { return !!Module.contextLost; });
+
 EM_JS(void, js_first_frame, (), {
     const loading = document.getElementById('gltutor-loading');
     if (loading) loading.remove();
@@ -260,6 +264,7 @@ void keep_session(bool now) {
 
 void tick() {
     Page& p = page();
+    if (js_context_lost()) return;  // every GL object is gone: the page starts again when it is back
     fit_canvas();
     const bool busy = p.input || p.quiet < 2 || p.app->settling() || p.app->animating();
     if (!busy) return;  // settled: no more animation frames until something happens

@@ -16,3 +16,10 @@ add_executable(gltutor_grade_bench grade_bench.cpp)
 target_link_libraries(gltutor_grade_bench PRIVATE gltutor_core)
 target_compile_definitions(gltutor_grade_bench PRIVATE GLTUTOR_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(gltutor_grade_bench gltutor gltutor-headless)
+
+# A student's shader in the window: recompile to first frame, a GLSL literal's drag against a C
+# number's, typing in the editor.
+if(TARGET gltutor_ui)
+  add_executable(gltutor_shader_bench shader_bench.cpp)
+  target_link_libraries(gltutor_shader_bench PRIVATE gltutor_ui PkgConfig::IMGUI PkgConfig::OSMESA)
+endif()

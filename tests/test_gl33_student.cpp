@@ -109,7 +109,8 @@ TEST(GlslTranslate, RenamesOnlyCodeAndMapsTheDriversWordsBack) {
     EXPECT_EQ(line_at(t.text, 4), "// gl_FragColor here stays: a comment");
     EXPECT_EQ(line_at(t.text, 5), "#ifdef gltutor_GL_ES") << "undefined, as on the desktop";
     EXPECT_EQ(line_at(t.text, 8), "#define LIGHT gltutor_LightSource[0]");
-    EXPECT_EQ(line_at(t.text, 9), "uniform float gltutor_id_sample; /* gl_LightModel */");
+    const std::string nine = line_at(t.text, 9);  // bound_loops' prelude first, on the same line
+    EXPECT_EQ(nine.substr(nine.find("uniform")), "uniform float gltutor_id_sample; /* gl_LightModel */");
     EXPECT_EQ(lines_of(t.text), lines_of(bound_loops(src, ShaderStage::Fragment).text) + 2);
     // A driver's words about line 11 of the text: the student's line 9, in the student's names.
     const GlslDiagnostic d = student_diagnostic(
@@ -127,7 +128,7 @@ TEST(GlslTranslate, RenamesOnlyCodeAndMapsTheDriversWordsBack) {
     // A 3.30 text is written for the emulator's names: only its version line changes.
     const StudentShader core = shader_start(ShaderStart::ShaderVersion);
     const TranslatedGlsl c = translated(core.vertex, ShaderStage::Vertex);
-    EXPECT_EQ(c.text.substr(c.text.find('\n', c.text.find('\n') + 1) + 2),
+    EXPECT_EQ(c.text.substr(c.text.find('\n', c.text.find('\n') + 1) + 1),
               bound_loops(core.vertex, ShaderStage::Vertex).text.substr(std::string(kGlsl330Header).size()));
 }
 
@@ -308,7 +309,9 @@ TEST(Gl33Student, EveryBuiltInReadsWhatMesaHolds) {
                                "                 0.5 + 0.1 * (gl_ModelViewProjectionMatrixInverse * gl_Position).x);\n"
                                "}\n";
     const char* probes[] = {
-        "vec4(gl_LightSource[0].spotCosCutoff, gl_LightSource[1].spotCosCutoff, gl_LightSource[1].spotExponent / 8.0, 1.0)",
+        "vec4(vec3(gl_LightSource[0].spotCosCutoff, gl_LightSource[1].spotCosCutoff, gl_LightSource[1].spotExponent / 8.0)"
+        " * 0.5 + 0.5, 1.0)",
+        "vec4(gl_LightSource[0].spotCutoff / 360.0, gl_LightSource[1].spotCutoff / 360.0, gl_LightSource[1].halfVector.w * 0.5, 1.0)",
         "vec4(gl_LightSource[1].halfVector.xyz * 0.5 + 0.5, 1.0)",
         "vec4(gl_LightSource[0].halfVector.xyz * 0.5 + 0.5, 1.0)",
         "vec4(gl_LightSource[1].spotDirection * 0.25 + 0.5, 1.0)",

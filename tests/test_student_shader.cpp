@@ -276,3 +276,40 @@ TEST(ShaderCli, RenderAndStateTakeShaderFilesAndABrokenOneWritesNothing) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("missing.frag"), std::string::npos) << r.err;
 }
+
+TEST(StudentShaderRender, ADraggedLiteralIsDrawnThroughOneProgramWithThePixelsOfEachValue) {
+    OffscreenContext ctx(kSize, kSize);
+    Renderer r;
+    Scene s = teapot_scene();
+    s.shader = shader_start(ShaderStart::LecturePhong);
+    s.shader.fragment = "void main()\n{\n    gl_FragColor = vec4(0.50, 0.25, 0.75, 1.0);\n}\n";
+    const size_t begin = s.shader.fragment.find("0.50");
+    r.set_student_live_literal(StudentPrograms::LiveLiteral{s.shader, ShaderStage::Fragment, begin, begin + 4});
+    unsigned live_program = 0;
+    for (const char* value : {"0.62", "0.10", "-0.30", "1.00"}) {
+        Scene v = s;
+        v.shader.fragment.replace(begin, 4, value);
+        const StudentPrograms::Drawn d = r.student_program(v.shader);
+        ASSERT_TRUE(d.current) << value;
+        if (!live_program) live_program = d.program;
+        EXPECT_EQ(d.program, live_program) << "one program for every value";
+        const Image live = draw(r, ctx, v);
+        // The same value compiled as a literal, with no drag going on.
+        r.set_student_live_literal(std::nullopt);
+        const StudentPrograms::Drawn compiled = r.student_program(v.shader);
+        EXPECT_NE(compiled.program, live_program);
+        EXPECT_EQ(max_channel_difference(live, draw(r, ctx, v)), 0) << value;
+        r.set_student_live_literal(StudentPrograms::LiveLiteral{s.shader, ShaderStage::Fragment, begin, begin + 4});
+    }
+    // A literal that must stay constant (an array's size) cannot be a uniform: each value is
+    // compiled as written, and still draws.
+    Scene c = s;
+    c.shader.fragment = "const int n = 2;\nfloat w[n];\nvoid main()\n{\n    gl_FragColor = vec4(0.50, 0.2, 0.2, 1.0);\n}\n";
+    const size_t at = c.shader.fragment.find("0.50");
+    r.set_student_live_literal(StudentPrograms::LiveLiteral{c.shader, ShaderStage::Fragment, at, at + 4});
+    Scene c2 = c;
+    c2.shader.fragment.replace(at, 4, "0.70");
+    EXPECT_TRUE(r.student_program(c2.shader).current);
+    r.set_student_live_literal(std::nullopt);
+    r.clear_cache();
+}

@@ -324,6 +324,27 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
         }
     }
 
+    // A lost WebGL context: a message, then the page starts again from the session, the same
+    // state drawn again (the student's program built again), as `gltutor render` draws it.
+    {
+        const json ctx = json::parse(slurp(work + "/page/context.json"));
+        EXPECT_NE(ctx["message"].get<std::string>().find("graphics context was lost"), std::string::npos) << ctx["message"];
+        EXPECT_EQ(ctx["after"], ctx["before"]) << "the work came back";
+        EXPECT_EQ(ctx["after"]["shader"]["fragment"], shader_start(ShaderStart::LecturePhong).fragment);
+        const Image page = read_png(work + "/page/context_restored.png");
+        write_text(work + "/context_state.json", ctx["after"].dump());
+        const std::string ref = work + "/context.render.png";
+        const RunResult rr = run("env -u DISPLAY " + gltutor() + " render --state " + work + "/context_state.json --size " +
+                                 std::to_string(page.width) + "x" + std::to_string(page.height) + " --out " + ref);
+        ASSERT_EQ(rr.status, 0) << rr.err;
+        const Scene restored = scene_from_json(ctx["after"].dump(), "context.json", Tutor::LightMaterial);
+        const Diff d = compare(read_png(ref), page, restored.clear_color);
+        std::cout << "[web] after the context came back: mean " << d.mean << "/255, interior " << d.interior << "/255\n";
+        EXPECT_GT(d.model, 1000);
+        EXPECT_LE(d.mean, 0.5);
+        EXPECT_LE(d.interior, 1);
+    }
+
     // The same broken shaders through the desktop's renderer (Mesa's compatibility context)
     // and the page's (the translation, on WebGL 2): the same lines, the student's own names.
     {

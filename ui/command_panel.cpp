@@ -56,10 +56,15 @@ void CommandPanel::draw(TutorApp& app) {
         // The student's GLSL: an editor, not printed code (ui/shader/shader_page.h).
         ImGui::BeginChild("##shader_page", ImVec2(0, -help_h), false, ImGuiWindowFlags_NoScrollbar);
         shown_ = {};
+        // The renderers that can draw a dragged literal through a uniform (the desktop's).
+        const auto live = [&app](std::optional<StudentPrograms::LiveLiteral> l) {
+            auto& r = app.renderer();
+            if constexpr (requires { r.set_student_live_literal(l); }) r.set_student_live_literal(std::move(l));
+        };
         ShaderPageContext ctx{ts.editor,
                               [&app](const StudentShader& sh) { return app.renderer().student_program(sh); },
                               app.code_style(layout.code_scale), ImGui::GetTime(), &app.renderer(),
-                              app.lesson_panel().in_exercise()};
+                              app.lesson_panel().in_exercise(), live};
         ts.shader_page.draw(ctx);
         ImGui::EndChild();
     } else {

@@ -1,12 +1,21 @@
 // grade.cpp: the targets and the untouched starts are rendered once per exercise, then every
-// (file, exercise) pair is one job for the pool; each thread keeps its own OSMesa context.
+// (file, exercise) pair is one job for the pool; each thread keeps its own OSMesa context. The
+// steps of a file that draw the student's own shader are one job instead, handed to
+// GradeRequest::isolate when it is set (grade.h).
 #include "core/lessons/grade.h"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <barrier>
+#include <cstdlib>
+#include <limits>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "core/lessons/answers.h"
 #include "core/render/offscreen.h"
@@ -14,10 +23,33 @@
 
 namespace gt {
 
+namespace {
+
+// The fault-injection hook of grade.h: a crash and a hang where the student's shader is drawn.
+void test_shader_faults(const Scene& graded) {
+    const char* on = std::getenv("GLTUTOR_TEST_SHADER_FAULTS");
+    if (!on || std::string(on) != "1") return;
+    if (graded.shader.fragment.find("// gltutor-test-fault: crash") != std::string::npos) std::abort();
+    if (graded.shader.fragment.find("// gltutor-test-fault: hang") != std::string::npos)
+        for (;;) ::pause();  // until a signal ends the process: the parent's SIGKILL
+}
+
+constexpr size_t kIsolatedJob = std::numeric_limits<size_t>::max();
+
+}  // namespace
+
+bool draws_students_shader(const LessonStep& step, const Scene& graded) {
+    return graded.shader.active() && !(graded == step.state);
+}
+
 std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& rq) {
     std::vector<int> exercise_steps;  // 0-based indices of the exercises
-    for (size_t i = 0; i < lesson.steps.size(); ++i)
+    for (size_t i = 0; i < lesson.steps.size(); ++i) {
+        const int step = static_cast<int>(i) + 1;
+        if (!rq.only_steps.empty() && std::find(rq.only_steps.begin(), rq.only_steps.end(), step) == rq.only_steps.end())
+            continue;
         if (lesson.steps[i].is_exercise()) exercise_steps.push_back(static_cast<int>(i));
+    }
     const size_t ne = exercise_steps.size();
 
     // Reading is quick and needs no GL: every file first, so that a broken one is only a row.
@@ -35,14 +67,42 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
         if (answers[f]) out[f].steps.resize(ne);
     }
 
-    // Phase 1: each exercise's target and start, whole and term by term. Phase 2: the answers.
+    // What each (file, exercise) grades: the answer's free parameters over the step's start.
+    auto graded_scene = [&](size_t f, size_t e, bool* answered) {
+        const LessonStep& st = lesson.steps[static_cast<size_t>(exercise_steps[e])];
+        const auto it = answers[f]->states.find(exercise_steps[e] + 1);
+        if (answered) *answered = it != answers[f]->states.end();
+        return st.apply_free(it != answers[f]->states.end() ? it->second : st.state);
+    };
+
+    // Phase 1: each exercise's target and start, whole and term by term. Phase 2: the answers;
+    // a file's steps that draw the student's shader are one job first in the queue when they go
+    // elsewhere, so that their processes start while this one grades the rest.
     std::vector<RenderedScene> targets(ne), starts(ne);
-    std::vector<std::pair<size_t, size_t>> jobs;  // (file, exercise)
-    for (size_t f = 0; f < rq.files.size(); ++f)
-        if (answers[f])
-            for (size_t e = 0; e < ne; ++e) jobs.emplace_back(f, e);
+    std::vector<std::pair<size_t, size_t>> jobs;  // (file, exercise), or (file, kIsolatedJob)
+    std::vector<std::vector<size_t>> isolated(rq.files.size());  // the exercises sent elsewhere
+    std::vector<std::pair<size_t, size_t>> here;
+    std::vector<int> remaining_init(rq.files.size(), 0);
+    for (size_t f = 0; f < rq.files.size(); ++f) {
+        if (!answers[f]) continue;
+        for (size_t e = 0; e < ne; ++e) {
+            const Scene graded = graded_scene(f, e, nullptr);
+            const LessonStep& st = lesson.steps[static_cast<size_t>(exercise_steps[e])];
+            if (rq.isolate && draws_students_shader(st, graded))
+                isolated[f].push_back(e);
+            else
+                here.emplace_back(f, e);
+        }
+        if (!isolated[f].empty()) {
+            jobs.emplace_back(f, kIsolatedJob);
+            ++remaining_init[f];
+        }
+        remaining_init[f] += static_cast<int>(ne - isolated[f].size());
+    }
+    jobs.insert(jobs.end(), here.begin(), here.end());
     std::vector<std::atomic<int>> remaining(rq.files.size());
-    for (size_t f = 0; f < rq.files.size(); ++f) remaining[f] = answers[f] ? static_cast<int>(ne) : 0;
+    for (size_t f = 0; f < rq.files.size(); ++f) remaining[f] = remaining_init[f];
+    std::vector<std::string> isolated_error(rq.files.size());  // written by the file's one job
 
     std::atomic<size_t> next_setup{0}, next_job{0};
     std::atomic<int> files_done{0};
@@ -55,7 +115,38 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
         }
     };
     for (size_t f = 0; f < rq.files.size(); ++f)
-        if (!answers[f] || ne == 0) file_finished();
+        if (remaining_init[f] == 0) file_finished();
+
+    auto isolated_job = [&](size_t f) {
+        std::vector<int> steps;
+        for (size_t e : isolated[f]) steps.push_back(exercise_steps[e] + 1);
+        IsolatedGrade got;
+        try {
+            got = rq.isolate(rq.files[f], steps);
+        } catch (const std::exception& ex) {
+            got.error = ex.what();
+        }
+        if (got.error.empty()) {
+            // Every step asked for, once: anything else is a report that is not this file's.
+            std::vector<StepGrade> by_exercise(isolated[f].size());
+            std::vector<bool> seen(isolated[f].size(), false);
+            for (StepGrade& g : got.steps) {
+                const auto at = std::find(steps.begin(), steps.end(), g.step);
+                const size_t k = static_cast<size_t>(at - steps.begin());
+                if (at == steps.end() || seen[k]) {
+                    got.error = "the grading process reported step " + std::to_string(g.step) + ", not asked for";
+                    break;
+                }
+                seen[k] = true;
+                by_exercise[k] = std::move(g);
+            }
+            if (got.error.empty() && std::find(seen.begin(), seen.end(), false) != seen.end())
+                got.error = "the grading process did not report every step asked for";
+            if (got.error.empty())
+                for (size_t k = 0; k < isolated[f].size(); ++k) out[f].steps[isolated[f][k]] = std::move(by_exercise[k]);
+        }
+        isolated_error[f] = got.error;
+    };
 
     const int threads = std::max(1, rq.threads);
     std::barrier setup_done(threads);
@@ -77,15 +168,19 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
         if (!errors[static_cast<size_t>(id)].empty()) return;
         for (size_t j = next_job++; j < jobs.size(); j = next_job++) {
             const auto [f, e] = jobs[j];
+            if (e == kIsolatedJob) {
+                isolated_job(f);
+                if (--remaining[f] == 0) file_finished();
+                continue;
+            }
             const int step_index = exercise_steps[e];
             const LessonStep& st = lesson.steps[static_cast<size_t>(step_index)];
             StepGrade g;
             g.step = step_index + 1;
             g.title = st.title;
             g.pass = st.pass;
-            const auto it = answers[f]->states.find(g.step);
-            g.answered = it != answers[f]->states.end();
-            const Scene graded = st.apply_free(g.answered ? it->second : st.state);
+            const Scene graded = graded_scene(f, e, &g.answered);
+            if (rq.isolated && draws_students_shader(st, graded)) test_shader_faults(graded);
             try {
                 StepScore sc;
                 if (graded == st.state) {  // untouched: the start was drawn already
@@ -111,9 +206,64 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
     for (auto& th : pool) th.join();
     for (const auto& e : errors)
         if (!e.empty()) throw std::runtime_error(e);
+    for (size_t f = 0; f < out.size(); ++f) {
+        if (!isolated_error[f].empty()) {  // that file's one error: no step of it is reported
+            out[f].error = isolated_error[f];
+            out[f].steps.clear();
+            out[f].exercises = 0;
+        }
+    }
     for (auto& fg : out)
         for (const auto& s : fg.steps) fg.passed += s.passed ? 1 : 0;
     return out;
+}
+
+// ---- the isolated process's report ---------------------------------------------------------
+
+using json = nlohmann::json;
+
+std::string isolated_report(const FileGrade& g) {
+    json steps = json::array();
+    for (const StepGrade& s : g.steps)
+        steps.push_back({{"step", s.step}, {"title", s.title}, {"answered", s.answered}, {"mean", s.mean},
+                         {"pass", s.pass}, {"passed", s.passed},
+                         {"term", s.term ? json(term_name(*s.term)) : json(nullptr)}, {"advice", s.advice}});
+    json r = {{"file", g.file}, {"steps", steps}};
+    if (!g.error.empty()) r["error"] = g.error;
+    // The parent reads it back: every double printed so that it reads back exactly.
+    return r.dump() + "\n";
+}
+
+FileGrade read_isolated_report(const std::string& text) {
+    try {
+        const json r = json::parse(text);
+        FileGrade g;
+        g.file = r.at("file").get<std::string>();
+        if (r.contains("error")) g.error = r.at("error").get<std::string>();
+        for (const json& s : r.at("steps")) {
+            StepGrade sg;
+            sg.step = s.at("step").get<int>();
+            sg.title = s.at("title").get<std::string>();
+            sg.answered = s.at("answered").get<bool>();
+            sg.mean = s.at("mean").get<double>();
+            sg.pass = s.at("pass").get<float>();
+            sg.passed = s.at("passed").get<bool>();
+            if (!s.at("term").is_null()) {
+                const std::string t = s.at("term").get<std::string>();
+                for (Term k : kAllTerms)
+                    if (t == term_name(k)) sg.term = k;
+                if (!sg.term) throw std::runtime_error("term " + t + " is no term of the equation");
+            }
+            sg.advice = s.at("advice").get<std::string>();
+            g.steps.push_back(std::move(sg));
+        }
+        return g;
+    } catch (const std::exception& e) {
+        std::string what = e.what();
+        for (char& ch : what)
+            if (ch == '\n' || ch == '\r') ch = ' ';
+        throw std::runtime_error("the grading process's report does not read: " + what);
+    }
 }
 
 }  // namespace gt

@@ -246,14 +246,14 @@ void upload(CompatLocations& u, const TracedGlState& st, const std::vector<const
         u.f4(at.position, l.position);  // in eye space: the modelview at its glLightfv
         // Mesa's: the half vector of a light at infinity, whatever the light's w.
         u.f4(at.half_vector,
-             glm::vec4(normalized_or_zero(normalized_or_zero(glm::vec3(l.position)) + glm::vec3(0, 0, 1)), 1.0f));
+             glm::vec4(normalized_or_zero(normalized_or_zero(glm::vec3(l.position)) + glm::vec3(0, 0, 1)), 0.0f));
         u.f3(at.spot_direction, l.spot_direction);
         u.f1(at.spot_exponent, l.params.spot_exponent);
         u.f1(at.spot_cutoff, l.params.spot_cutoff);
         // cos(cutoff) in double, as Mesa computes it, and as Mesa never below 0 (the 180 of a
         // light that is no spotlight reads 0, where the GL specification would say -1).
         u.f1(at.spot_cos_cutoff,
-             static_cast<float>(std::max(0.0, std::cos(static_cast<double>(l.params.spot_cutoff) * M_PI / 180.0))));
+             static_cast<float>(std::max(-1.0, std::cos(static_cast<double>(l.params.spot_cutoff) * M_PI / 180.0))));
         u.f1(at.constant, l.params.constant_attenuation);
         u.f1(at.linear, l.params.linear_attenuation);
         u.f1(at.quadratic, l.params.quadratic_attenuation);

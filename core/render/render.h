@@ -63,6 +63,10 @@ public:
     StudentPrograms::Drawn student_program(const StudentShader& shader);
     // What draws in place of a student's shader that does not build (StudentPrograms).
     void set_student_fallback(const StudentShader& instead) { student_.set_fallback(instead); }
+    // A GLSL literal being dragged (StudentPrograms::set_live_literal).
+    void set_student_live_literal(std::optional<StudentPrograms::LiveLiteral> live) {
+        student_.set_live_literal(std::move(live));
+    }
 
     // The command list the screen view executes for this viewport (what the echo shows).
     static std::vector<GlCall> screen_calls(const Scene& s, const Viewport& vp);

@@ -273,6 +273,17 @@ bool ident_char(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }
 
+// The student's word for a name gltutor put in the text (a driver may name one it only
+// declared, such as a struct type); any other name as it is (bound_loops' gltutor_loop, ...).
+std::string student_spelling(const std::string& name, ShaderStage stage, const TranslatedGlsl& t) {
+    for (const auto& [to, from] : t.renamed)
+        if (to == name) return from;
+    for (const Rename& r : kBuiltins)
+        if (r.to == name && (r.stages & stage_bit(stage))) return std::string(r.from);
+    if (name.starts_with(kWordPrefix)) return name.substr(kWordPrefix.size());
+    return name;
+}
+
 }  // namespace
 
 TranslatedGlsl translate_glsl(const std::string& src, ShaderStage stage, GlslTarget target) {
@@ -341,11 +352,8 @@ GlslDiagnostic student_diagnostic(const GlslDiagnostic& driver, const Translated
         std::size_t end = at;
         while (end < m.size() && ident_char(m[end])) ++end;
         const std::string name = m.substr(at, end - at);
-        std::string spelled = name;
-        for (const auto& [to, from] : t.renamed)
-            if (to == name) spelled = from;
         message.append(m, i, at - i);
-        message += spelled;
+        message += student_spelling(name, d.stage, t);
         i = end;
     }
     d.message = std::move(message);

@@ -3,6 +3,7 @@
 // The one path by which a student's GLSL reaches a driver (the window, OSMesa, `shader check`).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,19 @@ public:
     // What draws in place of any source that does not build (when it builds itself); an
     // inactive shader: nothing.
     void set_fallback(const StudentShader& instead);
+    // A literal being dragged (the Shader page): while set, a source that is `base` with the
+    // bytes [begin, end) of `stage` replaced by another number is drawn by one program built
+    // once, with the literal made a uniform set to that number, instead of a program compiled
+    // for each value (a compile is tens of milliseconds on software GL; a drag moves each
+    // frame). Where the literal cannot be a uniform (a constant expression, an array size), the
+    // variant does not build and each value is compiled as before.
+    struct LiveLiteral {
+        StudentShader base;
+        ShaderStage stage = ShaderStage::Fragment;
+        std::size_t begin = 0, end = 0;
+    };
+    void set_live_literal(std::optional<LiveLiteral> live);
+
     // Changes whenever a program is built or dropped.
     unsigned generation() const { return generation_; }
     // Deletes the programs (with the owning context current).
@@ -61,7 +75,12 @@ private:
         StudentShader source;
         StudentBuild build;
     };
-    Held& find_or_build(const StudentShader& shader);
+    Held& find_or_build(const StudentShader& shader, bool checked = false);
+    // The live literal's program and the value `shader` gives it, when `shader` is its base
+    // with another number in its place.
+    std::optional<Drawn> live_drawn(const StudentShader& shader);
+    std::optional<LiveLiteral> live_;
+    StudentShader live_variant_;  // base with the literal a uniform (gltutor_ names: no student's)
     std::vector<Held> held_;  // most recently used last
     StudentShader fallback_;
     unsigned generation_ = 0;

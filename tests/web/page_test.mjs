@@ -200,6 +200,39 @@ if (!noTests && !lessonOnly) {
     await save_screen(name);
   }
 
+  // ---- a lost WebGL context: the page says so, and when it is back, starts again from the ------
+  // session, drawing the same state (a student's shader: its program built again). context.json:
+  // the message, the state before and after; context_restored.png: the screen view after.
+  {
+    const shaderState = fs.existsSync(statesDir) ? fs.readdirSync(statesDir).sort().find((f) => f.includes('shader_lecture_phong')) : null;
+    if (shaderState) {
+      await page.evaluate((t) => {
+        Module.FS.writeFile('/uploads/before-loss.json', t);
+        Module.ccall('gltutor_open', null, ['string'], ['/uploads/before-loss.json']);
+      }, fs.readFileSync(path.join(statesDir, shaderState), 'utf8'));
+      await settled();
+      const before = await state();
+      await page.evaluate(() => {
+        // The context the page draws with: the hidden canvas's on software WebGL, else the shown one's.
+        const gl = [...document.querySelectorAll('canvas')].map((c) => c.getContext('webgl2')).find((g) => g);
+        window.gltutorLoseContext = gl.getExtension('WEBGL_lose_context');
+        window.gltutorLoseContext.loseContext();
+      });
+      await page.waitForFunction(() => getComputedStyle(document.getElementById('gltutor-lost')).display !== 'none',
+                                 {timeout: deadline}).catch(() => fail('no message when the WebGL context was lost'));
+      const message = await page.evaluate(() => document.getElementById('gltutor-lost').textContent);
+      const started = page.waitForNavigation({timeout: deadline});
+      await page.evaluate(() => window.gltutorLoseContext.restoreContext());
+      await started.catch(() => fail('the page did not start again when the WebGL context came back'));
+      await page.waitForFunction(() => window.Module && Module.firstFrameTime, {timeout: deadline})
+          .catch(() => fail('no first frame after the WebGL context came back'));
+      await settled();
+      const after = await state();
+      await save_screen('context_restored');
+      fs.writeFileSync(path.join(out, 'context.json'), JSON.stringify({message, before, after, url: page.url()}));
+    }
+  }
+
   // ---- a drag on a number, and Ctrl+C -------------------------------------------------------
   await load('fresh=1');
   await settled();

@@ -357,6 +357,7 @@ void ShaderPage::draw_numbers(ShaderPageContext& ctx, float height) {
             drag_value_ = lit.value;
             drag_accum_ = 0;
             ed.begin(std::string("drag a number in the ") + stage_name(stage) + " shader");
+            if (ctx.live_literal) ctx.live_literal(StudentPrograms::LiveLiteral{ed.scene().shader, stage, lit.begin, lit.end});
         }
         if (held && drag_literal_ == static_cast<int>(k) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
             // As the command window drags: right and up increase; Shift: ten times finer.
@@ -417,6 +418,7 @@ void ShaderPage::draw_numbers(ShaderPageContext& ctx, float height) {
     if (drag_literal_ >= 0 && !ImGui::IsMouseDown(0)) {
         drag_literal_ = -1;
         ed.end();
+        if (ctx.live_literal) ctx.live_literal(std::nullopt);
     }
     ImGui::SetCursorScreenPos(origin);
     ImGui::Dummy(ImVec2(gutter + static_cast<float>(longest + 4) * cw, static_cast<float>(starts.size() + 1) * font));

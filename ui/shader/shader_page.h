@@ -38,6 +38,9 @@ struct ShaderPageContext {
     // The renderer that scores the shader against a reference (nullptr: no live score).
     ViewRenderer* renderer = nullptr;
     bool in_exercise = false;               // the lesson compares with its target instead
+    // A literal is being dragged, or no longer (nullopt): the renderer draws its values
+    // through one program (StudentPrograms::set_live_literal); unset where it cannot.
+    std::function<void(std::optional<StudentPrograms::LiveLiteral>)> live_literal;
 };
 
 // What a student's shader is compared with outside an exercise: GL's own pipeline per vertex
