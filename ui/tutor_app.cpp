@@ -394,11 +394,14 @@ void TutorApp::draw_views_only(int fb_width, int fb_height) {
 
 void TutorApp::build_ui() {
     command_.apply_drag_motion(active().editor);  // before anything shows the value
-    // A student's shader that does not build: the last of theirs that did draws instead.
+    // A student's shader that does not build: the last of theirs that did draws instead, and
+    // the screen view says so.
+    bool shader_stale = false;
     if (const StudentShader& sh = active().scene().shader; sh.active()) {
         const StudentPrograms::Drawn drawn = renderer().student_program(sh);
         active().shader_page.observe(sh, drawn.current);
         renderer().set_student_fallback(active().shader_page.last_good());
+        shader_stale = !drawn.current;
     }
     {
         PanelContext pc = panel_context();
@@ -417,6 +420,17 @@ void TutorApp::build_ui() {
         bg->AddRect(ImVec2(r->x, r->y), ImVec2(r->x + r->w, r->y + r->h), line, 0, 0, lw);
     command_panel_.draw(*this);
     view_panel(*this, "##screen_view", layout_.screen, true);
+    if (shader_stale) {
+        const char* text = active().shader_page.last_good().active()
+                               ? "Your shader does not build: this is the last one that did (h: the errors)"
+                               : "Your shader does not build: fixed function draws (h: the errors)";
+        const Rect& r = layout_.screen;
+        const float y = r.y + 2 * ImGui::GetTextLineHeightWithSpacing();
+        ImDrawList* dl = ImGui::GetForegroundDrawList();
+        const CodePalette pal = code_palette(lecture_);
+        dl->AddText(ImVec2(r.x + 9, y + 1), IM_COL32(0, 0, 0, 230), text);
+        dl->AddText(ImVec2(r.x + 8, y), pal.error, text);
+    }
     view_panel(*this, "##world_view", layout_.world, false);
     {
         PanelContext pc = panel_context();
