@@ -87,3 +87,23 @@ TEST(ShaderPage, ASessionWhoseShaderDoesNotBuildOpensWithItOffAndSaysWhy) {
     ui.app().undo(false);  // back, to be fixed
     EXPECT_EQ(ui.scene().shader.fragment, ses.scenes[0].shader.fragment);
 }
+
+TEST(ShaderPage, ALoopThatNeverEndsNeitherFreezesTheWindowNorGoesUnsaid) {
+    StudentShader sh = shader_start(ShaderStart::LecturePhong);
+    // A loop with no end, and one bounded by a number a drag can make huge: both cut.
+    sh.fragment = "void main()\n{\n    float s = 0.0;\n    for (;;) { s += 1.0; }\n"
+                  "    for (int i = 0; i < int(gl_FrontMaterial.shininess) * 100000; ++i) { s += 1.0; }\n"
+                  "    gl_FragColor = vec4(0.0, s * 0.0, 0.0, 1.0);\n}\n";
+    UiHarness ui(640, 480, with_shader(sh));
+    ui.settle();  // returns: every frame finished
+    const Image img = ui.pixels();
+    const ui::Rect r = ui.app().layout().screen;
+    const auto px = img.at(static_cast<int>(r.x + r.w / 2), static_cast<int>(r.y + r.h / 2));
+    EXPECT_EQ(px[0], 255);  // the model's pixels, whose loops were cut, are magenta
+    EXPECT_EQ(px[1], 0);
+    EXPECT_EQ(px[2], 255);
+    bool said = false;
+    for (const GlslDiagnostic& d : ui.app().active().shader_page.diagnostics())
+        said |= d.line == 4 && d.message.find("never ends") != std::string::npos;
+    EXPECT_TRUE(said) << "the loop at line 4 is named";
+}
