@@ -380,7 +380,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
             const NumberSpan& sp = code.spans[si];
             put_plain(pos, sp.begin);
             const bool locked = si < hits_.size() && hits_[si].locked;
-            put(sp.begin, sp.end, locked ? with_alpha(pal.text, 0.38f) : sp.is_bool ? pal.bool_word : pal.number);
+            put(sp.begin, sp.end, locked ? with_alpha(pal.text, locked_number_alpha(st.lecture)) : sp.is_bool ? pal.bool_word : pal.number);
             pos = sp.end;
             ++si;
         }

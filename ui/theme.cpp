@@ -73,6 +73,7 @@ void apply_style(bool lecture, float content_scale) {
         c[ImGuiCol_Tab] = ImVec4(0.75f, 0.75f, 0.75f, 1);
         c[ImGuiCol_TabActive] = ImVec4(1, 1, 1, 1);
         c[ImGuiCol_TabHovered] = ImVec4(1.0f, 0.85f, 0.0f, 1);
+        c[ImGuiCol_TextDisabled] = ImVec4(0.35f, 0.35f, 0.35f, 1);  // 4.5:1 on the menu bar too
         st.WindowBorderSize = 2;
         st.FrameBorderSize = 1;
         st.FramePadding = ImVec2(8, 5);
@@ -83,6 +84,11 @@ void apply_style(bool lecture, float content_scale) {
         c[ImGuiCol_WindowBg] = ImVec4(0.09f, 0.10f, 0.12f, 1);
         c[ImGuiCol_PopupBg] = ImVec4(0.12f, 0.13f, 0.15f, 1);
         c[ImGuiCol_MenuBarBg] = ImVec4(0.16f, 0.17f, 0.20f, 1);
+        // ImGui's dark defaults, darkened or lightened to WCAG's 4.5:1 for the text on them
+        // (tests/test_contrast.cpp).
+        c[ImGuiCol_TextDisabled] = ImVec4(0.60f, 0.60f, 0.62f, 1);
+        c[ImGuiCol_ButtonHovered] = ImVec4(0.18f, 0.40f, 0.70f, 1);
+        c[ImGuiCol_HeaderHovered] = ImVec4(0.18f, 0.40f, 0.70f, 0.80f);
         st.WindowBorderSize = 0;
     }
     st.WindowRounding = 0;
@@ -95,9 +101,15 @@ CodePalette code_palette(bool lecture) {
         return {IM_COL32(0, 0, 0, 255),       IM_COL32(0, 40, 200, 255),  IM_COL32(255, 225, 0, 255),
                 IM_COL32(255, 170, 0, 255),   IM_COL32(150, 0, 120, 255), IM_COL32(0, 0, 0, 255),
                 IM_COL32(200, 0, 0, 255),     IM_COL32(255, 255, 255, 255), IM_COL32(40, 110, 40, 255)};
-    return {IM_COL32(205, 210, 220, 255), IM_COL32(120, 200, 255, 255), IM_COL32(70, 80, 110, 255),
-            IM_COL32(40, 110, 190, 255),  IM_COL32(230, 160, 255, 255), IM_COL32(240, 220, 150, 255),
+    return {IM_COL32(205, 210, 220, 255), IM_COL32(120, 200, 255, 255), IM_COL32(55, 62, 88, 255),
+            IM_COL32(30, 75, 135, 255),  IM_COL32(230, 160, 255, 255), IM_COL32(240, 220, 150, 255),
             IM_COL32(255, 110, 100, 255), IM_COL32(23, 25, 31, 255),   IM_COL32(130, 175, 130, 255)};
 }
+
+}  // namespace gt::ui
+
+namespace gt::ui {
+
+float locked_number_alpha(bool lecture) { return lecture ? 0.55f : 0.45f; }
 
 }  // namespace gt::ui

@@ -39,5 +39,9 @@ struct CodePalette {
     unsigned comment;  // /* ... */ and // ...: the Shader version's fixed-function calls, GLSL notes
 };
 CodePalette code_palette(bool lecture);
+// A locked number is drawn as the text colour at this opacity over the code's background:
+// dimmed, but still 3:1 against it (WCAG's ratio for what is not to be read as body text), so the
+// back row reads it in lecture mode too.
+float locked_number_alpha(bool lecture);
 
 }  // namespace gt::ui
