@@ -93,7 +93,7 @@ struct ModelChoice {
     bool operator==(const ModelChoice&) const = default;
 };
 
-// A student's GLSL program (README: Student shaders). Empty: the model is drawn as `shading`
+// A student's GLSL program (docs/shaders.md). Empty: the model is drawn as `shading`
 // says. Set: the screen view (and the world view's model) is drawn with this program, which in
 // the lecture's dialect reads the very lighting state the command window shows. Checked, bounded
 // and compiled by core/shader/; here it is only text.
