@@ -84,7 +84,7 @@ foreach(f ${GLTUTOR_MODEL_FILES})
 endforeach()
 
 # ---- core: state, command list, executor, reference equation, models, OSMesa, PNG ----------
-# One folder per role (README: How the code is laid out): state/, code/, render/, lighting/, image/, models/, ...
+# One folder per role (docs/architecture.md): state/, code/, render/, lighting/, image/, models/, ...
 file(GLOB_RECURSE GLTUTOR_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(gltutor_core STATIC ${GLTUTOR_CORE_SOURCES})
 target_include_directories(gltutor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

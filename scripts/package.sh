@@ -4,7 +4,7 @@
 #                                    libraries it links, found by dpkg-shlibdeps, and
 #                                    fonts-dejavu-core), with the web page in share/gltutor/web
 #   build/gltutor-web-VERSION.tar.gz the web page alone: gltutor-web-VERSION/ holding the four
-#                                    files a static web host serves (README: In the browser)
+#                                    files a static web host serves (docs/web.md)
 # Install the program with: sudo apt-get install ./build/gltutor_*.deb
 set -euo pipefail
 cd "$(dirname "$0")/.."

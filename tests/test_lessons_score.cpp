@@ -17,7 +17,7 @@ using namespace gt;
 
 namespace {
 
-constexpr int kSize = 128;  // the mean hardly depends on the size (README, Lessons); the time does
+constexpr int kSize = 128;  // the mean hardly depends on the size (docs/lessons.md); the time does
 
 struct Gl {
     OffscreenContext ctx{kSize, kSize};

@@ -43,7 +43,7 @@ constexpr size_t kMaxLessonLineChars = 400;
 constexpr int kMaxLessonHints = 16;
 
 // The default `pass`: the largest mean difference, in /255 over the pixels the model covers in
-// either picture, that still passes. Measured on the built-in exercises at 256x256 (README,
+// either picture, that still passes. Measured on the built-in exercises at 256x256 (docs/lessons.md,
 // "Lessons"): a change a student barely sees (diffuse 0.02, shininess 10 -> 12) is about 1 to 3;
 // a change they clearly see (diffuse 0.1, shininess 10 -> 20) is 7 or more.
 constexpr float kDefaultPass = 3.0f;

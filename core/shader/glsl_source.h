@@ -23,7 +23,7 @@ namespace gt {
 enum class ShaderStage { Vertex, Fragment };
 const char* stage_name(ShaderStage s);  // "vertex", "fragment"
 
-// The two dialects a student may write (README: Student shaders):
+// The two dialects a student may write (docs/shaders.md):
 //   Lecture: GLSL 1.10 (no #version line, as the lecture prints its shaders) or #version 110 /
 //            #version 120, with the compatibility built-ins (gl_LightSource, gl_FrontMaterial,
 //            gl_FrontLightProduct, gl_ModelViewMatrix, gl_Vertex, ftransform(), ...);
