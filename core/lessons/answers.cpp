@@ -72,7 +72,8 @@ Answers parse_answers(const std::string& text, const std::string& source, const 
             const int step = static_cast<int>(s.get<long long>());
             if (a.states.count(step)) doc.fail(at + ".step", "step " + std::to_string(step) + " is answered twice");
             const Scene& start = lesson.steps[static_cast<size_t>(step - 1)].state;
-            a.states[step] = e.contains("state") ? scene_from_document(doc, e["state"], at + ".state", start) : start;
+            a.states[step] =
+                e.contains("state") ? scene_from_document(doc, e["state"], at + ".state", start, StateBase::OverStart) : start;
         }
         return a;
     } catch (const LessonError&) {

@@ -138,7 +138,8 @@ LessonStep step_from(const JsonDocument& doc, const json& node, const std::strin
     if (node.contains("text")) st.text = text_field(doc, node["text"], path + ".text", kMaxLessonTextChars, true);
     st.state = default_scene(Tutor::LightMaterial);
     if (node.contains("state")) st.state = scene_from_document(doc, node["state"], path + ".state", st.state);
-    if (node.contains("target")) st.target = scene_from_document(doc, node["target"], path + ".target", st.state);
+    if (node.contains("target"))
+        st.target = scene_from_document(doc, node["target"], path + ".target", st.state, StateBase::OverStart);
     if (node.contains("free")) st.free = free_field(doc, node["free"], path + ".free");
     if (node.contains("pass")) {
         if (!st.target) doc.fail(path + ".pass", "a step without a target is not scored; legal: pass with a target");

@@ -30,10 +30,15 @@ struct JsonDocument {
 JsonDocument parse_json_document(std::string text, std::string source);
 
 // The state at `path` in the document (an object). Fields it omits take `base`'s values. Errors name the full path
-// ("steps[2].target.lights[0].spot_cutoff"). A "tutor" field naming another tutor than base's
-// starts from that tutor's defaults instead. Throws StateError.
+// ("steps[2].target.lights[0].spot_cutoff"). Throws StateError.
+// Where `base` is a tutor's defaults (a lesson step's start), a "tutor" field naming another
+// tutor starts from that tutor's defaults instead (OverTutorDefaults). Where `base` is a step's
+// start (a target, an answer), the fields the node omits always come from it, whatever tutor
+// the node names (OverStart): an answer cannot reach a locked field through another tutor's
+// defaults.
+enum class StateBase { OverTutorDefaults, OverStart };
 Scene scene_from_document(const JsonDocument& doc, const nlohmann::json& node, const std::string& path,
-                          const Scene& base);
+                          const Scene& base, StateBase kind = StateBase::OverTutorDefaults);
 
 // A short rendering of a JSON value for an error message ("[1,2,3]", "\"abc\"").
 std::string describe_json(const nlohmann::json& v);

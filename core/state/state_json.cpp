@@ -513,7 +513,7 @@ JsonDocument parse_json_document(std::string text, std::string source) {
 }
 
 Scene scene_from_document(const JsonDocument& doc, const json& node, const std::string& path,
-                          const Scene& base) {
+                          const Scene& base, StateBase kind) {
     const Located loc{doc.text, doc.source, doc.where, path.empty() ? "" : path + "."};
     if (!node.is_object()) loc.fail("", "expected a JSON object with the state's fields, got " + describe(node));
     Scene s = base;
@@ -522,7 +522,10 @@ Scene scene_from_document(const JsonDocument& doc, const json& node, const std::
         Tutor tutor;
         if (!t.is_string() || !parse_tutor(t.get<std::string>(), tutor))
             loc.fail("tutor", describe(t) + " is not a tutor; legal: one of lightmaterial, lightposition");
-        if (tutor != base.tutor) s = default_scene(tutor);
+        if (tutor != base.tutor) {
+            if (kind == StateBase::OverTutorDefaults) s = default_scene(tutor);
+            else s.tutor = tutor;  // nothing else taken from that tutor's defaults
+        }
     }
     static const std::set<std::string> containers = container_paths();
     apply_node(s, node, "", loc, containers);
