@@ -487,7 +487,7 @@ void Gl33Renderer::run(const Scene& s, const Viewport& vp, const std::vector<GlC
                 const MeshGroup& g = mb.mesh.groups[gi];
                 // An OBJ group's material changes the current material, as glMaterialfv would.
                 if (obj_materials && g.material) {
-                    t.set_material(GL_FRONT_AND_BACK, *g.material);
+                    t.set_material(GL_FRONT_AND_BACK, isolate_material(*g.material, s.terms));  // term isolation too
                     if (u) upload_materials(*u, t.state());
                     if (by_student) upload_student(p, t.state(), switches, true);
                 }

@@ -24,7 +24,9 @@ namespace gt {
 
 struct Renderer::Entry {
     Mesh mesh;
-    GLuint list_with_materials = 0;  // OBJ materials applied per group
+    // An OBJ model's groups, one list each: its own materials are applied between them as it is
+    // drawn, through term isolation (a display list would keep the materials as compiled).
+    std::vector<GLuint> group_lists;
     GLuint list_plain = 0;           // the scene's material for the whole model
 };
 
@@ -33,7 +35,7 @@ Renderer::~Renderer() = default;  // display lists and programs die with their c
 
 void Renderer::delete_lists(const std::unique_ptr<Entry>& e) {
     if (e->list_plain) glDeleteLists(e->list_plain, 1);
-    if (e->list_with_materials) glDeleteLists(e->list_with_materials, 1);
+    for (GLuint l : e->group_lists) glDeleteLists(l, 1);
 }
 
 void Renderer::clear_cache() {
@@ -78,15 +80,16 @@ void apply_group_material(const Material& m) {
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
 }
 
-GLuint compile_mesh(const Mesh& m, bool with_materials) {
+// The triangles of groups [first, last) in one display list.
+GLuint compile_mesh(const Mesh& m, size_t first, size_t last) {
     GLuint list = glGenLists(1);
     glNewList(list, GL_COMPILE);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, m.positions.data());
     glNormalPointer(GL_FLOAT, 0, m.normals.data());
-    for (const MeshGroup& g : m.groups) {
-        if (with_materials && g.material) apply_group_material(*g.material);
+    for (size_t i = first; i < last; ++i) {
+        const MeshGroup& g = m.groups[i];
         glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.index_count), GL_UNSIGNED_INT,
                        m.indices.data() + g.first_index);
     }
@@ -112,8 +115,8 @@ Renderer::Entry& Renderer::entry(const ModelChoice& m) {
     if (std::unique_ptr<Entry>* held = cache_.find(key)) return **held;
     auto e = std::make_unique<Entry>();
     e->mesh = load_model(m);  // throws ModelError; nothing is cached then
-    e->list_plain = compile_mesh(e->mesh, false);
-    e->list_with_materials = compile_mesh(e->mesh, true);
+    e->list_plain = compile_mesh(e->mesh, 0, e->mesh.groups.size());
+    for (size_t i = 0; i < e->mesh.groups.size(); ++i) e->group_lists.push_back(compile_mesh(e->mesh, i, i + 1));
     return *cache_.add(key, std::move(e), delete_lists);
 }
 
@@ -124,6 +127,19 @@ namespace {
 // lightposition shows an OBJ model in its own materials; lightmaterial's panel material
 // applies to the whole model.
 bool uses_obj_materials(const Scene& s) { return s.tutor == Tutor::LightPosition; }
+
+// What draw_model() draws: the whole model in the scene's material, or each group in its own
+// material, as glMaterialfv sets it, with the terms switched off zeroed as in the scene's.
+std::function<void()> model_drawing(const Scene& s, const std::vector<GLuint>& group_lists, GLuint plain,
+                                    const Mesh& mesh) {
+    if (!uses_obj_materials(s)) return [plain] { glCallList(plain); };
+    return [&group_lists, &mesh, terms = s.terms] {
+        for (size_t i = 0; i < group_lists.size(); ++i) {
+            if (const auto& m = mesh.groups[i].material) apply_group_material(isolate_material(*m, terms));
+            glCallList(group_lists[i]);
+        }
+    };
+}
 }  // namespace
 
 void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
@@ -133,8 +149,7 @@ void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     begin_viewport(vp, scissor_);
     ExecuteOptions eo;
-    const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
-    eo.draw_model = [list] { glCallList(list); };
+    eo.draw_model = model_drawing(s, e.group_lists, e.list_plain, e.mesh);
     if (s.shading != Shading::FixedFunction) eo.phong_program = phong_program();
     if (s.shader.active()) eo.student_program = student_program(s.shader).program;
     execute(screen_calls(s, vp), eo);
@@ -182,8 +197,7 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     ExecuteOptions eo;
     eo.skip_projection = true;
     eo.modelview_base = cam.view() * glm::inverse(view_matrix(s.camera));
-    const GLuint list = uses_obj_materials(s) ? e.list_with_materials : e.list_plain;
-    if (show_model) eo.draw_model = [list] { glCallList(list); };
+    if (show_model) eo.draw_model = model_drawing(s, e.group_lists, e.list_plain, e.mesh);
     if (ws.shading == Shading::Phong) eo.phong_program = phong_program();
     if (ws.shader.active()) eo.student_program = student_program(ws.shader).program;
     execute(screen_calls(ws, vp), eo);

@@ -61,15 +61,20 @@ Scene default_scene(Tutor t) {
 
 namespace gt {
 
+Material isolate_material(const Material& in, const Terms& t) {
+    Material m = in;
+    auto zero_rgb = [](Vec4& c) { c[0] = c[1] = c[2] = 0; };
+    if (!t.emission) zero_rgb(m.emission);
+    if (!t.ambient) zero_rgb(m.ambient);
+    if (!t.diffuse) zero_rgb(m.diffuse);  // alpha stays: GL takes alpha from diffuse
+    if (!t.specular) zero_rgb(m.specular);
+    return m;
+}
+
 Scene isolate_terms(const Scene& in) {
     Scene s = in;
-    auto zero_rgb = [](Vec4& c) { c[0] = c[1] = c[2] = 0; };
-    for (Material* m : {&s.front, &s.back}) {
-        if (!s.terms.emission) zero_rgb(m->emission);
-        if (!s.terms.ambient) zero_rgb(m->ambient);
-        if (!s.terms.diffuse) zero_rgb(m->diffuse);  // alpha stays: GL takes alpha from diffuse
-        if (!s.terms.specular) zero_rgb(m->specular);
-    }
+    s.front = isolate_material(s.front, s.terms);
+    s.back = isolate_material(s.back, s.terms);
     return s;
 }
 

@@ -135,6 +135,9 @@ Scene default_scene(Tutor t);
 
 // The scene that is actually lowered: terms switched off are zeroed.
 Scene isolate_terms(const Scene& s);
+// One material with the terms switched off zeroed: the scene's (isolate_terms) and each of an
+// OBJ model's own materials, which the renderers apply as they draw its groups.
+Material isolate_material(const Material& m, const Terms& t);
 
 // Named starting points for lecture demonstrations ("two-lights-teapot", ...).
 const std::vector<std::string>& scene_preset_names();
