@@ -2,9 +2,9 @@
 // `render` and of the window. Bad input throws (app/cli.cpp prints it, exit status 2).
 //
 // grade runs a student's shader in a process of its own: each file whose answers draw one has
-// those steps graded by a child gltutor-headless (`grade --isolated-steps S -- FILE`, hidden),
-// which prints their grades as JSON on a pipe, under a wall-clock limit (SIGKILL after it) and
-// a memory limit (limit_student_code). A child that hangs or crashes is that file's error row.
+// those steps graded by a child gltutor-headless (a grading worker, below), one file at a time,
+// under a wall-clock limit per file (SIGKILL after it) and a memory limit (limit_student_code).
+// A worker that hangs or crashes is that file's error row; the other files are graded.
 #include "app/lesson_commands.h"
 
 #include <fcntl.h>
@@ -13,6 +13,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,6 +25,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -67,7 +70,7 @@ void add_lesson_commands(CLI::App& app, LessonCommands& lc) {
     // Hidden: the limit of a child that grades a student's shader (the tests shorten it), and
     // what makes gltutor-headless that child.
     lc.grade->add_option("--shader-seconds", lc.grade_shader_seconds)->check(CLI::Range(0.1, 3600.0))->group("");
-    lc.grade->add_option("--isolated-steps", lc.grade_isolated_steps)->delimiter(',')->group("");
+    lc.grade->add_flag("--isolated-worker", lc.grade_isolated_worker)->group("");
 }
 
 void add_render_lesson_options(CLI::App& render, LessonCommands& lc) {
@@ -196,111 +199,15 @@ std::string grade_json(const Lesson& l, const std::vector<FileGrade>& grades) {
 }
 
 // ---- a student's shader in a process of its own -------------------------------------------
-
-// What a child process did.
-struct ChildRun {
-    std::string out, err;
-    bool timed_out = false;
-    bool too_much = false;  // wrote more than kMaxChildOutput: killed
-    int status = -1;        // its exit status, when it exited
-    int signal = 0;         // the signal that ended it, when one did
-};
-
-// Far above a report of 500 steps.
-constexpr size_t kMaxChildOutput = 16u << 20;
-
-// Runs this very executable with `args` (args[0] is its name), its standard output and error
-// read through pipes, and kills it (SIGKILL) once `seconds` of wall-clock time have passed.
-ChildRun run_self(const std::vector<std::string>& args, double seconds) {
-    // O_CLOEXEC: a child started meanwhile by another grading thread must not hold these pipes
-    // open (its parent would wait for its end as for this one's). dup2 clears it on 1 and 2.
-    int out_pipe[2], err_pipe[2];
-    if (::pipe2(out_pipe, O_CLOEXEC) != 0)
-        throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
-    if (::pipe2(err_pipe, O_CLOEXEC) != 0) {
-        const int saved = errno;
-        ::close(out_pipe[0]);
-        ::close(out_pipe[1]);
-        throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(saved));
-    }
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_adddup2(&fa, out_pipe[1], STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&fa, err_pipe[1], STDERR_FILENO);
-    std::vector<std::string> held = args;
-    std::vector<char*> argv;
-    for (std::string& a : held) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = -1;
-    // posix_spawn, not fork: safe in a process with many threads (OSMesa's among them).
-    const int rc = ::posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    ::close(out_pipe[1]);
-    ::close(err_pipe[1]);
-    if (rc != 0) {
-        ::close(out_pipe[0]);
-        ::close(err_pipe[0]);
-        throw std::runtime_error(std::string("cannot start the grading process: ") + std::strerror(rc));
-    }
-
-    using clock = std::chrono::steady_clock;
-    const auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds));
-    auto ms_left = [&] {
-        return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
-    };
-    ChildRun r;
-    pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
-    std::string* into[2] = {&r.out, &r.err};
-    int open = 2;
-    char buf[1 << 16];
-    while (open > 0 && !r.too_much) {
-        const auto left = ms_left();
-        if (left <= 0) {
-            r.timed_out = true;
-            break;
-        }
-        const int n = ::poll(fds, 2, static_cast<int>(std::min<long long>(left, 1000)));
-        if (n < 0 && errno != EINTR) break;
-        for (int k = 0; k < 2 && n > 0; ++k) {
-            if (fds[k].fd < 0 || !fds[k].revents) continue;
-            const ssize_t got = ::read(fds[k].fd, buf, sizeof buf);
-            if (got > 0) {
-                into[k]->append(buf, static_cast<size_t>(got));
-                r.too_much |= into[k]->size() > kMaxChildOutput;
-            } else if (got == 0 || (errno != EINTR && errno != EAGAIN)) {
-                ::close(fds[k].fd);
-                fds[k].fd = -1;  // poll passes it over
-                --open;
-            }
-        }
-    }
-    for (pollfd& p : fds)
-        if (p.fd >= 0) ::close(p.fd);
-    // Its pipes are closed; it may still be running (or hang on its way out): the same deadline.
-    int st = 0;
-    bool reaped = false;
-    while (!r.timed_out && !r.too_much) {
-        const pid_t w = ::waitpid(pid, &st, WNOHANG);
-        if (w == pid || (w < 0 && errno != EINTR)) {
-            reaped = w == pid;
-            break;
-        }
-        if (ms_left() <= 0) {
-            r.timed_out = true;
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    if (!reaped) {
-        if (r.timed_out || r.too_much) ::kill(pid, SIGKILL);
-        while (::waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-        }
-    }
-    if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
-    if (WIFSIGNALED(st)) r.signal = WTERMSIG(st);
-    return r;
-}
+//
+// A grading worker is a child gltutor-headless (`grade --isolated-worker --lesson L -- -`,
+// hidden) that grades one file's shader steps at a time: the parent sends {"file", "steps"} as
+// a line on a socket, the child answers that file's report (core/lessons/grade.h) as one line.
+// Each request has the whole wall-clock limit; a worker that passes it is killed (SIGKILL), one
+// that dies has crashed, and either is that file's one error, the next file getting a fresh
+// worker. A worker serves file after file (IsolatedGrader: one GL context, the lesson's
+// pictures drawn once), so that a class does not pay a process start (OSMesa, LLVM) and the
+// targets' pictures per student; one file at a time, so that a failure is that file's.
 
 std::string seconds_text(double s) {
     char buf[32];
@@ -308,61 +215,241 @@ std::string seconds_text(double s) {
     return buf;
 }
 
-// The steps of one file graded by a child gltutor-headless (grade --isolated-steps).
-IsolatedGrade grade_in_child(const LessonCommands& lc, const std::string& file, const std::vector<int>& steps) {
-    std::string list;
-    for (int s : steps) list += (list.empty() ? "" : ",") + std::to_string(s);
-    const ChildRun r = run_self({"gltutor-headless", "grade", "--lesson", lc.grade_lesson, "--size", lc.grade_size,
-                                 "--format", "json", "--jobs", "1", "--shader-seconds",
-                                 seconds_text(lc.grade_shader_seconds), "--isolated-steps", list, "--", file},
-                                lc.grade_shader_seconds);
-    IsolatedGrade g;
-    const std::string timeout = "timeout: the shader ran past " + seconds_text(lc.grade_shader_seconds) + " s";
-    if (r.timed_out) {
-        g.error = timeout;
-    } else if (r.too_much) {
-        g.error = "the grading process wrote more than " + std::to_string(kMaxChildOutput >> 20) + " MB";
-    } else if (r.signal) {
-        g.error = "crashed (signal " + std::to_string(r.signal) + ") while drawing the student's shader";
-    } else if (r.status != 0) {
-        // Its own error line (gltutor: error: ...), without the prefix; its alarm is a timeout.
-        std::string line = r.err;
-        while (!line.empty() && (line.back() == '
-' || line.back() == '')) line.pop_back();
-        line = line.substr(line.rfind('
-') == std::string::npos ? 0 : line.rfind('
-') + 1);
-        if (line.rfind("gltutor: error: ", 0) == 0) line = line.substr(16);
-        if (line.find("timeout") != std::string::npos)
-            g.error = timeout;
-        else
-            g.error = line.empty() ? "the grading process exited with status " + std::to_string(r.status)
-                                   : "the grading process failed: " + line;
-    } else {
-        FileGrade fg = read_isolated_report(r.out);  // throws: that file's error
+// Far above the report of a file of 500 steps.
+constexpr size_t kMaxReport = 16u << 20;
+
+class GradingWorker {
+public:
+    explicit GradingWorker(const LessonCommands& lc) : lc_(lc) {}
+    GradingWorker(const GradingWorker&) = delete;
+    GradingWorker& operator=(const GradingWorker&) = delete;
+    ~GradingWorker() { stop(false); }
+
+    IsolatedGrade grade(const std::string& file, const std::vector<int>& steps) {
+        IsolatedGrade g;
+        if (pid_ < 0) start();  // throws: the file's error
+        const std::string request = json{{"file", file}, {"steps", steps}}.dump() + "\n";
+        // MSG_NOSIGNAL: a worker that died is a crash to report, not a SIGPIPE for this process.
+        for (size_t sent = 0; sent < request.size();) {
+            const ssize_t n = ::send(sock_, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) break;  // it is gone: reading says how
+            sent += static_cast<size_t>(n);
+        }
+        err_.clear();
+        // First what is not the student's: the process's start, the answers file, the lesson's
+        // own pictures (a generous deadline, so that a loaded machine is no timeout); then the
+        // student's shader, under the limit. An unreadable file is reported at once.
+        std::string line;
+        Read got = read_line(kSetupSeconds, line);
+        const bool students = got == Read::Line && line == kDrawnLine;
+        if (students) got = read_line(lc_.grade_shader_seconds, line);
+        const std::string timeout = "timeout: the shader ran past " + seconds_text(lc_.grade_shader_seconds) + " s";
+        if (got == Read::Timeout || got == Read::TooMuch) {
+            stop(true);
+            g.error = got == Read::TooMuch ? "the grading process wrote more than " + std::to_string(kMaxReport >> 20) + " MB"
+                      : students          ? timeout
+                                          : "timeout: the grading process did not get to the student's shader in " +
+                                       seconds_text(kSetupSeconds) + " s";
+            return g;
+        }
+        if (got == Read::Closed) {
+            const int st = stop(false);
+            if (WIFSIGNALED(st)) {
+                g.error = "crashed (signal " + std::to_string(WTERMSIG(st)) + ") while drawing the student's shader";
+            } else {
+                // Its own error line (gltutor: error: ...) without the prefix; its alarm is a timeout.
+                std::string last = err_;
+                while (!last.empty() && (last.back() == '\n' || last.back() == '\r')) last.pop_back();
+                if (const size_t nl = last.rfind('\n'); nl != std::string::npos) last = last.substr(nl + 1);
+                if (last.rfind("gltutor: error: ", 0) == 0) last = last.substr(16);
+                if (last.find("timeout") != std::string::npos)
+                    g.error = timeout;
+                else if (!last.empty())
+                    g.error = "the grading process failed: " + last;
+                else
+                    g.error = "the grading process ended (status " + std::to_string(WIFEXITED(st) ? WEXITSTATUS(st) : -1) +
+                              ") before it reported";
+            }
+            return g;
+        }
+        FileGrade fg = read_isolated_report(line);  // throws: that file's error
+        if (fg.file != file) {
+            stop(true);
+            throw std::runtime_error("the grading process reported " + fg.file + ", not " + file);
+        }
         if (!fg.error.empty())
             g.error = fg.error;
         else
             g.steps = std::move(fg.steps);
+        return g;
     }
-    return g;
-}
 
-// The child: this process grades `steps` of one file and prints the report (grade.h).
-int grade_isolated(const LessonCommands& lc, const Lesson& l, GradeRequest rq) {
-    if (lc.grade_files.size() != 1)
-        throw std::runtime_error("--isolated-steps grades one answers file; legal: exactly one FILE");
-    // The student's shader runs here: a backstop for the parent's wall-clock limit (should the
-    // parent be gone), a memory limit, and no core file of a crash in the lecturer's folder.
-    limit_student_code(static_cast<int>(std::ceil(lc.grade_shader_seconds)) + 5, lc.grade_files[0]);
+    // What the worker prints once the lesson's pictures are drawn, before the student's scene.
+    static constexpr const char* kDrawnLine = "{\"drawn\":true}";
+    static constexpr double kSetupSeconds = 120;
+
+private:
+    enum class Read { Line, Timeout, Closed, TooMuch };
+
+    // The next line the worker prints (without its '\n'), its messages drained meanwhile so
+    // that it never blocks on them. `line` is left as it was unless one came.
+    Read read_line(double seconds, std::string& line) {
+        using clock = std::chrono::steady_clock;
+        const auto deadline =
+            clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds));
+        char buf[1 << 16];
+        for (;;) {
+            if (const size_t nl = pending_.find('\n'); nl != std::string::npos) {
+                line = pending_.substr(0, nl);
+                pending_.erase(0, nl + 1);
+                return Read::Line;
+            }
+            if (pending_.size() > kMaxReport) return Read::TooMuch;
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count();
+            if (left <= 0) return Read::Timeout;
+            pollfd fds[2] = {{sock_, POLLIN, 0}, {err_fd_, POLLIN, 0}};
+            const int n = ::poll(fds, 2, static_cast<int>(std::min<long long>(left, 1000)));
+            if (n < 0 && errno != EINTR) return Read::Closed;
+            if (n <= 0) continue;
+            if (fds[1].revents && err_fd_ >= 0) {
+                const ssize_t got = ::read(err_fd_, buf, sizeof buf);
+                if (got > 0) {
+                    err_.append(buf, static_cast<size_t>(got));
+                    if (err_.size() > 8192) err_.erase(0, err_.size() - 4096);
+                } else if (got == 0) {
+                    ::close(err_fd_);
+                    err_fd_ = -1;  // poll passes it over
+                }
+            }
+            if (fds[0].revents) {
+                const ssize_t got = ::recv(sock_, buf, sizeof buf, 0);
+                if (got > 0)
+                    pending_.append(buf, static_cast<size_t>(got));
+                else if (got == 0 || (errno != EINTR && errno != EAGAIN))
+                    return Read::Closed;  // it died (or closed its end): how, waitpid says
+            }
+        }
+    }
+
+    void start() {
+        // SOCK_CLOEXEC, O_CLOEXEC: a worker started meanwhile by another grading thread must not
+        // hold this one's ends open. dup2 clears the flag on the child's 0, 1 and 2.
+        int sv[2], ep[2];
+        if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
+            throw std::runtime_error(std::string("cannot make a socket for the grading process: ") + std::strerror(errno));
+        if (::pipe2(ep, O_CLOEXEC) != 0) {
+            const int saved = errno;
+            ::close(sv[0]);
+            ::close(sv[1]);
+            throw std::runtime_error(std::string("cannot make a pipe for the grading process: ") + std::strerror(saved));
+        }
+        posix_spawn_file_actions_t fa;
+        posix_spawn_file_actions_init(&fa);
+        posix_spawn_file_actions_adddup2(&fa, sv[1], STDIN_FILENO);
+        posix_spawn_file_actions_adddup2(&fa, sv[1], STDOUT_FILENO);
+        posix_spawn_file_actions_adddup2(&fa, ep[1], STDERR_FILENO);
+        std::vector<std::string> args = {"gltutor-headless", "grade", "--isolated-worker", "--lesson", lc_.grade_lesson,
+                                         "--size", lc_.grade_size, "--shader-seconds",
+                                         seconds_text(lc_.grade_shader_seconds), "--", "-"};
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        // posix_spawn, not fork: safe in a process with many threads (OSMesa's among them).
+        const int rc = ::posix_spawn(&pid_, "/proc/self/exe", &fa, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&fa);
+        ::close(sv[1]);
+        ::close(ep[1]);
+        if (rc != 0) {
+            ::close(sv[0]);
+            ::close(ep[0]);
+            pid_ = -1;
+            throw std::runtime_error(std::string("cannot start the grading process: ") + std::strerror(rc));
+        }
+        sock_ = sv[0];
+        err_fd_ = ep[0];
+        pending_.clear();
+    }
+
+    // Ends the worker: killed, or told to finish (its input closes) and given a moment. Its
+    // wait status (0 when none was running).
+    int stop(bool kill) {
+        if (pid_ < 0) return 0;
+        if (kill) ::kill(pid_, SIGKILL);
+        if (sock_ >= 0) ::close(sock_);
+        sock_ = -1;
+        int st = 0;
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+        for (;;) {
+            const pid_t w = ::waitpid(pid_, &st, WNOHANG);
+            if (w == pid_ || (w < 0 && errno != EINTR)) break;
+            if (std::chrono::steady_clock::now() >= until) {
+                ::kill(pid_, SIGKILL);
+                while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
+                }
+                break;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+        if (err_fd_ >= 0) ::close(err_fd_);
+        err_fd_ = -1;
+        pid_ = -1;
+        return st;
+    }
+
+    const LessonCommands& lc_;
+    pid_t pid_ = -1;
+    int sock_ = -1, err_fd_ = -1;
+    std::string pending_, err_;
+};
+
+// The workers of one grade: at most one per grading thread, each lent to one call at a time.
+class GradingWorkers {
+public:
+    explicit GradingWorkers(const LessonCommands& lc) : lc_(lc) {}
+    IsolatedGrade grade(const std::string& file, const std::vector<int>& steps) {
+        std::unique_ptr<GradingWorker> w;
+        {
+            std::lock_guard<std::mutex> lk(m_);
+            if (!idle_.empty()) {
+                w = std::move(idle_.back());
+                idle_.pop_back();
+            }
+        }
+        if (!w) w = std::make_unique<GradingWorker>(lc_);
+        IsolatedGrade g = w->grade(file, steps);  // a worker that failed starts afresh next time
+        std::lock_guard<std::mutex> lk(m_);
+        idle_.push_back(std::move(w));
+        return g;
+    }
+
+private:
+    const LessonCommands& lc_;
+    std::mutex m_;
+    std::vector<std::unique_ptr<GradingWorker>> idle_;
+};
+
+// The worker: requests on standard input, one report line each on standard output, until the
+// input ends. The student's shader runs here, under a memory limit, an alarm per request (a
+// backstop for the parent's wall-clock limit, should the parent be gone) and no core file of a
+// crash in the lecturer's folder.
+int grade_worker(const LessonCommands& lc, const Lesson& l, int width, int height) {
+    const unsigned backstop = static_cast<unsigned>(std::ceil(lc.grade_shader_seconds)) + 5;
+    limit_student_code(static_cast<int>(backstop), "grade");
+    ::alarm(0);  // armed per request, not while it waits for one
     struct rlimit no_core {};
     ::setrlimit(RLIMIT_CORE, &no_core);
-    rq.files = lc.grade_files;
-    rq.threads = 1;
-    rq.only_steps = lc.grade_isolated_steps;
-    rq.isolated = true;
-    const auto grades = grade_answers(l, rq);
-    write_output("-", isolated_report(grades.at(0)));
+    IsolatedGrader grader(l, width, height);
+    std::string line;
+    while (std::getline(std::cin, line)) {
+        const json req = json::parse(line);  // the parent's: a bad one ends the worker (exit 2)
+        const FileGrade g = grader.grade(req.at("file").get<std::string>(), req.at("steps").get<std::vector<int>>(), [&] {
+            write_output("-", std::string(GradingWorker::kDrawnLine) + "\n");  // the student's part begins
+            ::alarm(backstop);
+        });
+        write_output("-", isolated_report(g));  // flushed: the parent waits for it
+        ::alarm(0);
+    }
     return 0;
 }
 
@@ -376,11 +463,12 @@ int grade(const LessonCommands& lc) {
     // (a page fault per 4 KB, a sixth of the run). Kept in the heap, they are reused.
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    if (!lc.grade_isolated_steps.empty()) return grade_isolated(lc, l, rq);
+    if (lc.grade_isolated_worker) return grade_worker(lc, l, rq.width, rq.height);
     rq.files = lc.grade_files;
     rq.threads = lc.grade_jobs > 0 ? lc.grade_jobs
                                    : static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));
-    rq.isolate = [&lc](const std::string& file, const std::vector<int>& steps) { return grade_in_child(lc, file, steps); };
+    GradingWorkers workers(lc);  // ended (and waited for) before grade returns
+    rq.isolate = [&workers](const std::string& file, const std::vector<int>& steps) { return workers.grade(file, steps); };
     const bool terminal = ::isatty(STDERR_FILENO) == 1;
     if (terminal)
         rq.progress = [](int done, int total) {

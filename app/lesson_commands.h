@@ -23,11 +23,11 @@ struct LessonCommands {
     std::string grade_lesson, grade_format = "text", grade_size = "256x256";
     std::vector<std::string> grade_files;
     int grade_jobs = 0;  // 0: every core
-    // The wall-clock limit of the process that grades one file's answers holding the student's
-    // own shader (hidden --shader-seconds: the tests shorten it), and, in that process (hidden
-    // --isolated-steps), the steps it grades (core/lessons/grade.h).
+    // The wall-clock limit for grading one file's answers that hold the student's own shader,
+    // in a process of its own (hidden --shader-seconds: the tests shorten it), and whether this
+    // process is that one (hidden --isolated-worker; core/lessons/grade.h).
     double grade_shader_seconds = 10;
-    std::vector<int> grade_isolated_steps;
+    bool grade_isolated_worker = false;
 
     // render --lesson LESSON --step N [--target]
     std::string render_lesson;

@@ -290,8 +290,8 @@ std::string export_snippet(const Scene& s, const ExportOptions& opt) {
         // are only text in a comment here; what compiles them is the glut export's.
         out += "/* student_program is the GL program built from this state's shader (shader.vertex and\n"
                " * shader.fragment, below), with gltutor's bound on its loops; `gltutor export --format glut`\n"
-               " * writes a whole program that builds it (make_student_program) and prints the compiler's\n"
-               " * log if it does not compile.\n"
+               " * (or gl33, for #version 330) writes a whole program that builds it (make_student_program)\n"
+               " * and prints the compiler's log if it does not compile.\n"
                " *\n"
                " * Vertex shader:\n" +
                shader_as_comment(s.shader.vertex, "    ") +

@@ -336,8 +336,8 @@ std::string gl33_use_program_code() {
            "    GLint count = 0, i, k, size = 0, from, to;\n"
            "    GLenum type;\n"
            "    GLchar name[128], element[160];\n"
-           "    GLfloat f[16];\n"
-           "    GLint n[4];\n\n"
+           "    GLfloat f[16];  /* room for a mat4, the largest kind either program has */\n"
+           "    GLint n[16];\n\n"
            "    if (next == program_in_use)\n"
            "        return;\n"
            "    glUseProgram(next);\n"
@@ -491,7 +491,10 @@ std::string export_gl33_program(const Scene& s, const Mesh& mesh, const ExportOp
            " * glLightfv, glMaterialfv or matrix stack: the same numbers go to a GLSL program as uniforms\n"
            " * instead. display() is the tutor's code with each fixed-function call in a comment above\n"
            " * the code that replaces it; the shaders follow it, and the model's triangles are at the\n"
-           " * bottom. It draws the picture of `gltutor render` of the same state.\n"
+           " * bottom. It draws the picture of `gltutor render` of the same state.\n" +
+           std::string(student ? " * Your shader (the state's, #version 330) draws the model where gltutor's shaders would,\n"
+                                 " * as `gltutor render --pipeline gl33` draws it: the same uniforms, per_pixel GL_FALSE.\n"
+                               : "") +
            " *\n"
            " * Build and run (Debian: apt install libglfw3-dev):\n"
            " *     cc -std=c99 -Wall -Wextra -Werror prog.c -lglfw -lGL -lm\n"

@@ -11,6 +11,7 @@
 #include <barrier>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -31,10 +32,44 @@ void test_shader_faults(const Scene& graded) {
     if (!on || std::string(on) != "1") return;
     if (graded.shader.fragment.find("// gltutor-test-fault: crash") != std::string::npos) std::abort();
     if (graded.shader.fragment.find("// gltutor-test-fault: hang") != std::string::npos)
-        for (;;) ::pause();  // until a signal ends the process: the parent's SIGKILL
+        for (;;) ::pause();  // until a signal ends the process: the parent's SIGKILL, or its alarm
 }
 
 constexpr size_t kIsolatedJob = std::numeric_limits<size_t>::max();
+
+// What an answers file grades for a step: its free parameters over the step's start (or the
+// start itself when the file does not answer it).
+Scene graded_scene(const LessonStep& st, const Answers& a, int step, bool* answered) {
+    const auto it = a.states.find(step);
+    if (answered) *answered = it != a.states.end();
+    return st.apply_free(it != a.states.end() ? it->second : st.state);
+}
+
+// One exercise of one file, scored against the target's pictures (and the start's, which an
+// untouched answer is).
+StepGrade grade_step(Renderer& r, const LessonStep& st, int step, const Scene& graded, bool answered,
+                     const RenderedScene& target, const RenderedScene& start, int width, int height) {
+    StepGrade g;
+    g.step = step;
+    g.title = st.title;
+    g.pass = st.pass;
+    g.answered = answered;
+    try {
+        StepScore sc;
+        if (graded == st.state)  // untouched: the start was drawn already
+            sc = score_views(start.whole, target.whole, start.terms, target.terms, st.pass);
+        else
+            sc = score_step(r, st, graded, width, height, &target);
+        g.mean = sc.mean;
+        g.passed = sc.passed;
+        g.term = sc.diagnosis.term;
+        g.advice = sc.diagnosis.advice;
+    } catch (const std::exception& ex) {  // a model that does not load: this step fails
+        g.advice = ex.what();
+        g.mean = 255;
+    }
+    return g;
+}
 
 }  // namespace
 
@@ -44,12 +79,8 @@ bool draws_students_shader(const LessonStep& step, const Scene& graded) {
 
 std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& rq) {
     std::vector<int> exercise_steps;  // 0-based indices of the exercises
-    for (size_t i = 0; i < lesson.steps.size(); ++i) {
-        const int step = static_cast<int>(i) + 1;
-        if (!rq.only_steps.empty() && std::find(rq.only_steps.begin(), rq.only_steps.end(), step) == rq.only_steps.end())
-            continue;
+    for (size_t i = 0; i < lesson.steps.size(); ++i)
         if (lesson.steps[i].is_exercise()) exercise_steps.push_back(static_cast<int>(i));
-    }
     const size_t ne = exercise_steps.size();
 
     // Reading is quick and needs no GL: every file first, so that a broken one is only a row.
@@ -67,14 +98,6 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
         if (answers[f]) out[f].steps.resize(ne);
     }
 
-    // What each (file, exercise) grades: the answer's free parameters over the step's start.
-    auto graded_scene = [&](size_t f, size_t e, bool* answered) {
-        const LessonStep& st = lesson.steps[static_cast<size_t>(exercise_steps[e])];
-        const auto it = answers[f]->states.find(exercise_steps[e] + 1);
-        if (answered) *answered = it != answers[f]->states.end();
-        return st.apply_free(it != answers[f]->states.end() ? it->second : st.state);
-    };
-
     // Phase 1: each exercise's target and start, whole and term by term. Phase 2: the answers;
     // a file's steps that draw the student's shader are one job first in the queue when they go
     // elsewhere, so that their processes start while this one grades the rest.
@@ -86,8 +109,8 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
     for (size_t f = 0; f < rq.files.size(); ++f) {
         if (!answers[f]) continue;
         for (size_t e = 0; e < ne; ++e) {
-            const Scene graded = graded_scene(f, e, nullptr);
             const LessonStep& st = lesson.steps[static_cast<size_t>(exercise_steps[e])];
+            const Scene graded = graded_scene(st, *answers[f], exercise_steps[e] + 1, nullptr);
             if (rq.isolate && draws_students_shader(st, graded))
                 isolated[f].push_back(e);
             else
@@ -175,27 +198,9 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
             }
             const int step_index = exercise_steps[e];
             const LessonStep& st = lesson.steps[static_cast<size_t>(step_index)];
-            StepGrade g;
-            g.step = step_index + 1;
-            g.title = st.title;
-            g.pass = st.pass;
-            const Scene graded = graded_scene(f, e, &g.answered);
-            if (rq.isolated && draws_students_shader(st, graded)) test_shader_faults(graded);
-            try {
-                StepScore sc;
-                if (graded == st.state) {  // untouched: the start was drawn already
-                    sc = score_views(starts[e].whole, targets[e].whole, starts[e].terms, targets[e].terms, st.pass);
-                } else {
-                    sc = score_step(*r, st, graded, rq.width, rq.height, &targets[e]);
-                }
-                g.mean = sc.mean;
-                g.passed = sc.passed;
-                g.term = sc.diagnosis.term;
-                g.advice = sc.diagnosis.advice;
-            } catch (const std::exception& ex) {  // a model that does not load: this step fails
-                g.advice = ex.what();
-                g.mean = 255;
-            }
+            bool answered = false;
+            const Scene graded = graded_scene(st, *answers[f], step_index + 1, &answered);
+            StepGrade g = grade_step(*r, st, step_index + 1, graded, answered, targets[e], starts[e], rq.width, rq.height);
             out[f].steps[e] = std::move(g);
             if (--remaining[f] == 0) file_finished();
         }
@@ -215,6 +220,64 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
     }
     for (auto& fg : out)
         for (const auto& s : fg.steps) fg.passed += s.passed ? 1 : 0;
+    return out;
+}
+
+// ---- the isolated process ------------------------------------------------------------------
+
+struct IsolatedGrader::Impl {
+    const Lesson& lesson;
+    int width, height;
+    OffscreenContext ctx;
+    Renderer r;
+    // The lesson's pictures, drawn once for every file: step index -> (target, start).
+    std::map<size_t, std::pair<RenderedScene, RenderedScene>> drawn;
+    Impl(const Lesson& l, int w, int h) : lesson(l), width(w), height(h), ctx(w, h) {}
+};
+
+IsolatedGrader::IsolatedGrader(const Lesson& lesson, int width, int height)
+    : impl_(std::make_unique<Impl>(lesson, width, height)) {}
+
+IsolatedGrader::~IsolatedGrader() {
+    if (impl_) impl_->r.clear_cache();  // with its context still current
+}
+
+FileGrade IsolatedGrader::grade(const std::string& file, const std::vector<int>& steps,
+                                const std::function<void()>& student_begins) {
+    Impl& m = *impl_;
+    FileGrade out;
+    out.file = file;
+    Answers answers;
+    try {
+        answers = load_answers(file, m.lesson);
+    } catch (const std::exception& e) {
+        out.error = e.what();
+        return out;
+    }
+    // The lesson's pictures of these steps first: the student's part is only what comes after.
+    std::vector<size_t> exercises;
+    for (const int step : steps) {
+        if (step < 1 || static_cast<size_t>(step) > m.lesson.steps.size()) continue;
+        const size_t i = static_cast<size_t>(step) - 1;
+        const LessonStep& st = m.lesson.steps[i];
+        if (!st.is_exercise()) continue;
+        exercises.push_back(i);
+        if (!m.drawn.count(i))
+            m.drawn.emplace(i, std::make_pair(render_with_terms(m.r, *st.target, m.width, m.height),
+                                              render_with_terms(m.r, st.state, m.width, m.height)));
+    }
+    if (student_begins) student_begins();
+    for (const size_t i : exercises) {
+        const LessonStep& st = m.lesson.steps[i];
+        const auto& [target, start] = m.drawn.at(i);
+        const int step = static_cast<int>(i) + 1;
+        bool answered = false;
+        const Scene graded = graded_scene(st, answers, step, &answered);
+        if (draws_students_shader(st, graded)) test_shader_faults(graded);
+        out.steps.push_back(grade_step(m.r, st, step, graded, answered, target, start, m.width, m.height));
+        out.passed += out.steps.back().passed ? 1 : 0;
+    }
+    out.exercises = static_cast<int>(out.steps.size());
     return out;
 }
 

@@ -7,12 +7,14 @@
 // answer that draws a shader of the student's (its graded scene, the answer's free parameters
 // over the step's start, has an active shader and is not the start itself, which the lesson
 // draws) can be graded outside this process: GradeRequest::isolate, which `gltutor-headless
-// grade` sets to a child process of its own under a wall-clock and a memory limit
-// (app/lesson_commands.cpp). A hang or a crash there is that file's one error row; the other
-// files are graded as ever. A shader in a locked step is not the student's: apply_free drops it.
+// grade` sets to a child process (app/lesson_commands.cpp: a worker that grades file after file,
+// one at a time, in IsolatedGrader below) under a memory limit and a wall-clock limit per file,
+// counted from where the student's part begins. A hang or a crash there is that file's one error
+// row; the other files are graded as ever. A shader in a locked step is not the student's:
+// apply_free drops it.
 //
 // Fault injection, for the tests of that isolation (tests/test_grade_shader.cpp): only in a
-// process that grades an isolated file (GradeRequest::isolated) and only while the environment
+// process that grades isolated files (IsolatedGrader, below) and only while the environment
 // variable GLTUTOR_TEST_SHADER_FAULTS is 1, a graded shader whose fragment source contains the
 // comment `// gltutor-test-fault: crash` calls abort() where it would be drawn, and one with
 // `// gltutor-test-fault: hang` sleeps there for ever: a crash and a hang of the driver without
@@ -20,6 +22,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,11 +68,6 @@ struct GradeRequest {
     // graded by this instead of in this process, called from a grading thread (at most
     // `threads` at once); the file's other steps are graded here.
     std::function<IsolatedGrade(const std::string& file, const std::vector<int>& steps)> isolate;
-    // Grade only these steps (1-based exercises; empty: every exercise): what an isolated
-    // process is asked for.
-    std::vector<int> only_steps;
-    // This process is the isolated one (the fault-injection hook above may fire).
-    bool isolated = false;
 };
 
 // Grades every file; an unreadable one is an error row, the others are still graded. Throws
@@ -79,6 +77,26 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
 // Whether the graded scene of this step draws a shader of the student's: an active shader, and
 // not the step's own start (which the lesson's author wrote and grading draws in any case).
 bool draws_students_shader(const LessonStep& step, const Scene& graded);
+
+// The other side of GradeRequest::isolate: the process that grades those steps, file after file
+// (one at a time), in one GL context of its own, keeping the pictures of the lesson's targets
+// and starts between files. The fault-injection hook above lives here and nowhere else.
+class IsolatedGrader {
+public:
+    IsolatedGrader(const Lesson& lesson, int width, int height);  // throws without OSMesa
+    ~IsolatedGrader();
+    IsolatedGrader(const IsolatedGrader&) = delete;
+    IsolatedGrader& operator=(const IsolatedGrader&) = delete;
+    // Those steps of the file (exercises only; others are left out); an unreadable file: error.
+    // `student_begins` is called once the lesson's own pictures are drawn and the answers read,
+    // before anything of the student's is drawn (where a wall-clock limit for it starts).
+    FileGrade grade(const std::string& file, const std::vector<int>& steps,
+                    const std::function<void()>& student_begins = {});
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 // The report an isolated process prints for its one file, every number exact (JSON), and its
 // reading back; a report that does not read throws std::runtime_error (one line).
