@@ -236,7 +236,7 @@ TEST(LessonCoverage, BothRenderersScoreTheExercisesAlike) {
         EXPECT_FALSE(b.passed) << st.title;
         EXPECT_EQ(a.diagnosis.term, b.diagnosis.term) << st.title << ": " << a.diagnosis.advice << " / " << b.diagnosis.advice;
     }
-    EXPECT_EQ(exercises, 14);
+    EXPECT_EQ(exercises, 17);
     core_ctx.make_current();
     emu.clear_cache();
     fixed_ctx.make_current();
