@@ -261,6 +261,11 @@ TEST(Gl33Student, TheLecturesPhongMatchesTheDesktopOnEveryPixel) {
     s.front = *find_preset("Gold");
     s.light_space = LightSpace::Eye;
     EXPECT_LE(compare(both, s, "lecture-phong-moved").worst, 1);
+    // The split view (GL's Gouraud on the left, the student's on the right) and the wireframe over it.
+    s.shading = Shading::Split;
+    EXPECT_LE(compare(both, s, "lecture-phong-split").worst, 1);
+    s.polygon_mode = PolygonMode::FillAndLine;
+    EXPECT_LE(compare(both, s, "lecture-phong-split-wireframe").worst, 1);
 }
 
 TEST(Gl33Student, Lecture11sTwoLightsTargetMatchesTheDesktopOnEveryPixel) {
@@ -295,6 +300,39 @@ TEST(Gl33Student, GlsEquationPerPixelWithItsSwitchesMatchesTheDesktop) {
     s.lights[2].position = {0, 2, 0.5f, 0};
     s.lights[2].diffuse = {0.6f, 0.2f, 0.1f, 1};
     EXPECT_LE(compare(both, s, "gl-equation-three-lights").worst, 1);
+}
+
+namespace {
+
+// The lecture's Gouraud shading: one light in the vertex stage into gl_FrontColor, the fragment
+// stage passing gl_Color on through gl_FragData[0].
+StudentShader gouraud_shader() {
+    return {"void main()\n{\n"
+            "    vec3 p = vec3(gl_ModelViewMatrix * gl_Vertex);\n"
+            "    vec3 n = normalize(gl_NormalMatrix * gl_Normal);\n"
+            "    vec3 l = normalize(gl_LightSource[0].position.xyz - p);\n"
+            "    vec3 h = normalize(l + vec3(0.0, 0.0, 1.0));\n"
+            "    float d = max(dot(n, l), 0.0);\n"
+            "    float s = d > 0.0 ? pow(max(dot(n, h), 0.0), gl_FrontMaterial.shininess) : 0.0;\n"
+            "    gl_FrontColor = gl_FrontLightModelProduct.sceneColor + gl_FrontLightProduct[0].ambient\n"
+            "                  + gl_FrontLightProduct[0].diffuse * d + gl_FrontLightProduct[0].specular * s;\n"
+            "    gl_Position = ftransform();\n}\n",
+            "void main()\n{\n    gl_FragData[0] = gl_Color;\n}\n"};
+}
+
+}  // namespace
+
+TEST(Gl33Student, GouraudThroughGlFrontColorAndGlFragDataMatchesTheDesktop) {
+    // The white highlight sums past 1 at vertices: the colour is clamped there, before it is
+    // interpolated, as a compatibility context clamps it; and glShadeModel(GL_FLAT) flattens it.
+    BothWays both;
+    Scene s = teapot(gouraud_shader());
+    EXPECT_LE(compare(both, s, "gouraud-frag-data").worst, 1);
+    s.shade_model = ShadeModel::Flat;
+    EXPECT_LE(compare(both, s, "gouraud-flat").worst, 1);
+    const TranslatedGlsl vs = translated(s.shader.vertex, ShaderStage::Vertex);
+    EXPECT_EQ(lines_of(vs.text), lines_of(s.shader.vertex) + 3) << "one line appended, after the student's";
+    EXPECT_NE(vs.text.find("void gltutor_vertex_main()"), std::string::npos);
 }
 
 TEST(Gl33Student, EveryBuiltInReadsWhatMesaHolds) {

@@ -1,7 +1,9 @@
 // test_web.cpp: the web page (scripts/web.sh's build-web/) in Debian's headless Chromium,
 // driven by tests/web/page_test.mjs, against the desktop's own answers: its screen view beside
-// `gltutor render` of the same state, a drag on a number, and Ctrl+C beside `gltutor export`;
-// a lesson's exercise scored, checked and solved on the page beside `gltutor grade`.
+// `gltutor render` of the same state (students' shaders among them, one whose loop never ends),
+// a student's broken shader's errors at the desktop's lines, a lost WebGL context, a drag on a
+// number, and Ctrl+C beside `gltutor export`; a lesson's exercise scored, checked and solved on
+// the page beside `gltutor grade`.
 //
 // Skipped, with the reason, where the page is not built or Chromium or the driver's puppeteer-core
 // is not installed; scripts/test.sh (CI) builds and installs all three.
@@ -177,6 +179,22 @@ std::vector<Named> web_scenes() {
         s.shader.fragment = kForeverFragment;
         out.push_back({"shader_for_ever", s});
         out.push_back({"shader_lecture11_two_lights", *load_lesson("lecture11").steps.at(22).target});
+        // Gouraud in the lecture's dialect: gl_FrontColor, gl_Color and gl_FragData.
+        s.shader = {"void main()\n{\n"
+                    "    vec3 p = vec3(gl_ModelViewMatrix * gl_Vertex);\n"
+                    "    vec3 n = normalize(gl_NormalMatrix * gl_Normal);\n"
+                    "    vec3 l = normalize(gl_LightSource[0].position.xyz - p);\n"
+                    "    float d = max(dot(n, l), 0.0);\n"
+                    "    gl_FrontColor = gl_FrontLightModelProduct.sceneColor + gl_FrontLightProduct[0].ambient\n"
+                    "                  + gl_FrontLightProduct[0].diffuse * d;\n"
+                    "    gl_Position = ftransform();\n}\n",
+                    "void main()\n{\n    gl_FragData[0] = gl_Color;\n}\n"};
+        out.push_back({"shader_gouraud", s});
+        // A compatibility context flattens gl_FrontColor too. Facets large enough that the edge
+        // mask finds their borders (two rasterisers cover a border's pixels differently).
+        s.shade_model = ShadeModel::Flat;
+        s.model.tessellation = 5;
+        out.push_back({"shader_gouraud_flat", s});
     }
     std::mt19937 rng(1414);
     for (int i = 0; i < 2; ++i) {
@@ -272,8 +290,9 @@ long changed_pixels(const Image& a, const Image& b) {
 }  // namespace
 
 // The proof of the page: >= 10 states' screen views beside `gltutor render` (mean <=
-// 0.5/255, interior <= 2/255), a drag on a number that changes the state and the picture, and
-// Ctrl+C that puts the exact `gltutor export` snippet on the system clipboard.
+// 0.5/255, interior <= 2/255; a student's shader <= 1/255), a drag on a number that changes the
+// state and the picture, and Ctrl+C that puts the exact `gltutor export` snippet on the system
+// clipboard.
 // (A wireframe of GL_LINE alone is left to the emulator's own test, WithoutPolygonMode...: a
 // line has no back face, and GL_FLAT takes another vertex.)
 TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
@@ -314,11 +333,12 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
             EXPECT_GT(d.model, 1000) << name << ": the model's interior is compared";
         }
         EXPECT_LE(d.mean, 0.5) << name;
-        EXPECT_LE(d.interior, 2) << name;
-        // A student's shader: per pixel in float on both sides, within 1/255 away from edges.
-        if (scenes[i].scene.shader.active()) {
-            EXPECT_LE(d.interior, 1) << name;
-        }
+        // A student's shader: in float on both sides, within 1/255 away from edges. But for the
+        // borders of flat facets within 4/255 of their neighbour, which the edge mask cannot see
+        // (the two rasterisers cover a border's pixels differently: 4/255 at most, where a colour
+        // left smooth would differ by tens).
+        const bool shader = scenes[i].scene.shader.active(), flat = scenes[i].scene.shade_model == ShadeModel::Flat;
+        EXPECT_LE(d.interior, shader ? (flat ? 4 : 1) : 2) << name;
         if (scenes[i].name == "shader_for_ever") {
             EXPECT_GT(magenta_pixels(page), 1000) << name << ": the loop is cut and the pixel painted";
         }
@@ -463,7 +483,7 @@ TEST(WebPage, ScoresAndSolvesAnExercise) {
     std::cout << "[web] lesson: " << got.dump(1) << "\n";
 
     EXPECT_EQ(got["opened"]["step"], 4);
-    EXPECT_EQ(got["opened"]["steps"], 20);
+    EXPECT_EQ(got["opened"]["steps"], load_lesson("lecture11").steps.size());  // 20, and the shader exercises
     EXPECT_EQ(got["opened"]["title"], "Exercise: colour comes from the material");
     EXPECT_EQ(got["exercise"]["title"], "Exercise: shininess");
     const int step = got["exercise"]["step"];

@@ -118,6 +118,9 @@ public:
     StudentPrograms::Drawn student_program(const StudentShader& shader);
     // What draws in place of a student's shader that does not build (StudentPrograms).
     void set_student_fallback(const StudentShader& instead);
+    // As Renderer's: a GLSL literal being dragged. Not taken here yet: each value the drag
+    // reaches is translated and compiled as any other source is.
+    void set_student_live_literal(std::optional<StudentPrograms::LiveLiteral>) {}
 
     // As Renderer::set_scissor: while set, a view draws only inside this rectangle.
     void set_scissor(const std::optional<Viewport>& r) { scissor_ = r; }

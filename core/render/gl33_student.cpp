@@ -128,7 +128,7 @@ struct CompatLocations {
     };
     std::array<Light, kMaxLights> lights{};
     std::array<Side, 2> sides{};  // front, back
-    GLint light_model_ambient = -1, color = -1, normal_matrix = -1;
+    GLint light_model_ambient = -1, color = -1, normal_matrix = -1, shade_flat = -1;
     std::array<std::array<GLint, 4>, 3> matrices{};  // kMatrices x kMatrixForms
     std::unordered_map<std::string, GLint> switches;  // the command list's Uniform1i names
     std::unordered_map<GLint, std::array<float, 16>> last;  // the values set, by location
@@ -161,6 +161,7 @@ struct CompatLocations {
         light_model_ambient = at("gltutor_LightModel.ambient");
         color = at("gltutor_Color");
         normal_matrix = at("gltutor_NormalMatrix");
+        shade_flat = at("gltutor_ShadeFlat");
         for (size_t m = 0; m < 3; ++m)
             for (size_t f = 0; f < 4; ++f) matrices[m][f] = at(std::string(kMatrices[m]) + kMatrixForms[f]);
     }
@@ -246,20 +247,21 @@ void upload(CompatLocations& u, const TracedGlState& st, const std::vector<const
         u.f4(at.position, l.position);  // in eye space: the modelview at its glLightfv
         // Mesa's: the half vector of a light at infinity, whatever the light's w.
         u.f4(at.half_vector,
-             glm::vec4(normalized_or_zero(normalized_or_zero(glm::vec3(l.position)) + glm::vec3(0, 0, 1)), 0.0f));
+             glm::vec4(normalized_or_zero(normalized_or_zero(glm::vec3(l.position)) + glm::vec3(0, 0, 1)), 1.0f));
         u.f3(at.spot_direction, l.spot_direction);
         u.f1(at.spot_exponent, l.params.spot_exponent);
         u.f1(at.spot_cutoff, l.params.spot_cutoff);
         // cos(cutoff) in double, as Mesa computes it, and as Mesa never below 0 (the 180 of a
         // light that is no spotlight reads 0, where the GL specification would say -1).
         u.f1(at.spot_cos_cutoff,
-             static_cast<float>(std::max(-1.0, std::cos(static_cast<double>(l.params.spot_cutoff) * M_PI / 180.0))));
+             static_cast<float>(std::max(0.0, std::cos(static_cast<double>(l.params.spot_cutoff) * M_PI / 180.0))));
         u.f1(at.constant, l.params.constant_attenuation);
         u.f1(at.linear, l.params.linear_attenuation);
         u.f1(at.quadratic, l.params.quadratic_attenuation);
     }
     u.f4(u.light_model_ambient, v4(st.light_model.ambient));
     u.f4(u.color, st.color);
+    u.i1(u.shade_flat, st.shade_model == ShadeModel::Flat);  // GL_FLAT: gl_Color is the last vertex's
     upload_materials(u, st);
     // The products as fixed function forms them: projection * modelview in one matrix.
     const glm::mat4 m[3] = {st.modelview, st.projection, st.projection * st.modelview};

@@ -79,10 +79,17 @@ constexpr Decl kDecls[] = {
     {"gltutor_Color", kVertex, {}, "uniform vec4 gltutor_Color;"},  // the current colour: no colour array
     {"gltutor_ftransform", kVertex, {"gltutor_ModelViewProjectionMatrix", "gltutor_Vertex"},
      "vec4 gltutor_ftransform() { return gltutor_ModelViewProjectionMatrix * gltutor_Vertex; }"},
-    {"gltutor_FrontColor", kVertex, {}, "out vec4 gltutor_FrontColor;"},
-    {"gltutor_BackColor", kVertex, {}, "out vec4 gltutor_BackColor;"},
+    // What the student writes to gl_FrontColor goes out clamped to [0, 1], as a compatibility
+    // context clamps it (GL_CLAMP_VERTEX_COLOR) before it is interpolated: see kVertexMain.
+    // And twice: interpolated, and flat for glShadeModel(GL_FLAT), which a compatibility context
+    // applies to the colours (the last vertex's, as flat outputs take it).
+    {"gltutor_FrontColorWritten", kVertex, {},
+     "vec4 gltutor_FrontColorWritten; out vec4 gltutor_FrontColor; flat out vec4 gltutor_FrontColorFlat;"},
+    {"gltutor_BackColorWritten", kVertex, {}, "vec4 gltutor_BackColorWritten; out vec4 gltutor_BackColor;"},
     // gl_Color of the fragment stage: the front colour (gltutor sets no two-sided vertex program).
-    {"gltutor_FrontColor", kFragment, {}, "in vec4 gltutor_FrontColor;"},
+    {"gltutor_FrontColorIn", kFragment, {},
+     "in vec4 gltutor_FrontColor; flat in vec4 gltutor_FrontColorFlat; uniform bool gltutor_ShadeFlat; "
+     "vec4 gltutor_FrontColorIn() { return gltutor_ShadeFlat ? gltutor_FrontColorFlat : gltutor_FrontColor; }"},
     {"gltutor_FragColor", kFragment, {}, "out vec4 gltutor_FragColor;"},
     {"gltutor_FragData", kFragment, {}, "out vec4 gltutor_FragData[gl_MaxDrawBuffers];"},
 };
@@ -125,9 +132,9 @@ constexpr Rename kBuiltins[] = {
     {"gl_Normal", "gltutor_Normal", kVertex},
     {"gl_Color", "gltutor_Color", kVertex},
     {"ftransform", "gltutor_ftransform", kVertex},
-    {"gl_FrontColor", "gltutor_FrontColor", kVertex},
-    {"gl_BackColor", "gltutor_BackColor", kVertex},
-    {"gl_Color", "gltutor_FrontColor", kFragment},
+    {"gl_FrontColor", "gltutor_FrontColorWritten", kVertex},
+    {"gl_BackColor", "gltutor_BackColorWritten", kVertex},
+    {"gl_Color", "gltutor_FrontColorIn", kFragment},  // a call: see kCalls
     {"gl_FragColor", "gltutor_FragColor", kFragment},
     {"gl_FragData", "gltutor_FragData", kFragment},
     // GLSL 1.30's names for the stages' interfaces (GLSL ES 3.00 has no varying nor attribute).
@@ -175,6 +182,12 @@ constexpr std::string_view kTargetWords110[] = {
 };
 
 constexpr std::string_view kWordPrefix = "gltutor_id_";
+// Renames that are calls of a function gltutor declares (gl_Color reads as gltutor_FrontColorIn()).
+constexpr std::string_view kCalls[] = {"gltutor_FrontColorIn"};
+// A vertex stage that writes gl_FrontColor or gl_BackColor: its main is renamed, and a main()
+// appended after its last line, behind a line break of its own (no student line moves), calls
+// it and clamps the colours on their way out.
+constexpr std::string_view kVertexMain = "gltutor_vertex_main";
 
 template <typename List>
 bool listed(const List& list, std::string_view word) {
@@ -217,7 +230,7 @@ public:
         if (to.empty() && (listed(kTargetWords, w) || (v110_ && listed(kTargetWords110, w))))
             to = std::string(kWordPrefix) + std::string(w);
         if (!to.empty()) {
-            edits.push_back({begin, begin + w.size(), to});
+            edits.push_back({begin, begin + w.size(), listed(kCalls, to) ? to + "()" : to});
             if (used.insert(to).second && to.starts_with("gltutor_")) renamed.emplace_back(to, std::string(w));
             return;
         }
@@ -292,9 +305,14 @@ TranslatedGlsl translate_glsl(const std::string& src, ShaderStage stage, GlslTar
     const GlslToken* version = version_line(src, tokens, &number);
     Translator tr(src, stage, number.empty() || number == "110");
     if (version) tr.edits.push_back({version->begin, version->end, ""});
+    std::vector<std::size_t> mains;  // main at file scope
     if (number != "330") {  // the lecture's dialect; a 3.30 text names the emulator's own uniforms
+        int depth = 0;
         for (const GlslToken& t : tokens) {
+            if (t.kind == Kind::Punct && (src[t.begin] == '{' || src[t.begin] == '}'))
+                depth += src[t.begin] == '{' ? 1 : -1;
             if (t.kind == Kind::Identifier) {
+                if (depth == 0 && token_text(src, t) == "main") mains.push_back(t.begin);
                 tr.word(token_text(src, t), t.begin, t.line, true);
             } else if (t.kind == Kind::Directive && &t != version) {
                 // Only where the preprocessor reads names as code: a macro's body, a condition.
@@ -314,6 +332,20 @@ TranslatedGlsl translate_glsl(const std::string& src, ShaderStage stage, GlslTar
             }
         }
     }
+    const bool front = tr.used.count("gltutor_FrontColorWritten") > 0;
+    const bool back = tr.used.count("gltutor_BackColorWritten") > 0;
+    std::string colours_main;
+    if (stage == ShaderStage::Vertex && (front || back)) {
+        for (const std::size_t at : mains) tr.edits.push_back({at, at + 4, std::string(kVertexMain)});
+        tr.renamed.emplace_back(std::string(kVertexMain), "main");
+        colours_main = (src.empty() || src.back() != '\n' ? "\n" : "") + std::string("void main() { ") +
+                       std::string(kVertexMain) + "();";
+        if (front)
+            colours_main += " gltutor_FrontColor = clamp(gltutor_FrontColorWritten, 0.0, 1.0);"
+                            " gltutor_FrontColorFlat = gltutor_FrontColor;";
+        if (back) colours_main += " gltutor_BackColor = clamp(gltutor_BackColorWritten, 0.0, 1.0);";
+        colours_main += " }\n";
+    }
     std::sort(tr.edits.begin(), tr.edits.end(), [](const Edit& a, const Edit& b) { return a.begin < b.begin; });
 
     TranslatedGlsl out;
@@ -331,6 +363,7 @@ TranslatedGlsl translate_glsl(const std::string& src, ShaderStage stage, GlslTar
         from = e.end;
     }
     out.text.append(src, from, std::string::npos);
+    out.text += colours_main;
     out.renamed = std::move(tr.renamed);
     out.unsupported = std::move(tr.unsupported);
     return out;

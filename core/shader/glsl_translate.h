@@ -17,7 +17,11 @@
 //   - a word the target reserves that the student's dialect does not (a variable called
 //     `sample` or `flat`, a function called `round` in GLSL 1.10) becomes gltutor_id_WORD, so
 //     that the target compiles what the lecture's dialect compiles;
-//   - GL_ES in a preprocessor line becomes gltutor_GL_ES, undefined, as it is on the desktop.
+//   - GL_ES in a preprocessor line becomes gltutor_GL_ES, undefined, as it is on the desktop;
+//   - a vertex stage that writes gl_FrontColor or gl_BackColor writes a variable instead, its
+//     main becomes gltutor_vertex_main, and a main() appended after the last line (behind a line
+//     break of its own) calls it and sends the colours out clamped to [0, 1], as a
+//     compatibility context clamps them before they are interpolated.
 // Renames apply in preprocessor lines as well (#define LIGHT gl_LightSource[0]).
 // A driver's line L of the result is the student's line L - lines_added: student_diagnostic()
 // maps each diagnostic back, and its message's gltutor_ names back to the student's words. No

@@ -9,8 +9,10 @@
 // WORK_DIR/states/*.json: states to open in the page (as the file chooser does); for each, the
 // page's screen view is saved as a PNG (as F12 does) into WORK_DIR/page/NAME.png, with the
 // layout it was drawn in (NAME.layout.json). WORK_DIR/shaders/*.json: students' shaders the
-// page's renderer builds, what it said into WORK_DIR/page/NAME.build.json. Then, on the default lightmaterial state: a drag on
-// a number (drag.json, drag_before.png, drag_after.png; drag_shown.png, what the browser shows
+// page's renderer builds, what it said into WORK_DIR/page/NAME.build.json. A WebGL context lost
+// and restored with a student's shader open (context.json, context_restored.png; shader_page.png,
+// the Shader page after it, the shader broken). Then, on the default lightmaterial state: a drag
+// on a number (drag.json, drag_before.png, drag_after.png; drag_shown.png, what the browser shows
 // after it, beside drag_window.png, the whole window the page drew; resized_*.png, the same
 // after a resize) and Ctrl+C (copied.c, what reached the
 // system clipboard). --measure: at 1280x800, the CPU of every Chromium process while the page
@@ -230,6 +232,19 @@ if (!noTests && !lessonOnly) {
       const after = await state();
       await save_screen('context_restored');
       fs.writeFileSync(path.join(out, 'context.json'), JSON.stringify({message, before, after, url: page.url()}));
+      // For a look: the Shader page (h) on the page, with that shader made to fail at line 5.
+      const broken = JSON.parse(fs.readFileSync(path.join(statesDir, shaderState), 'utf8'));
+      broken.shader.fragment = 'varying vec3 eye_point;\nvarying vec3 eye_normal;\nvoid main()\n{\n' +
+                               '    gl_FragColor = vec4(undeclared_colour, 1.0);\n}\n';
+      await page.evaluate((t) => {
+        try { Module.FS.mkdir('/uploads'); } catch (e) {}  // a new page: its file system is new too
+        Module.FS.writeFile('/uploads/broken-shader.json', t);
+        Module.ccall('gltutor_open', null, ['string'], ['/uploads/broken-shader.json']);
+      }, JSON.stringify(broken));
+      await settled();
+      await page.keyboard.press('h');
+      await settled();
+      await page.screenshot({path: path.join(out, 'shader_page.png')});
     }
   }
 
