@@ -93,7 +93,7 @@ TEST(Window, DraggingANumberChangesThePictureAndTheState) {
     // ImGui polls the pointer once a frame: the drag starts where a frame first sees the button
     // down, so wait for that frame (the number on its "dragging" background) before moving, and
     // for the last position's value before letting go.
-    const auto dragging_bg = [&](const Image& img) { return near_colour_in(img, kd["rect"], 40, 110, 190); };
+    const auto dragging_bg = [&](const Image& img) { return near_colour_in(img, kd["rect"], 30, 75, 135); };
     t.xdo("mousedown 1");
     const Image pressed = t.screenshot_when("pressed", [&](const Image& img) { return dragging_bg(img) > 20; });
     EXPECT_GT(dragging_bg(pressed), 20) << "the press starts a drag";

@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 
 #include "core/models/mesh.h"
+#include "core/shader/glsl_source.h"
 #include "ui/tutor_app.h"
 
 namespace gt::ui {
@@ -21,7 +22,11 @@ ViewKey TutorViews::key(bool world, const TutorState& ts, const Viewport& screen
     k.viewport = world ? world_vp : screen;
     k.line_width = line_width;
     k.renderer_generation = renderer_.generation();
-    k.gl33 = !world && screen_by_gl33(shader_page);
+    // A student's GLSL 3.30 program reads the Shader version's uniforms, which only the emulator
+    // sets: the emulator draws the screen view for it too.
+    const StudentShader& sh = ts.scene().shader;
+    const bool core330 = sh.active() && glsl_dialect(sh.fragment) == GlslDialect::Core330;
+    k.gl33 = !world && screen_by_gl33(shader_page || core330);
     if (world) {
         k.camera = ts.world_camera;
         k.screen_aspect = static_cast<float>(screen.width) / static_cast<float>(screen.height);

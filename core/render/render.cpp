@@ -18,6 +18,7 @@
 #include "core/render/execute.h"
 #include "core/render/glmath.h"
 #include "core/render/phong.h"
+#include "core/shader/glsl_source.h"
 #include "core/lighting/reference_lighting.h"
 
 namespace gt {
@@ -194,6 +195,9 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     // view matter; the world view shows the fixed-function half.
     Scene ws = s;
     if (ws.shading == Shading::Split) ws.shading = Shading::FixedFunction;
+    // A 3.30 program reads the emulator's uniforms, which fixed function does not set: the
+    // world view shows GL's own lighting of the model then.
+    if (ws.shader.active() && glsl_dialect(ws.shader.fragment) == GlslDialect::Core330) ws.shader = {};
     ExecuteOptions eo;
     eo.skip_projection = true;
     eo.modelview_base = cam.view() * glm::inverse(view_matrix(s.camera));
