@@ -15,6 +15,7 @@
 #include "core/render/offscreen.h"
 #include "core/lighting/inspector.h"
 #include "core/render/render.h"
+#include "core/shader/glsl_source.h"
 
 #include <nlohmann/json.hpp>
 
@@ -57,7 +58,9 @@ int render_gl33(const RenderRequest& rq) {
 }  // namespace
 
 int headless_render(const RenderRequest& rq) {
-    if (rq.gl33) return render_gl33(rq);
+    // A student's 3.30 program reads the Shader version's uniforms, which only the emulator sets.
+    const bool core330 = rq.scene.shader.active() && glsl_dialect(rq.scene.shader.fragment) == GlslDialect::Core330;
+    if (rq.gl33 || (core330 && !rq.world)) return render_gl33(rq);
     OffscreenContext ctx(rq.width, rq.height);
     Renderer renderer;
     try {

@@ -313,3 +313,16 @@ TEST(StudentShaderRender, ADraggedLiteralIsDrawnThroughOneProgramWithThePixelsOf
     r.set_student_live_literal(std::nullopt);
     r.clear_cache();
 }
+
+TEST(ShaderCli, AThreeThirtyProgramIsDrawnByTheEmulatorWhichSetsItsUniforms) {
+    const std::string dir = temp_dir() + "/shader_330";
+    std::filesystem::create_directories(dir);
+    write_text(dir + "/green.frag", "#version 330\nout vec4 colour;\nvoid main() { colour = vec4(0.1, 0.6, 0.2, 1.0); }\n");
+    const RunResult r = run("env -u DISPLAY " + gltutor() + " render --model sphere --fragment-shader " + dir +
+                            "/green.frag --size 64x64 --out " + dir + "/green.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Image img = read_png(dir + "/green.png");
+    EXPECT_NEAR(img.at(32, 32)[0], 26, 1);  // 0.1, 0.6, 0.2 of 255
+    EXPECT_NEAR(img.at(32, 32)[1], 153, 1);
+    EXPECT_NEAR(img.at(32, 32)[2], 51, 1);
+}
