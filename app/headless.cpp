@@ -23,6 +23,23 @@ namespace gt {
 
 namespace {
 
+// For a state with a student's shader: from here on the student's code runs, bounded in time
+// and memory; a shader that does not build is an error at its lines (FILE:LINE: message, the
+// emulator's translated lines mapped back, so the same as the desktop's), not a picture drawn
+// without it. Either renderer (Renderer, Gl33Renderer).
+template <typename R>
+bool student_shader_builds(R& renderer, const RenderRequest& rq) {
+    if (!rq.scene.shader.active()) return true;
+    limit_student_code(10, rq.fragment_name);
+    const StudentPrograms::Drawn drawn = renderer.student_program(rq.scene.shader);
+    if (drawn.current) return true;
+    for (const GlslDiagnostic& d : drawn.build->diagnostics) {
+        const std::string& name = d.stage == ShaderStage::Vertex ? rq.vertex_name : rq.fragment_name;
+        std::cerr << "gltutor: error: " << name << ":" << std::max(d.line, 1) << ": " << d.message << "\n";
+    }
+    return false;
+}
+
 int render_gl33(const RenderRequest& rq) {
     OffscreenContext ctx(rq.width, rq.height, GlProfile::Core33);
     Gl33Renderer renderer;
@@ -30,19 +47,7 @@ int render_gl33(const RenderRequest& rq) {
         std::cerr << "gltutor: error: the GLSL 3.30 emulator does not build here:\n" << renderer.log();
         return 1;
     }
-    if (rq.scene.shader.active()) {
-        // As headless_render: the student's code bounded, and a shader that does not build an
-        // error at its lines (the translation's lines mapped back: the same as the desktop's).
-        limit_student_code(10, rq.fragment_name);
-        const StudentPrograms::Drawn drawn = renderer.student_program(rq.scene.shader);
-        if (!drawn.current) {
-            for (const GlslDiagnostic& d : drawn.build->diagnostics) {
-                const std::string& name = d.stage == ShaderStage::Vertex ? rq.vertex_name : rq.fragment_name;
-                std::cerr << "gltutor: error: " << name << ":" << std::max(d.line, 1) << ": " << d.message << "\n";
-            }
-            return kExitBadInput;
-        }
-    }
+    if (!student_shader_builds(renderer, rq)) return kExitBadInput;
     try {
         renderer.draw_screen_view(rq.scene, {0, 0, rq.width, rq.height});
     } catch (const ModelError& e) {
@@ -70,19 +75,7 @@ int headless_render(const RenderRequest& rq) {
         std::cerr << "gltutor: error: " << e.what() << "\n";
         return kExitBadInput;
     }
-    if (rq.scene.shader.active()) {
-        // The student's code runs from here on: bounded in time and memory, and a shader that
-        // does not build is an error at its lines, not a picture drawn without it.
-        limit_student_code(10, rq.fragment_name);
-        const StudentPrograms::Drawn drawn = renderer.student_program(rq.scene.shader);
-        if (!drawn.current) {
-            for (const GlslDiagnostic& d : drawn.build->diagnostics) {
-                const std::string& name = d.stage == ShaderStage::Vertex ? rq.vertex_name : rq.fragment_name;
-                std::cerr << "gltutor: error: " << name << ":" << std::max(d.line, 1) << ": " << d.message << "\n";
-            }
-            return kExitBadInput;
-        }
-    }
+    if (!student_shader_builds(renderer, rq)) return kExitBadInput;
     const Viewport vp{0, 0, rq.width, rq.height};
     if (rq.world)
         renderer.draw_world_view(rq.scene, vp, WorldCamera{});
