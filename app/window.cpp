@@ -53,6 +53,7 @@ struct WindowState {
     // Kept from callbacks: asking X for them every frame is a round trip each.
     int fb_w = 0, fb_h = 0;
     double refresh = 0;  // seconds between frames; 0: to be asked (after a move or a mode change)
+    AltTap alt_tap;      // Alt alone opens the menu bar
 };
 
 WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGetWindowUserPointer(w)); }
@@ -60,7 +61,10 @@ WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGet
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     WindowState& ws = state_of(w);
     if (!ws.app) return;
+    // Every key the table of actions names (Tab and the arrows for the code's focus, F10 for the
+    // menu bar among them) goes to the app; ImGui's backend, chained after this, sees it too.
     if (const std::optional<ui::Key> k = tutor_key(key, action, mods)) ws.app->key(*k);
+    if (ws.alt_tap.on_key(key, action)) ws.app->key(ui::Key::MenuBar);
 }
 
 // A button ImGui last saw down that is up now: a click whose press and release were both taken

@@ -8,6 +8,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -579,7 +580,14 @@ TEST(LecturePanel, MenusOpenAndTheirItemsAct) {
     ui.click(UiHarness::centre(item(ui, "menu Lecture")));
     ui.frames(3);
     shot(ui, "menu_lecture");
-    ui.click(UiHarness::centre(item(ui, "menu flat")));
+    // The Lecture menu's items are the table of actions' rows (ui/shell/actions.h), drawn by the bar.
+    const auto& drawn = ui.app().menu_bar().items();
+    const auto flat = std::find_if(drawn.begin(), drawn.end(), [](const ui::MenuItemDrawn& d) {
+        return d.menu == "Lecture" && d.action == ui::Key::Flat;
+    });
+    ASSERT_NE(flat, drawn.end()) << "the Lecture menu drew no flat shading item";
+    EXPECT_EQ(flat->shortcut, "f");
+    ui.click(UiHarness::centre(flat->rect));
     ui.frames(3);
     EXPECT_EQ(ui.scene().shade_model, ShadeModel::Flat);
     EXPECT_TRUE(has(code_of(ui), "glShadeModel(GL_FLAT);"));

@@ -2,6 +2,7 @@
 #include "command_window.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -51,6 +52,15 @@ float text_width(const CodeStyle& st, const char* b, const char* e) {
 }
 
 std::string span_key(const NumberSpan& sp) { return sp.param_path + "#" + std::to_string(sp.component); }
+
+// The spans are the code's own keyboard targets (its focus ring): ImGui's navigation skips them,
+// and a click on one does not give it ImGui's keyboard focus either.
+bool code_button(const char* id, ImVec2 size, ImGuiButtonFlags flags = 0) {
+    ImGui::PushItemFlag(ImGuiItemFlags_NoNav | ImGuiItemFlags_NoTabStop, true);
+    const bool pressed = ImGui::InvisibleButton(id, size, flags | ImGuiButtonFlags_NoNavFocus);
+    ImGui::PopItemFlag();
+    return pressed;
+}
 
 ImU32 with_alpha(ImU32 c, float a) {
     return (c & ~IM_COL32_A_MASK) | (static_cast<ImU32>(a * 255) << IM_COL32_A_SHIFT);
@@ -156,6 +166,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
     const float pad = (st.lecture ? 0.6f : 0.3f) * char_w;
     const float text_dy = (st.line_height - st.font_px) * 0.5f;
 
+    if (context != prev_context_) focus_.clear();  // another page, tutor or light: another code
     hits_.clear();
     help_.clear();
     drag_held_ = false;
@@ -193,7 +204,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
             hits_.back().locked = true;
             ImGui::SetCursorScreenPos(a);
             ImGui::PushID(key.c_str());
-            ImGui::InvisibleButton("##locked", ImVec2(b.x - a.x, b.y - a.y));
+            code_button("##locked", ImVec2(b.x - a.x, b.y - a.y));
             if (ImGui::IsItemActivated()) error_ = *why;
             if (ImGui::IsItemHovered() && drag_path_.empty()) help_ = *why;
             ImGui::PopID();
@@ -236,20 +247,11 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
 
         ImGui::SetCursorScreenPos(a);
         ImGui::PushID(key.c_str());
-        ImGui::InvisibleButton("##n", ImVec2(b.x - a.x, b.y - a.y));
+        code_button("##n", ImVec2(b.x - a.x, b.y - a.y));
         const bool hovered = ImGui::IsItemHovered();
         const bool active = ImGui::IsItemActive();
         if (sp.is_bool || p->kind != ParamKind::Float) {
-            if (ImGui::IsItemActivated()) {
-                // GL_TRUE <-> GL_FALSE, glEnable <-> glDisable, GL_SMOOTH <-> GL_FLAT.
-                const float v = param_value(scene, *p, sp.component);
-                const float next = p->kind == ParamKind::Choice
-                                       ? std::fmod(v + 1, static_cast<float>(p->choices.size()))
-                                       : 1 - v;
-                ed.begin("toggle " + sp.param_path);
-                ed.set(*p, sp.component, next);
-                ed.end();
-            }
+            if (ImGui::IsItemActivated()) toggle(ed, *p, sp.param_path, sp.component, +1);
             if (hovered) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
         } else {
             if (ImGui::IsItemActivated()) {
@@ -286,7 +288,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
         }
         ImGui::PopID();
         const bool dragging_this = drag_path_ == key;
-        if (dragging_this || (hovered && drag_path_.empty()))
+        if (dragging_this || (hovered && drag_path_.empty()) || key == focus_)
             backgrounds.push_back({a, b, dragging_this ? pal.number_active_bg : pal.number_hover_bg});
         if ((hovered && drag_path_.empty()) || dragging_this) {
             help_ = p->help + "  Legal: " + p->range_text() + ".";
@@ -295,6 +297,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
     }
 
     // Colour swatches after each colour declaration; clicking one opens the picker too.
+    std::vector<FocusTarget> swatches;
     for (size_t i = 0; i < code.spans.size(); ++i) {
         const NumberSpan& sp = code.spans[i];
         if (sp.component != 0 || sp.is_bool || sp.param_path.empty()) continue;
@@ -308,10 +311,11 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
         const float* c = p->floats_of(scene);
         dl->AddRectFilled(a, b, ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], 1)));
         dl->AddRect(a, b, with_alpha(pal.text, 0.8f), 0, 0, st.lecture ? 2.0f : 1.0f);
+        swatches.push_back({"swatch:" + sp.param_path, FocusKind::Swatch, sp.param_path, 0, Rect{a.x, a.y, b.x - a.x, b.y - a.y}});
         ImGui::SetCursorScreenPos(a);
         ImGui::PushID(("sw" + sp.param_path).c_str());
-        if (ImGui::InvisibleButton("##swatch", ImVec2(b.x - a.x, b.y - a.y),
-                                   ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight)) {
+        if (code_button("##swatch", ImVec2(b.x - a.x, b.y - a.y),
+                        ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight)) {
             if (const auto why = ed.locked_reason(*p, 0)) {
                 error_ = *why;  // a locked colour: no picker
             } else {
@@ -325,6 +329,8 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
         }
         ImGui::PopID();
     }
+
+    update_focus(ed, std::move(swatches));
 
     // Changed lines first, under the number highlights: a band across the code that fades.
     track_changed_lines(code.text, context, ImGui::GetTime());
@@ -387,6 +393,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
         put_plain(pos, ln.end);
     }
 
+    draw_focus_ring(st);
     draw_colour_picker(ed);
 
     // A drag whose number vanished (the page changed under it) or whose release ImGui did not

@@ -4,7 +4,10 @@
 // reported (gt::NumberSpan) gets a hit rectangle, an invisible button and its parameter's help
 // line. Drag horizontally or vertically to change a number (Shift: fine steps), double-click or
 // Ctrl-click to type one, click GL_TRUE/GL_FALSE to toggle, right-click a colour (or click its
-// swatch) for a colour picker. Every change goes through the tutor's gt::Editor.
+// swatch) for a colour picker. From the keyboard alone: Tab and Shift+Tab move a focus ring
+// through the numbers, switches and swatches in reading order, Up and Down step the focused
+// number, Enter types it, Space toggles (command_window_focus.cpp). Every change goes through
+// the tutor's gt::Editor.
 #pragma once
 
 #include <string>
@@ -38,6 +41,12 @@ struct CodeStyle {
     CodePalette palette{};
 };
 
+// What has the keyboard's focus in the code.
+enum class FocusKind { None, Number, Toggle, Swatch };
+// The focus ring's colour: the code's text colour, at least 3:1 against its background in both
+// themes (tests/test_keyboard_focus.cpp computes the ratio).
+unsigned focus_ring_colour(const CodePalette& pal);
+
 // The pixel size of printed code in a font: the longest line and the number of lines.
 struct CodeSize {
     float width = 0, height = 0;
@@ -69,6 +78,35 @@ public:
     // Ends any drag, typing or picker (tutor switch, reset).
     void cancel(Editor& ed);
 
+    // ---- the keyboard focus (command_window_focus.cpp) ----
+    // One thing the keyboard can reach, in reading order, as the last frame drew it.
+    struct FocusTarget {
+        std::string key;  // "material.front.diffuse#1"; a swatch: "swatch:material.front.diffuse"
+        FocusKind kind = FocusKind::None;
+        std::string path;
+        int component = 0;
+        Rect rect;
+    };
+    // Tab / Shift+Tab: the next or previous target (from none: the first or the last; at either
+    // end it wraps). ImGui's own keyboard focus is let go, so that the keys are the code's alone.
+    void focus_next(bool back);
+    void clear_focus() { focus_.clear(); }
+    // The focus is on the last target (back: the first): Tab goes on beyond the code.
+    bool focus_at_end(bool back) const {
+        return !focus_.empty() && !targets_.empty() && (back ? targets_.front() : targets_.back()).key == focus_;
+    }
+    bool has_focus() const { return !focus_.empty(); }
+    FocusKind focus_kind() const;
+    const FocusTarget* focused() const;  // as last drawn; nullptr when none
+    const std::vector<FocusTarget>& focus_targets() const { return targets_; }
+    // Up/Down: the focused number by `steps` of its ParamDesc::step (in drag space, clamped),
+    // as one undo step; a switch or a choice goes to its next or previous value. A locked
+    // number refuses, and error() says why.
+    void step_focused(Editor& ed, float steps);
+    // Enter (enter = true) or Space: a number is typed in place (Enter only), a switch toggles,
+    // a colour opens its picker.
+    void activate_focused(Editor& ed, bool enter);
+
     // Lines whose text changed recently fade from highlighted to plain over this long (the
     // fade holds while a number is dragged).
     static constexpr double kHighlightSeconds = 1.0;
@@ -81,6 +119,14 @@ public:
 
 private:
     void draw_colour_picker(Editor& ed);
+    // Toggles a switch or moves a choice by `dir` (+1, -1), one undo step (a click, Space, Up).
+    void toggle(Editor& ed, const ParamDesc& p, const std::string& path, int component, int dir);
+    // The keyboard's targets of this frame, the focus kept or let go, and its help line.
+    void update_focus(const Editor& ed, std::vector<FocusTarget> swatches);
+    void draw_focus_ring(const CodeStyle& st);
+    std::vector<FocusTarget> targets_;
+    std::string focus_;         // the focused target's key, or empty
+    bool focus_moved_ = false;  // it moved since the last frame: scroll it into view
     void track_changed_lines(const std::string& text, const std::string& context, double now);
     std::vector<SpanHit> hits_;
     // The last frame's lines and when each last changed (ImGui time; -inf: not recently).

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ui/shell/keyboard_walk.h"
 #include "ui/tutor_app.h"
 
 namespace gt::ui {
@@ -68,8 +69,28 @@ std::string layout_json(const TutorApp& app) {
     j["line_highlights"] = app.command_window().line_highlights();
     json menus = json::array();
     for (const MenuBar::MenuRect& m : app.menu_bar().menus())
-        menus.push_back({{"label", m.label}, {"rect", rect_json(m.rect)}, {"folded", m.folded}, {"open", m.open}});
+        menus.push_back({{"label", m.label}, {"rect", rect_json(m.rect)}, {"folded", m.folded}, {"open", m.open},
+                         {"nav", m.nav}});
     j["menus"] = menus;
+    // The items of the menus open, each a row of the table of actions (its name) or a list's.
+    json menu_items = json::array();
+    for (const MenuItemDrawn& it : app.menu_bar().items()) {
+        const Action* row = it.action ? find_action(*it.action) : nullptr;
+        menu_items.push_back({{"menu", it.menu}, {"label", it.label}, {"shortcut", it.shortcut},
+                              {"action", row ? row->name : ""}, {"enabled", it.enabled}, {"checked", it.checked},
+                              {"rect", rect_json(it.rect)}});
+    }
+    j["menu_items"] = menu_items;
+    j["menu_keyboard"] = app.menu_bar().keyboard_nav();  // F10 or Alt: the keyboard walks the bar
+    j["keyboard_panel"] = app.keyboard_walk().panel();  // Tab past the code: a panel's buttons
+    // The number (switch, swatch) the keyboard has in the code, as its span names it.
+    if (const CommandWindow::FocusTarget* f = app.command_window().focused()) {
+        static const char* kinds[] = {"none", "number", "toggle", "swatch"};
+        j["focus"] = {{"path", f->path}, {"component", f->component}, {"kind", kinds[static_cast<int>(f->kind)]},
+                      {"rect", rect_json(f->rect)}};
+    } else {
+        j["focus"] = nullptr;
+    }
     j["builds"] = app.frames_built();
     if (ts.page == Page::Shader) {
         // The Shader page: its controls, the GLSL literals and swatches it drew, its messages.

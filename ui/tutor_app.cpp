@@ -90,6 +90,25 @@ TutorApp::TutorApp(const AppOptions& opt)
                           [this](const std::string& s) { set_status(s); }, [this](const std::string& s) { set_note(s); },
                           [this] { command_.cancel(active().editor); },
                           [this](bool save) { files_.open_dialog(*this, save ? FileDialog::SaveAnswers : FileDialog::OpenLesson); }});
+    action_host_ = {[this](Page p) { set_page(p); },
+                    [this](Tutor t) { set_tutor(t); },
+                    [this](bool on) { set_lecture(on); },
+                    [this] { reset_page(); },
+                    [this] { reset_all(); },
+                    [this](bool redo) { undo(redo); },
+                    [this] { copy_code(); },
+                    [this](FileDialog d) { files_.open_dialog(*this, d); },
+                    [this] { files_.ask_for_file_to_open(*this); },
+                    [this] { files_.ask_for_obj_to_open(); },
+                    [this] {
+                        if (session_path().empty())
+                            files_.open_dialog(*this, FileDialog::SaveSession);  // the first save asks where
+                        else
+                            save_session(session_path());
+                    },
+                    [this](const std::string& name) { apply_preset(name); },
+                    [this](const std::string& path) { open_model(path); },
+                    [this] { more_frames(); }};
     if (opt.lesson)
         lesson_panel_.open(opt.lesson->lesson, opt.lesson->step);
     else if (opt.session && opt.session->lesson)
@@ -283,6 +302,17 @@ PanelContext TutorApp::panel_context() {
                         content_scale_, layout_.screen, layout_.world, layout_.command};
 }
 
+ActionContext TutorApp::action_context() {
+    return ActionContext{action_host_,   active(),      active_,    lecture_,       panel_context(),
+                         lecture_panel_, lesson_panel_, inspector_, command_,       keyboard_walk_,
+                         menu_bar_,      shortcuts_.open, requests_, files_.asking()};
+}
+
+void TutorApp::key(Key k) {
+    ActionContext c = action_context();
+    shortcuts_.key(c, k);
+}
+
 CodeStyle TutorApp::code_style(float scale) const {
     CodeStyle st;
     st.font = lecture_ ? fonts_.code_lecture : fonts_.code;
@@ -317,6 +347,14 @@ void TutorApp::build_frame(int fb_width, int fb_height) {
     fb_width_ = fb_width;
     fb_height_ = fb_height;
     apply_fonts_if_needed();
+    // The keyboard alone walks the menus and panels (the code has a focus of its own: the
+    // table's Tab and arrows, ui/shell/actions.h), where the platform maps the keys ImGui
+    // needs for it (a GLFW window does; an offscreen user may not).
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.KeyMap[ImGuiKey_Space] >= 0)
+        io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+    else
+        io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
     imgui_gl_new_frame();
     ImGui::NewFrame();
     if (pending_model_) {
@@ -394,6 +432,7 @@ void TutorApp::draw_views_only(int fb_width, int fb_height) {
 
 void TutorApp::build_ui() {
     command_.apply_drag_motion(active().editor);  // before anything shows the value
+    keyboard_walk_.apply();  // a panel Tab went into: its first control, before it is drawn
     // A student's shader that does not build: the last of theirs that did draws instead, and
     // the screen view says so.
     bool shader_stale = false;
@@ -411,7 +450,10 @@ void TutorApp::build_ui() {
     built_tutor_ = active_;
     built_scene_ = active().scene();
     layout_window();
-    menu_bar_.draw(*this);
+    {
+        ActionContext c = action_context();
+        menu_bar_.draw(c);
+    }
     // Thin lines between the three parts.
     ImDrawList* bg = ImGui::GetBackgroundDrawList();
     const ImU32 line = ImGui::GetColorU32(ImGuiCol_Border, lecture_ ? 1.0f : 0.6f);

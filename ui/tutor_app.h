@@ -6,8 +6,9 @@
 // frame(); the same frames are drawn in both.
 //
 // TutorApp coordinates: the two tutors and the active one, the actions every front end calls
-// (menus ui/menu_bar.h, keys ui/shortcuts.h, panels ui/command_panel.h, ui/view_panels.h,
-// ui/lecture_panel.h, ui/inspector_panel.h, dialogs ui/file_dialogs.h), and the frame: it
+// (the table of actions ui/shell/actions.h, which the menus ui/shell/menu_bar.h and the keys
+// ui/shell/shortcuts.h read; panels ui/command_panel.h, ui/view_panels.h, ui/lecture_panel.h,
+// ui/inspector_panel.h, dialogs ui/file_dialogs.h), and the frame: it
 // builds ImGui's frame, then hands the views' keys and the draw data to the compositor
 // (ui/frame/compositor.h), which decides what to draw again.
 #pragma once
@@ -34,10 +35,12 @@
 #include "ui/layout.h"
 #include "ui/lecture_panel.h"
 #include "ui/lessons/lesson_panel.h"
-#include "ui/menu_bar.h"
 #include "ui/pages.h"
 #include "ui/shader/shader_page.h"
-#include "ui/shortcuts.h"
+#include "ui/shell/actions.h"
+#include "ui/shell/keyboard_walk.h"
+#include "ui/shell/menu_bar.h"
+#include "ui/shell/shortcuts.h"
 #include "ui/theme.h"
 #include "ui/tutor_views.h"
 
@@ -134,7 +137,8 @@ public:
     // The two views alone, as frame() draws them (the benchmark's baseline).
     void draw_views_only(int fb_width, int fb_height);
 
-    void key(Key k) { shortcuts_.key(*this, k); }  // a shortcut key (ignored while typing)
+    // A key press, as the platform maps it to the table of actions (ignored while typing).
+    void key(Key k);
     void drop_file(const std::string& path);  // a file dropped on the window: open it as a model
     void set_content_scale(float s);       // rebuilds the fonts before the next frame
     Requests take_requests();
@@ -204,6 +208,7 @@ public:
     const LessonPanel& lesson_panel() const { return lesson_panel_; }
     const TutorViews& views() const { return views_; }
     const MenuBar& menu_bar() const { return menu_bar_; }
+    const KeyboardWalk& keyboard_walk() const { return keyboard_walk_; }
     FileDialogs& files() { return files_; }
     const FileDialogs& files() const { return files_; }
     Shortcuts& shortcuts() { return shortcuts_; }
@@ -211,6 +216,8 @@ public:
     bool screen_by_gl33() const { return views_.screen_by_gl33(active().page == Page::ShaderVersion); }
     // The active tutor, renderer and views, as the panels (and tests of them) act on them.
     PanelContext panel_context();
+    // What the table's actions run with (ui/shell/actions.h): the active tutor and the parts.
+    ActionContext action_context();
 
     const std::string& status() const { return status_.text; }
     bool status_is_error() const { return status_.error; }
@@ -260,6 +267,8 @@ private:
     MenuBar menu_bar_;
     FileDialogs files_;
     Shortcuts shortcuts_;
+    ActionHost action_host_;  // the app's own operations, as the actions call them
+    KeyboardWalk keyboard_walk_;  // Tab past the code, into the panels
     Layout layout_;
     Requests requests_;
     int extra_frames_ = 2;
