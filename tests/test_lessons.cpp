@@ -222,6 +222,27 @@ TEST(AnswersFile, WritesAndReadsBackExactly) {
     EXPECT_EQ(back.states, a.states);
 }
 
+TEST(AnswersFile, TheStudentsNameIsKeptExactlyAndChecked) {
+    const Lesson l = parse_lesson(small_lesson(), "small.json");
+    Answers a;
+    a.lesson = "Small";
+    a.student = "Zo\u00eb \"=HYPERLINK(1)\", \u5f20\u4f1f";
+    a.states[1] = l.steps[0].state;
+    const std::string text = answers_to_json(a);
+    EXPECT_NE(text.find("\"student\": "), std::string::npos);
+    EXPECT_EQ(parse_answers(text, "answers.json", l).student, a.student);
+    a.student.clear();  // no name: no field
+    EXPECT_EQ(answers_to_json(a).find("student"), std::string::npos);
+    const std::string long_name(201, 'x');
+    EXPECT_TRUE(says(answers_error(R"({"gltutor_answers": 1, "lesson": "Small", "student": ")" + long_name + R"("})", l),
+                     "field student: the name is 201 characters long; legal: at most 200"));
+    EXPECT_TRUE(answers_error(R"({"gltutor_answers": 1, "lesson": "Small", "student": ")" + std::string(200, 'x') + R"("})", l).empty());
+    EXPECT_TRUE(says(answers_error(R"({"gltutor_answers": 1, "lesson": "Small", "student": "a\tb"})", l),
+                     "field student: the name holds a control character"));
+    EXPECT_TRUE(says(answers_error(R"({"gltutor_answers": 1, "lesson": "Small", "student": 7})", l),
+                     "field student: expected the student's name as a string"));
+}
+
 TEST(AnswersFile, OmittedFieldsTakeTheStepsStart) {
     const Lesson l = parse_lesson(small_lesson(), "small.json");
     const Answers a = parse_answers(R"({"gltutor_answers": 1, "lesson": "Small",

@@ -10,9 +10,27 @@ namespace gt {
 
 using json = nlohmann::json;
 
+std::string student_name_problem(const std::string& name) {
+    size_t chars = 0;
+    for (size_t i = 0; i < name.size(); ++chars) {
+        const auto c = static_cast<unsigned char>(name[i]);
+        const size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        if (len == 0 || i + len > name.size()) return "is not UTF-8 text";
+        for (size_t k = 1; k < len; ++k)
+            if ((static_cast<unsigned char>(name[i + k]) >> 6) != 0x2) return "is not UTF-8 text";
+        if (c < 0x20 || c == 0x7F) return "holds a control character";
+        i += len;
+    }
+    if (chars > kMaxStudentNameChars)
+        return "is " + std::to_string(chars) + " characters long; legal: at most " + std::to_string(kMaxStudentNameChars);
+    return "";
+}
+
 std::string answers_to_json(const Answers& a) {
     // Each state as `gltutor state` prints it (floats exact and short), indented into place.
-    std::string out = "{\n  \"gltutor_answers\": 1,\n  \"lesson\": " + json(a.lesson).dump() + ",\n  \"answers\": [";
+    std::string out = "{\n  \"gltutor_answers\": 1,\n  \"lesson\": " + json(a.lesson).dump() + ",";
+    if (!a.student.empty()) out += "\n  \"student\": " + json(a.student).dump(-1, ' ', false, json::error_handler_t::replace) + ",";
+    out += "\n  \"answers\": [";
     size_t i = 0;
     for (const auto& [step, scene] : a.states) {
         std::string state = scene_to_json(scene);
@@ -42,8 +60,8 @@ Answers parse_answers(const std::string& text, const std::string& source, const 
         if (root["gltutor_answers"] != 1)
             doc.fail("gltutor_answers", describe_json(root["gltutor_answers"]) + " is not a version this gltutor reads; legal: 1");
         for (auto it = root.begin(); it != root.end(); ++it)
-            if (it.key() != "gltutor_answers" && it.key() != "lesson" && it.key() != "answers")
-                doc.fail(it.key(), "unknown field; legal: gltutor_answers, lesson, answers");
+            if (it.key() != "gltutor_answers" && it.key() != "lesson" && it.key() != "student" && it.key() != "answers")
+                doc.fail(it.key(), "unknown field; legal: gltutor_answers, lesson, student, answers");
         Answers a;
         if (!root.contains("lesson") || !root["lesson"].is_string())
             doc.fail(root.contains("lesson") ? "lesson" : "", "expected the lesson's title as a string");
@@ -52,6 +70,13 @@ Answers parse_answers(const std::string& text, const std::string& source, const 
             doc.fail("lesson", "answers for another lesson, " + json(a.lesson).dump() + ", not for " +
                                    json(lesson.title).dump() + " (" + lesson.source +
                                    "); legal: answers saved from that lesson");
+        if (root.contains("student")) {
+            if (!root["student"].is_string())
+                doc.fail("student", "expected the student's name as a string, got " + describe_json(root["student"]));
+            a.student = root["student"].get<std::string>();
+            if (const std::string why = student_name_problem(a.student); !why.empty())
+                doc.fail("student", "the name " + why);
+        }
         if (!root.contains("answers")) return a;
         const json& list = root["answers"];
         if (!list.is_array()) doc.fail("answers", "expected an array of answers, got " + describe_json(list));

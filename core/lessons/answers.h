@@ -1,6 +1,6 @@
 // answers.h: a student's answers file, written by the lesson panel's Save answers and read by
 // `gltutor grade`. One state per step (step counts from 1, as the panel shows it):
-//   { "gltutor_answers": 1, "lesson": "Lecture 11: OpenGL lighting",
+//   { "gltutor_answers": 1, "lesson": "Lecture 11: OpenGL lighting", "student": "Ada Lovelace",
 //     "answers": [ { "step": 3, "state": { a state; omitted fields: the step's start } } ] }
 // Read with the state file's limits and errors (core/state/state_json.h). No GL.
 #pragma once
@@ -13,8 +13,16 @@
 
 namespace gt {
 
+// The longest student name an answers file holds, in characters (UTF-8 code points).
+constexpr size_t kMaxStudentNameChars = 200;
+
+// Why `name` cannot be a student's name (not UTF-8, a control character, too long), or "".
+std::string student_name_problem(const std::string& name);
+
 struct Answers {
     std::string lesson;                 // the lesson's title
+    std::string student;                // who answered, as they typed it (UTF-8, at most
+                                        // kMaxStudentNameChars characters); empty: not written
     std::map<int, Scene> states;        // step (1-based) -> the student's state
 };
 
