@@ -42,12 +42,9 @@ public:
     // Before the layout: advances the orbit by dt seconds and decides whether the pages print
     // the lecture's lines.
     void update(PanelContext& c, float dt);
-    // The "Lights" and "Lecture" menus; and for the bar's right end a strip "Light 0 1 ... 7"
-    // that selects the light (skipped when the bar has no room). Call inside the main menu bar.
-    void menus(PanelContext& c);
-    // The two menus' items, for a bar that places the menus itself (folded when narrow).
-    void lights_menu_items(PanelContext& c);
-    void lecture_menu_items(PanelContext& c);
+    // The "Lights" and "Lecture" menus come from the one table of actions (ui/shell/actions.h);
+    // the bar notes where it drew them, and draws at its right end a strip "Light 0 1 ... 7"
+    // that selects the light (skipped when the bar has no room).
     void note_menu(const char* name);  // where the bar drew "menu NAME" (tests find it)
     void light_strip(PanelContext& c);  // the strip: call last in the bar
     // The panel and the shader window, when open.

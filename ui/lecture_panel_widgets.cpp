@@ -1,6 +1,6 @@
 // lecture_panel_widgets.cpp: the lecture's front ends over the actions of lecture_panel.cpp: the
-// "Lights" and "Lecture" menus, the light strip in the menu bar, the panel (F6), the labels
-// over the views and the shader window (g).
+// light strip in the menu bar, the panel (F6), the labels over the views and the shader window
+// (g). Its menus are drawn from the one table of actions (ui/shell/menu_lists.cpp).
 #include "lecture_panel.h"
 
 #include <imgui.h>
@@ -37,15 +37,6 @@ const char* tessellation_meaning(const std::string& model) {
     if (model == "cone" || model == "cylinder") return "n slices, n stacks";
     if (model == "plane") return "a 4n x 4n grid";
     if (model == "icosahedron") return "subdivision level (n-1)/16, 0..3";
-    return "";
-}
-
-const char* polygon_label(PolygonMode m) {
-    switch (m) {
-    case PolygonMode::Fill: return "fill";
-    case PolygonMode::Line: return "wireframe (GL_LINE)";
-    case PolygonMode::FillAndLine: return "fill + wireframe (offset)";
-    }
     return "";
 }
 
@@ -124,99 +115,7 @@ void LecturePanel::light_strip(PanelContext& c) {
     }
 }
 
-// ---- menus ----------------------------------------------------------------------------------
-
-void LecturePanel::menus(PanelContext& c) {
-    const bool lights_open = ImGui::BeginMenu("Lights");
-    note_item("menu Lights");
-    if (lights_open) {
-        lights_menu_items(c);
-        ImGui::EndMenu();
-    }
-    const bool lecture_open = ImGui::BeginMenu("Lecture");
-    note_item("menu Lecture");
-    if (lecture_open) {
-        lecture_menu_items(c);
-        ImGui::EndMenu();
-    }
-}
-
 void LecturePanel::note_menu(const char* name) { note_item(std::string("menu ") + name); }
-
-void LecturePanel::lights_menu_items(PanelContext& c) {
-    TutorState& ts = c.ts;
-    const Scene& s = ts.scene();
-    {
-        for (int i = 0; i < kMaxLights; ++i) {
-            ImGui::PushID(i);
-            bool on = s.lights[i].enabled;
-            if (ImGui::Checkbox("##on", &on)) set_light_enabled(c, i, on);
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("glEnable(GL_LIGHT%d)", i);
-            ImGui::SameLine();
-            char label[32], key[16];
-            std::snprintf(label, sizeof label, "GL_LIGHT%d", i);
-            std::snprintf(key, sizeof key, "%d", i);
-            if (ImGui::MenuItem(label, key, ts.light == i)) select_light(c, i);
-            ImGui::PopID();
-        }
-        ImGui::Separator();
-        if (ImGui::MenuItem("Orbit the selected light", "a", animating())) key(Key::Animate, c);
-    }
-}
-
-void LecturePanel::lecture_menu_items(PanelContext& c) {
-    const Scene& s = c.ts.scene();
-    {
-        if (ImGui::BeginMenu("Scene preset")) {
-            for (const std::string& n : scene_preset_names())
-                if (ImGui::MenuItem(n.c_str())) apply_scene_preset(c, n);
-            ImGui::EndMenu();
-        }
-        ImGui::Separator();
-        if (ImGui::MenuItem("Flat shading (GL_FLAT)", "f", s.shade_model == ShadeModel::Flat))
-            set_flat(c, s.shade_model != ShadeModel::Flat);
-        note_item("menu flat");
-        if (ImGui::BeginMenu("Polygons (w)")) {
-            for (PolygonMode m : {PolygonMode::Fill, PolygonMode::Line, PolygonMode::FillAndLine})
-                if (ImGui::MenuItem(polygon_label(m), nullptr, s.polygon_mode == m)) set_polygon_mode(c, m);
-            ImGui::EndMenu();
-        }
-        if (ImGui::BeginMenu("Shading (p)")) {
-            for (Shading sh : {Shading::FixedFunction, Shading::Phong, Shading::Split})
-                if (ImGui::MenuItem(shading_label(sh), nullptr, s.shading == sh)) set_shading(c, sh);
-            ImGui::EndMenu();
-        }
-        if (ImGui::BeginMenu("Light motion")) {
-            for (LightSpace sp : {LightSpace::World, LightSpace::Object, LightSpace::Eye}) {
-                if (ImGui::MenuItem(space_label(sp), nullptr, s.light_space == sp)) set_light_space(c, sp);
-                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", space_code(sp));
-            }
-            ImGui::Separator();
-            if (ImGui::MenuItem("Lamp at the eye: (0, 0, 0, 1) before gluLookAt")) lamp_at_eye(c);
-            ImGui::EndMenu();
-        }
-        if (ImGui::BeginMenu("Terms")) {
-            for (const TermRow& t : kTerms) {
-                bool on = param_value(s, param(t.path), 0) != 0;
-                if (ImGui::MenuItem(t.label, nullptr, on)) set_term(c, t.path, !on);
-            }
-            ImGui::Separator();
-            for (const TermRow& t : kTerms) {
-                const std::string label = std::string("Only ") + t.label;
-                if (ImGui::MenuItem(label.c_str())) only_term(c, t.path);
-            }
-            ImGui::EndMenu();
-        }
-        if (ImGui::MenuItem("glEnable(GL_NORMALIZE)", nullptr, s.normalize)) set_normalize(c, !s.normalize);
-        if (ImGui::BeginMenu("Scale and tessellation")) {
-            sliders(c);
-            ImGui::EndMenu();
-        }
-        ImGui::Separator();
-        if (ImGui::MenuItem("Shader source", "g", shader_open)) shader_open = !shader_open;
-        if (ImGui::MenuItem("Lecture panel", "F6", panel_open)) panel_open = !panel_open;
-    }
-}
 
 // ---- the panel ------------------------------------------------------------------------------
 
