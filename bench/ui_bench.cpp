@@ -10,7 +10,10 @@
 // <= 0.3 of a re-rendering one. Frames draw only what changed, as the window does on software
 // GL (OSMesa keeps the last frame's pixels, as the window's unswapped back buffer does);
 // --whole-frames draws every frame whole, as a window that swaps does. --cpu-time times frames
-// in the process's CPU time (run with LP_NUM_THREADS=0 on a busy machine).
+// in the process's CPU time (run with LP_NUM_THREADS=0 on a busy machine). At 1920x1080 the
+// drag is timed again with the keyboard's focus ring on a number (issue: the UI's p95 unchanged
+// with focus in the window), beside frames that each step the focused number with the keyboard
+// (Up / Down, one undo step each: the keyboard's drag).
 //
 //   build/bench/gltutor_ui_bench [--frames N] [--lecture] [--whole-frames] [--cpu-time]
 #include <GL/gl.h>
@@ -61,7 +64,7 @@ double now_ms() {
 }
 
 struct Result {
-    Stats full, views, ui_only;
+    Stats full, views, ui_only, keyboard;
     int view_renders = 0; // views re-rendered during the UI-only frames (0: all cached)
 };
 
@@ -91,13 +94,13 @@ std::vector<double> drag_frames(ui::TutorApp &app, const char *path, int w, int 
     return ms;
 }
 
-Result run(int w, int h, int frames, bool lecture, bool whole) {
+Result run(int w, int h, int frames, bool lecture, bool whole, bool focus = false) {
     OffscreenContext ctx(w, h);
     ImGui::CreateContext();
     ImGuiIO &io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
     io.DeltaTime = 1.0f / 60;
-    std::vector<double> full, views, ui_only;
+    std::vector<double> full, views, ui_only, keyboard;
     int view_renders = 0;
     {
         ui::AppOptions ao;
@@ -106,9 +109,23 @@ Result run(int w, int h, int frames, bool lecture, bool whole) {
         ui::TutorApp app(ao);
         for (int i = 0; i < 5; ++i)
             app.frame(w, h); // fonts, display lists, layout
+        if (focus) {  // Tab: the ring on the code's first number, drawn every frame from here on
+            app.command_window().focus_next(false);
+            app.frame(w, h);
+        }
         // Press on the light's x and drag it back and forth: every frame is a real edit.
         ImVec2 at(0, 0);
         full = drag_frames(app, "lights[0].position", w, h, frames, &at);
+        if (focus) {  // Up, Up, ...: the focused number stepped, one edit a frame, each a new
+                      // picture (back and forth would find the last two in the view cache)
+            for (int i = 0; i < frames; ++i) {
+                const double t0 = now_ms();
+                app.command_window().step_focused(app.active().editor, 1.0f);
+                app.frame(w, h);
+                glFinish();
+                keyboard.push_back(now_ms() - t0);
+            }
+        }
         const std::string moved = app.layout_json();
         for (int i = 0; i < frames; ++i) {
             const double t0 = now_ms();
@@ -136,7 +153,7 @@ Result run(int w, int h, int frames, bool lecture, bool whole) {
             std::fprintf(stderr, "ui-bench: warning: the drag target was not found\n");
     }
     ImGui::DestroyContext();
-    return {stats(full), stats(views), stats(ui_only), view_renders};
+    return {stats(full), stats(views), stats(ui_only), keyboard.empty() ? Stats{} : stats(keyboard), view_renders};
 }
 
 // An exercise whose free number is the one dragged: the material's diffuse red.
@@ -212,6 +229,22 @@ int main(int argc, char **argv) {
             "meanwhile: %d\n",
             sz[0], sz[1], mode.c_str(), r.ui_only.median, r.ui_only.p95, r.ui_only.median / r.full.median,
             r.ui_only.median / r.views.median, r.view_renders);
+        if (sz[0] == 1920) {
+            // The same drag with the focus ring on a number, in rounds beside the plain one.
+            std::vector<double> p95_plain, p95_focus, key_median, key_p95;
+            for (int round = 0; round < 3; ++round) {
+                p95_plain.push_back(run(sz[0], sz[1], frames, lecture, whole).full.p95);
+                const Result f = run(sz[0], sz[1], frames, lecture, whole, true);
+                p95_focus.push_back(f.full.p95);
+                key_median.push_back(f.keyboard.median);
+                key_p95.push_back(f.keyboard.p95);
+            }
+            std::printf("ui-bench %dx%d%s: drag with a number focused p95 %.2f ms, without %.2f ms; ratio %.2f "
+                        "(medians of 3 rounds); a keyboard step a frame median %.2f ms, p95 %.2f ms\n",
+                        sz[0], sz[1], mode.c_str(), stats(p95_focus).median, stats(p95_plain).median,
+                        stats(p95_focus).median / stats(p95_plain).median, stats(key_median).median,
+                        stats(key_p95).median);
+        }
         // The same drag with an exercise open (the target compared beside the student's
         // picture, the live score on each edit) and without it, in this run: rounds of all five
         // one after the other, so that a machine busy with something else for a while slows

@@ -273,6 +273,28 @@ TEST(KeyboardFocus, AClickElsewhereTakesTheFocusAway) {
     EXPECT_FALSE(ui.app().command_window().has_focus());
 }
 
+// A drag of a number in the code is the code's own: the focus stays where Tab put it, and Up
+// steps that number afterwards (a press used to be taken for a click elsewhere).
+TEST(KeyboardFocus, ADragOfANumberInTheCodeKeepsTheFocus) {
+    UiHarness ui(1280, 800);
+    ui.frames(3);
+    focus_on(ui, "material.front.shininess#0");
+    ImVec2 at(0, 0);
+    for (const auto& h : ui.app().command_window().hits())
+        if (h.param_path == "lights[0].position" && h.component == 0) at = ImVec2(h.rect.x + h.rect.w / 2, h.rect.y + h.rect.h / 2);
+    ASSERT_GT(at.x, 0);
+    const float x0 = value(ui, "lights[0].position", 0);
+    ui.drag(at, 30, 0);
+    ui.frames(2);
+    EXPECT_NE(value(ui, "lights[0].position", 0), x0);  // the drag took
+    const ui::CommandWindow::FocusTarget* f = ui.app().command_window().focused();
+    ASSERT_NE(f, nullptr);
+    EXPECT_EQ(f->key, "material.front.shininess#0");
+    const float shine = value(ui, "material.front.shininess", 0);
+    press(ui, ui::Key::StepUp);
+    EXPECT_GT(value(ui, "material.front.shininess", 0), shine);
+}
+
 TEST(KeyboardFocus, TheRingIsDrawnAndContrastsInBothThemes) {
     for (const bool lecture : {false, true}) {
         const ui::CodePalette pal = ui::code_palette(lecture);

@@ -51,7 +51,10 @@ void CommandWindow::update_focus(const Editor& ed, std::vector<FocusTarget> swat
     // A click elsewhere (a view, a panel, the menu bar) takes the focus away; so does a code
     // without the focused number (a light switched off).
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right))
-        if (!ImGui::IsWindowHovered(ImGuiHoveredFlags_RootAndChildWindows) && !picking_colour()) focus_.clear();
+        // (A press on a number in the code is the code's: its span is the active item by now.)
+        if (!ImGui::IsWindowHovered(ImGuiHoveredFlags_RootAndChildWindows | ImGuiHoveredFlags_AllowWhenBlockedByActiveItem) &&
+            !picking_colour())
+            focus_.clear();
     const FocusTarget* f = focused();
     if (!f) {
         focus_.clear();
