@@ -107,7 +107,8 @@ if(GLTUTOR_UI_SOURCES)
 endif()
 
 # ---- executables -----------------------------------------------------------------------------
-add_executable(gltutor-headless app/headless_main.cpp app/cli.cpp app/lesson_commands.cpp app/shader_commands.cpp app/headless.cpp)
+add_executable(gltutor-headless app/headless_main.cpp app/cli.cpp app/lesson_commands.cpp app/grade_report.cpp
+               app/shader_commands.cpp app/headless.cpp)
 target_link_libraries(gltutor-headless PRIVATE gltutor_core PkgConfig::OSMESA CLI11::CLI11)
 target_compile_definitions(gltutor-headless PRIVATE GLTUTOR_HEADLESS=1)
 

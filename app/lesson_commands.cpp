@@ -35,8 +35,10 @@
 #include "app/cli.h"
 #include "core/lessons/lesson.h"
 #ifdef GLTUTOR_HEADLESS
+#include "app/grade_report.h"
 #include "app/shader_commands.h"
 #include "core/lessons/grade.h"
+#include "core/lessons/grade_csv.h"
 #endif
 
 extern char** environ;
@@ -63,7 +65,11 @@ void add_lesson_commands(CLI::App& app, LessonCommands& lc) {
     lc.grade->add_option("ANSWERS", lc.grade_files, "Answers files (Save answers in the lesson panel)")
         ->type_name("FILE.json")
         ->required();
-    lc.grade->add_option("--format", lc.grade_format, "text or json")->capture_default_str();
+    lc.grade->add_option("--format", lc.grade_format, "text, json or csv (a row per file, a column per exercise)")
+        ->capture_default_str();
+    lc.grade->add_option("--report", lc.grade_report,
+                         "Also write the class report: one self-contained HTML page (pass rates, pictures, a row per student)")
+        ->type_name("FILE.html");
     lc.grade->add_option("--size", lc.grade_size, "The WIDTHxHEIGHT each picture is rendered at")->capture_default_str();
     lc.grade->add_option("--jobs", lc.grade_jobs, "Threads, each with its own OSMesa context (default: every core)")
         ->check(CLI::Range(1, 64));
@@ -454,8 +460,9 @@ int grade_worker(const LessonCommands& lc, const Lesson& l, int width, int heigh
 }
 
 int grade(const LessonCommands& lc) {
-    if (lc.grade_format != "text" && lc.grade_format != "json")
-        throw std::runtime_error("--format " + lc.grade_format + ": legal: text, json");
+    if (lc.grade_format != "text" && lc.grade_format != "json" && lc.grade_format != "csv")
+        throw std::runtime_error("--format " + lc.grade_format + ": legal: text, json, csv");
+    if (!lc.grade_report.empty()) check_report_path(lc.grade_report);
     GradeRequest rq;
     parse_grade_size(lc.grade_size, rq.width, rq.height);
     const Lesson l = load_lesson(lc.grade_lesson);  // the one error that stops grading (exit 2)
@@ -465,6 +472,7 @@ int grade(const LessonCommands& lc) {
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     if (lc.grade_isolated_worker) return grade_worker(lc, l, rq.width, rq.height);
     rq.files = lc.grade_files;
+    rq.keep_scenes = !lc.grade_report.empty();
     rq.threads = lc.grade_jobs > 0 ? lc.grade_jobs
                                    : static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));
     GradingWorkers workers(lc);  // ended (and waited for) before grade returns
@@ -477,7 +485,10 @@ int grade(const LessonCommands& lc) {
         };
     const auto grades = grade_answers(l, rq);
     if (terminal) std::fprintf(stderr, "\r\033[K");
-    write_output("-", lc.grade_format == "json" ? grade_json(l, grades) : grade_text(grades));
+    write_output("-", lc.grade_format == "json" ? grade_json(l, grades)
+                      : lc.grade_format == "csv" ? grade_csv(l, grades)
+                                                 : grade_text(grades));
+    if (!lc.grade_report.empty()) write_grade_report(lc.grade_report, l, grades, lc.grade_size);
     return 0;
 }
 #endif

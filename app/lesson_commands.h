@@ -21,6 +21,7 @@ struct LessonCommands {
     CLI::App* grade = nullptr;
     std::string show_name, show_format = "text";
     std::string grade_lesson, grade_format = "text", grade_size = "256x256";
+    std::string grade_report;  // --report FILE.html: the class report too (app/grade_report.h)
     std::vector<std::string> grade_files;
     int grade_jobs = 0;  // 0: every core
     // The wall-clock limit for grading one file's answers that hold the student's own shader,

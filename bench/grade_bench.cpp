@@ -1,8 +1,9 @@
 // grade_bench.cpp: the wall time of `gltutor grade` over a class: 200 answers files of
 // lecture11 (a benchmark, not a test). Each student answers every exercise somewhere between its
 // start and its target (solved, nearly, half-way, untouched, in turn), as a lab's files would
-// be. Runs the real executable several times and prints the median, and the verdicts' totals.
-// Goal: under 30 s on a 2-core machine.
+// be, and has a name. Runs the real executable several times, alternating plain `grade` and
+// `grade --report` (the class report with its pictures), and prints each one's median, their
+// ratio, and the verdicts' totals. Goal: each under 30 s on a 2-core machine.
 //
 //   build/bench/gltutor_grade_bench [--files N] [--runs R] [--lesson LESSON] [--size WxH]
 #include <sys/resource.h>
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
     for (int k = 0; k < files; ++k) {
         Answers a;
         a.lesson = lesson.title;
+        a.student = "Student " + std::to_string(k + 1);
         int e = 0;
         for (size_t i = 0; i < lesson.steps.size(); ++i) {
             const LessonStep& st = lesson.steps[i];
@@ -89,7 +91,7 @@ int main(int argc, char** argv) {
         save_answers(path.string(), a);
         list += " " + path.string();
     }
-    const std::string out = (dir / "grades.json").string();
+    const std::string out = (dir / "grades.json").string(), report = (dir / "report.html").string();
     const std::string cmd = std::string(GLTUTOR_BINARY_DIR) + "/gltutor grade --format json --size " + size + " --lesson " + lesson_name +
                             list + " > " + out;
     // The CPU time too: on a shared machine the wall time says as much about the neighbours.
@@ -99,18 +101,26 @@ int main(int argc, char** argv) {
         return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
                static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
     };
-    std::vector<double> seconds, cpu;
+    // Plain and with --report in turn, so that both see the same neighbours.
+    std::vector<double> seconds[2], cpu[2];
     for (int r = 0; r < runs; ++r) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const double c0 = child_cpu();
-        const int rc = std::system(cmd.c_str());
-        seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        cpu.push_back(child_cpu() - c0);
-        if (!WIFEXITED(rc) || WEXITSTATUS(rc) != 0) {
-            std::fprintf(stderr, "gltutor grade failed (status %d)\n", rc);
-            return 1;
+        for (int with_report = 0; with_report < 2; ++with_report) {
+            const std::string c = with_report ? std::string(GLTUTOR_BINARY_DIR) + "/gltutor grade --format json --report " + report +
+                                                    " --size " + size + " --lesson " + lesson_name + list + " > " + out
+                                              : cmd;
+            const auto t0 = std::chrono::steady_clock::now();
+            const double c0 = child_cpu();
+            const int rc = std::system(c.c_str());
+            seconds[with_report].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            cpu[with_report].push_back(child_cpu() - c0);
+            if (!WIFEXITED(rc) || WEXITSTATUS(rc) != 0) {
+                std::fprintf(stderr, "gltutor grade failed (status %d)\n", rc);
+                return 1;
+            }
+            std::printf("run %d%s: %.2f s wall, %.2f s CPU\n", r + 1, with_report ? " --report" : "", seconds[with_report].back(),
+                        cpu[with_report].back());
+            std::fflush(stdout);
         }
-        std::printf("run %d: %.2f s wall, %.2f s CPU\n", r + 1, seconds.back(), cpu.back());
     }
     std::ifstream in(out);
     const auto grades = nlohmann::json::parse(in);
@@ -119,12 +129,18 @@ int main(int argc, char** argv) {
         passed += r["passed"].get<int>();
         exercises += r["exercises"].get<int>();
     }
-    std::sort(seconds.begin(), seconds.end());
-    std::sort(cpu.begin(), cpu.end());
-    std::printf("gltutor grade, %d answers files of %s (%d exercises each): median %.2f s wall over %d runs "
-                "(min %.2f, max %.2f), median %.2f s CPU; %d of %d exercises passed\n",
-                files, lesson_name.c_str(), lesson.exercises(), seconds[seconds.size() / 2], runs, seconds.front(),
-                seconds.back(), cpu[cpu.size() / 2], passed, exercises);
+    double median[2];
+    for (int k = 0; k < 2; ++k) {
+        std::sort(seconds[k].begin(), seconds[k].end());
+        std::sort(cpu[k].begin(), cpu[k].end());
+        median[k] = seconds[k][seconds[k].size() / 2];
+        std::printf("gltutor grade%s, %d answers files of %s (%d exercises each): median %.2f s wall over %d runs "
+                    "(min %.2f, max %.2f), median %.2f s CPU\n",
+                    k ? " --report" : "", files, lesson_name.c_str(), lesson.exercises(), median[k], runs,
+                    seconds[k].front(), seconds[k].back(), cpu[k][cpu[k].size() / 2]);
+    }
+    std::printf("--report / plain: %.3f (median wall); report %.0f KB; %d of %d exercises passed\n", median[1] / median[0],
+                static_cast<double>(std::filesystem::file_size(report)) / 1024, passed, exercises);
     if (!std::getenv("GLTUTOR_BENCH_KEEP")) std::filesystem::remove_all(dir);
     return 0;
 }

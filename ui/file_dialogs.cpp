@@ -217,6 +217,15 @@ void FileDialogs::ask_for_obj_to_open() {
 }
 
 void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
+    LessonPanel& lessons = app.lesson_panel();
+    if (kind == FileDialog::SaveAnswers && lessons.is_open() && !lessons.student()) {
+        name_dialog_.ask("", [this, &app](const std::string& name) {
+            app.lesson_panel().set_student(name);
+            open_dialog(app, FileDialog::SaveAnswers);
+        });
+        app.more_frames();
+        return;
+    }
     request_ = kind;
     error_.clear();
     switch (kind) {
@@ -237,12 +246,14 @@ void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
 }
 
 std::string FileDialogs::dialog_name() const {
+    if (name_dialog_.asking()) return StudentNameDialog::kTitle;
     if (kind_ == FileDialog::None) return "";
     const std::string t = dialog_title(kind_);
     return t.substr(0, t.find("###"));
 }
 
 void FileDialogs::file_dialog(TutorApp& app) {
+    name_dialog_.draw(code_palette(app.lecture()).error);
     if (request_ != FileDialog::None) {
         const bool keep_error = !error_.empty();
         kind_ = request_;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/code/export.h"
+#include "ui/lessons/student_name_dialog.h"
 
 namespace gt::ui {
 
@@ -42,14 +43,19 @@ class FileDialogs {
     // label over it), the window's after ImGui.
     void capture_png_if_pending(TutorApp& app, bool after_ui);
 
+    // Save answers asks the student's name first, once (the lesson panel keeps it, the session
+    // too), then where to save.
     void open_dialog(TutorApp& app, FileDialog kind);
     void ask_for_file_to_open(TutorApp& app);  // a session or state file
     void ask_for_obj_to_open();                // a model
     // A dialog is open or about to open: keys are for it (but Esc).
-    bool asking() const { return kind_ != FileDialog::None || request_ != FileDialog::None || open_obj_; }
+    bool asking() const {
+        return kind_ != FileDialog::None || request_ != FileDialog::None || open_obj_ || name_dialog_.asking();
+    }
     // The open file dialog's name ("" when none), for tests and the layout JSON.
     std::string dialog_name() const;
-    // The dialogs, when open; each once per frame.
+    const StudentNameDialog& name_dialog() const { return name_dialog_; }
+    // The dialogs, when open; each once per frame (file_dialog draws the name's too).
     void file_dialog(TutorApp& app);
     void obj_dialog(TutorApp& app);
 
@@ -71,6 +77,7 @@ class FileDialogs {
     };
     std::optional<PendingPng> pending_png_;
     bool open_obj_ = false;  // the OBJ dialog is to open
+    StudentNameDialog name_dialog_;
     char obj_path_[1024] = {};
 };
 

@@ -109,6 +109,7 @@ TutorApp::TutorApp(const AppOptions& opt)
                     [this](const std::string& name) { apply_preset(name); },
                     [this](const std::string& path) { open_model(path); },
                     [this] { more_frames(); }};
+    if (opt.session) lesson_panel_.set_student(opt.session->student);
     if (opt.lesson)
         lesson_panel_.open(opt.lesson->lesson, opt.lesson->step);
     else if (opt.session && opt.session->lesson)
@@ -273,6 +274,7 @@ Session TutorApp::session() const {
     }
     ses.lecture_panel = lecture_panel_.panel_open;
     ses.lesson = lesson_panel_.progress();
+    ses.student = lesson_panel_.student();
     return ses;
 }
 
@@ -292,6 +294,7 @@ void TutorApp::apply_session(const Session& ses, const std::string& label) {
     set_lecture(ses.lecture);
     set_tutor(ses.active);
     if (ses.lesson && !lesson_panel_.is_open()) lesson_panel_.restore(*ses.lesson);
+    if (ses.student) lesson_panel_.set_student(ses.student);  // a session without one forgets none
     extra_frames_ = 2;
 }
 

@@ -95,7 +95,14 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
             out[f].error = e.what();
             out[f].exercises = 0;
         }
-        if (answers[f]) out[f].steps.resize(ne);
+        if (!answers[f]) continue;
+        out[f].student = answers[f]->student;
+        out[f].steps.resize(ne);
+        if (rq.keep_scenes)
+            for (size_t e = 0; e < ne; ++e) {
+                const int step_index = exercise_steps[e];
+                out[f].graded.push_back(graded_scene(lesson.steps[static_cast<size_t>(step_index)], *answers[f], step_index + 1, nullptr));
+            }
     }
 
     // Phase 1: each exercise's target and start, whole and term by term. Phase 2: the answers;
@@ -215,6 +222,7 @@ std::vector<FileGrade> grade_answers(const Lesson& lesson, const GradeRequest& r
         if (!isolated_error[f].empty()) {  // that file's one error: no step of it is reported
             out[f].error = isolated_error[f];
             out[f].steps.clear();
+            out[f].graded.clear();
             out[f].exercises = 0;
         }
     }

@@ -45,8 +45,12 @@ struct StepGrade {
 
 struct FileGrade {
     std::string file;
+    std::string student;  // the answers file's "student" (empty: none, or the file did not read)
     std::string error;  // set: the file did not read (one line); steps is empty
     std::vector<StepGrade> steps;  // one per exercise, in lesson order
+    // With GradeRequest::keep_scenes: what was graded for each exercise (its free parameters
+    // over the step's start), in lesson order; empty for an error row. For the report's pictures.
+    std::vector<Scene> graded;
     int passed = 0;
     int exercises = 0;
 };
@@ -68,6 +72,8 @@ struct GradeRequest {
     // graded by this instead of in this process, called from a grading thread (at most
     // `threads` at once); the file's other steps are graded here.
     std::function<IsolatedGrade(const std::string& file, const std::vector<int>& steps)> isolate;
+    // Keep each file's graded scenes in FileGrade::graded (the class report draws some of them).
+    bool keep_scenes = false;
 };
 
 // Grades every file; an unreadable one is an error row, the others are still graded. Throws

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/image/image.h"
+#include "core/lessons/answers.h"  // student_name_problem: a session's name is an answers file's
 #include "core/state/state_json.h"
 #include "core/state/state_json_parts.h"
 
@@ -82,6 +83,7 @@ std::string session_to_json(const Session& ses) {
         l["states"] = std::move(states);
         root["lesson"] = std::move(l);
     }
+    if (ses.student) root["student"] = *ses.student;
     return write_json(root) + "\n";
 }
 
@@ -107,6 +109,11 @@ Session session_from_json(const std::string& text, const std::string& source) {
         } else if (k == "lecture_panel") {
             if (!it->is_boolean()) top.fail(k, "expected true or false, got " + describe_value(*it));
             ses.lecture_panel = it->get<bool>();
+        } else if (k == "student") {
+            if (!it->is_string()) top.fail(k, "expected the student's name as a string, got " + describe_value(*it));
+            if (const std::string why = student_name_problem(it->get<std::string>()); !why.empty())
+                top.fail(k, "the name " + why);
+            ses.student = it->get<std::string>();
         } else if (k == "lesson") {
             ses.lesson = lesson_progress_from_node(*it, Located{text, source, where, ""});
         } else if (Tutor t; parse_tutor(k, t)) {

@@ -51,6 +51,9 @@ struct Session {
     std::array<int, 2> selected_lights{0, 0};  // the light each tutor's pages show, 0..7
     bool lecture_panel = false;                // the lecture controls panel (F6) open
     std::optional<LessonProgress> lesson;      // a lesson open (older sessions have none)
+    // The name Save answers writes in answers files, once asked ("": asked, left empty: no name
+    // written); none: not asked yet. UTF-8, checked as answers files check it.
+    std::optional<std::string> student;
     bool operator==(const Session&) const = default;
 };
 std::string session_to_json(const Session& s);

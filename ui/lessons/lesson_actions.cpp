@@ -153,6 +153,7 @@ bool LessonPanel::save_answers(const std::string& path) {
     keep_current_state();
     Answers a;
     a.lesson = lesson_->title;
+    a.student = student_.value_or("");
     for (const auto& [step, scene] : states_)
         if (step >= 1 && step <= steps() && lesson_->steps[static_cast<size_t>(step - 1)].is_exercise())
             a.states[step] = scene;

@@ -69,8 +69,13 @@ public:
     void set_slider(float f);
     void set_blend(float f);
     CompareMode mode() const { return mode_; }
-    // Writes an answers file (every exercise with a state, this step's as it is now).
+    // Writes an answers file (every exercise with a state, this step's as it is now), with the
+    // student's name when one was given.
     bool save_answers(const std::string& path);
+    // The student's name for answers files: none until asked (then Save answers asks it), ""
+    // when left empty. Kept apart from any one lesson: the session holds it (Session::student).
+    const std::optional<std::string>& student() const { return student_; }
+    void set_student(std::optional<std::string> name) { student_ = std::move(name); }
 
     // What the screen view compares with (set in an exercise, else nullopt).
     std::optional<CompareKey> compare_key() const;
@@ -119,6 +124,7 @@ private:
     std::set<int> passed_;
     std::map<int, Scene> states_;  // each step's last state
     std::optional<Scene> initial_before_;  // the tutor's reset state before the lesson
+    std::optional<std::string> student_;   // the name Save answers writes
     Tutor tutor_ = Tutor::LightMaterial;   // the tutor the step runs in
 
     CompareMode mode_ = CompareMode::SideBySide;
