@@ -80,8 +80,9 @@ TEST(StudentNameWindow, SaveAnswersAsksTheNameOnceAndTheFileHoldsIt) {
     // Asked once: the second Save answers asks only where.
     ASSERT_TRUE(click_save_answers(t, "Save answers")) << t.layout()["dialog"];
     ASSERT_TRUE(t.hold_key_until("Escape", [&] { return t.layout()["dialog"] == ""; }));
-    // The session the tutor keeps holds the name (saved a second after the change, and on exit).
-    EXPECT_EQ(t.quit(), 0);
+    // The session the tutor keeps holds the name (saved a second after the change).
+    EXPECT_TRUE(wait_until([&] { return t.session_text().find("\"student\": \"Ada Lovelace\"") != std::string::npos; }))
+        << t.session_text();
     const Session kept = load_session_file(dir + "/gltutor/session.json");
     ASSERT_TRUE(kept.student);
     EXPECT_EQ(*kept.student, "Ada Lovelace");

@@ -24,7 +24,8 @@ void StudentNameDialog::draw(unsigned error_colour) {
         ImGui::OpenPopup(id.c_str());
     }
     if (!open_) return;
-    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 32, 0), ImGuiCond_Appearing);
+    // Its height follows what it holds (a refusal adds a line), every frame.
+    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 32, 0), ImGuiCond_Always);
     ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (!ImGui::BeginPopupModal(id.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) {
         open_ = false;  // closed from its title bar
@@ -44,7 +45,7 @@ void StudentNameDialog::draw(unsigned error_colour) {
     if (ImGui::Button("OK") || enter) {
         const std::string name = name_;
         if (const std::string why = student_name_problem(name); !why.empty()) {
-            error_ = "This name " + why + ": please change it.";
+            error_ = "This name " + why + ".";
         } else {
             error_.clear();
             done = true;
