@@ -3,7 +3,8 @@
 # The same core/ and ui/ as the desktop, compiled to WebAssembly by Debian's emscripten. WebGL 2
 # has no fixed function, so the views are drawn by the GLSL ES port of the fixed-function
 # emulator (core/render/gl33.h); what needs fixed function or OSMesa (core/render/render.cpp, execute_gl.cpp,
-# offscreen.cpp, sweep.cpp, core/lessons/grade.cpp) stays out. Dear ImGui is compiled from Debian's source package
+# offscreen.cpp, sweep.cpp, core/lessons/grade.cpp) stays out, and so do the lecturer's grading
+# outputs (core/lessons/grade_csv, class_summary, report_html). Dear ImGui is compiled from Debian's source package
 # (libimgui-dev ships no sources); GLM, nlohmann-json, stb and tinyobjloader are Debian's
 # headers. The page: build-web/gltutor.html, gltutor.js, gltutor.wasm and gltutor.data (the
 # models and fonts).
@@ -46,7 +47,7 @@ target_compile_options(web_imgui PRIVATE -w)  # not ours to warn about
 
 # All of core but what needs fixed function, OSMesa or threads of its own.
 file(GLOB_RECURSE web_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
-list(FILTER web_core_sources EXCLUDE REGEX "/core/(render/render|render/execute_gl|render/offscreen|image/sweep|image/text|lessons/grade)\\.cpp$")
+list(FILTER web_core_sources EXCLUDE REGEX "/core/(render/render|render/execute_gl|render/offscreen|image/sweep|image/text|lessons/grade|lessons/grade_csv|lessons/class_summary|lessons/report_html)\\.cpp$")
 add_library(web_core STATIC ${web_core_sources}
   app/web/tinyobjloader.cpp)
 set_source_files_properties(core/code/export.cpp core/code/export_gl33.cpp PROPERTIES COMPILE_DEFINITIONS GLTUTOR_VERSION="${PROJECT_VERSION}")

@@ -56,13 +56,14 @@ figure { margin: 0; text-align: center; max-width: 10em; }
 figure img { width: 128px; height: 128px; image-rendering: pixelated; border: 1px solid #999; display: block; margin: 0 auto; }
 figcaption { font-size: 0.85em; color: #444; }
 .missing { width: 128px; height: 128px; border: 1px dashed #999; display: flex; align-items: center; justify-content: center; font-size: 0.8em; color: #555; padding: 0.4em; box-sizing: border-box; }
+.students { overflow-x: auto; }
 table { border-collapse: collapse; margin-top: 0.5em; font-size: 0.9em; }
-th, td { border: 1px solid #ccc; padding: 0.2em 0.45em; text-align: right; }
+th, td { border: 1px solid #ccc; padding: 0.2em 0.45em; text-align: right; white-space: nowrap; }
 th { background: #f3f3f3; }
-td.name, th.name { text-align: left; }
+td.name, th.name { text-align: left; white-space: normal; }
 td.pass { background: #e2f3e2; }
 td.fail { background: #fbe3e3; }
-td.error { text-align: left; color: #8a1010; }
+td.error { text-align: left; color: #8a1010; white-space: normal; }
 a { color: #1a4fa0; }
 )";
 
@@ -124,7 +125,7 @@ std::string class_report_html(const ClassReport& r) {
            std::to_string(r.picture_size) + ".</p>\n<div class=\"exercises\">\n";
     for (size_t e = 0; e < r.exercises.size(); ++e)
         out += exercise_card(r.exercises[e], e < r.pictures.size() ? r.pictures[e] : ExercisePictures{}, r.picture_size);
-    out += "</div>\n<h2 style=\"margin-top:1.2em\">Students</h2>\n<table>\n<thead><tr><th class=\"name\">file</th>"
+    out += "</div>\n<h2 style=\"margin-top:1.2em\">Students</h2>\n<div class=\"students\">\n<table>\n<thead><tr><th class=\"name\">file</th>"
            "<th class=\"name\">student</th><th>passed</th>";
     for (const auto& s : r.exercises)
         out += "<th title=\"" + html_escape(s.title) + "\"><a href=\"#step-" + std::to_string(s.step) + "\">" +
@@ -144,7 +145,7 @@ std::string class_report_html(const ClassReport& r) {
                    grade_mean_text(s.mean) + "</td>";
         out += "</tr>\n";
     }
-    return out + "</tbody>\n</table>\n</body>\n</html>\n";
+    return out + "</tbody>\n</table>\n</div>\n</body>\n</html>\n";
 }
 
 }  // namespace gt
