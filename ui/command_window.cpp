@@ -178,7 +178,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
         ImVec2 a, b;
         ImU32 col;
     };
-    std::vector<Deco> backgrounds;
+    std::vector<Deco> backgrounds, free_marks;
     std::vector<size_t> span_line(code.spans.size(), 0);
     size_t li = 0;
     for (size_t i = 0; i < code.spans.size(); ++i) {
@@ -199,6 +199,10 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
                          t.substr(sp.begin, sp.end - sp.begin)});
         if (!p) continue;  // printed but not a parameter (the viewport's aspect ratio)
         const std::string key = span_key(sp);
+        if (marks_ && marks_->is_free && marks_->is_free(*p, sp.component)) {
+            hits_.back().free_mark = true;
+            free_marks.push_back({a, b, 0});
+        }
         if (const auto why = ed.locked_reason(*p, sp.component)) {
             // Locked in an exercise: drawn dimmed below; a press on it says why instead of editing.
             hits_.back().locked = true;
@@ -253,9 +257,16 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
         if (sp.is_bool || p->kind != ParamKind::Float) {
             if (ImGui::IsItemActivated()) toggle(ed, *p, sp.param_path, sp.component, +1);
             if (hovered) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+            if (marks_ && hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) marks_->toggle(*p, sp.component);
         } else {
             if (ImGui::IsItemActivated()) {
                 if (io.KeyCtrl || io.MouseDoubleClicked[0]) {
+                    // A double-click types: the free or lock its first click made is taken back.
+                    if (marks_ && io.MouseDoubleClicked[0] && last_toggle_key_ == key &&
+                        ImGui::GetTime() - last_toggle_time_ <= io.MouseDoubleClickTime + 0.1) {
+                        marks_->toggle(*p, sp.component);
+                        last_toggle_key_.clear();
+                    }
                     if (!drag_path_.empty()) ed.end();
                     drag_path_.clear();
                     type_path_ = key;
@@ -268,6 +279,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
                     drag_param_ = sp.param_path;
                     drag_component_ = sp.component;
                     drag_acc_ = drag_start(*p, param_value(scene, *p, sp.component));
+                    drag_start_value_ = param_value(scene, *p, sp.component);
                     ed.begin("drag " + sp.param_path);
                     error_.clear();
                 }
@@ -277,8 +289,17 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
             // pointer's jump to the number (a tap on a touch screen, a pen, xdotool).
             if (active && drag_path_ == key) drag_held_ = true;
             if (ImGui::IsItemDeactivated() && drag_path_ == key) {
+                const bool changed = param_value(ed.scene(), *p, sp.component) != drag_start_value_;
                 ed.end();
                 drag_path_.clear();
+                // Authoring: a press and release that moved nothing is a click, which frees or
+                // locks the number.
+                const float far = io.MouseDragThreshold;
+                if (marks_ && !changed && io.MouseDragMaxDistanceSqr[0] < far * far) {
+                    marks_->toggle(*p, sp.component);
+                    last_toggle_key_ = key;
+                    last_toggle_time_ = ImGui::GetTime();
+                }
             }
             if (hovered || active) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
             if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && is_colour(*p)) {
@@ -345,6 +366,9 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
     }
     // Backgrounds, then the text in segments: plain text, numbers, GL words.
     for (const Deco& d : backgrounds) dl->AddRectFilled(d.a, d.b, d.col, st.lecture ? 4.0f : 2.0f);
+    // The numbers free in the step being written: a frame around each, in the code's GL-word colour.
+    for (const Deco& d : free_marks)
+        dl->AddRect(d.a, d.b, pal.bool_word, st.lecture ? 4.0f : 2.0f, 0, st.lecture ? 2.5f : 1.5f);
     // Comments (/* ... */, // to the end of the line) in their own, quieter colour.
     std::vector<std::pair<size_t, size_t>> comments;
     for (size_t at = 0; at + 1 < t.size();) {

@@ -10,6 +10,8 @@
 // the tutor's gt::Editor.
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,15 @@ struct SpanHit {
     bool is_bool = false;
     std::string text;  // as printed
     bool locked = false;  // the Editor's lock refuses it (an exercise): dimmed, not draggable
+    bool free_mark = false;  // marked free in the step being written (ui/authoring/)
+};
+
+// While a lesson is written (ui/authoring/authoring_panel.h): which numbers the selected step
+// frees, marked in the code, and a click on a number (a press and a release without a drag)
+// frees or locks it; a switch or a choice, whose click changes it, with a right-click.
+struct FreeMarks {
+    std::function<bool(const ParamDesc&, int)> is_free;
+    std::function<void(const ParamDesc&, int)> toggle;
 };
 
 struct CodeStyle {
@@ -77,6 +88,8 @@ public:
     bool picking_colour() const { return !picker_path_.empty(); }
     // Ends any drag, typing or picker (tutor switch, reset).
     void cancel(Editor& ed);
+    // Set each frame before draw(): the authoring panel's marks, or none.
+    void set_free_marks(std::optional<FreeMarks> m) { marks_ = std::move(m); }
 
     // ---- the keyboard focus (command_window_focus.cpp) ----
     // One thing the keyboard can reach, in reading order, as the last frame drew it.
@@ -129,6 +142,9 @@ private:
     bool focus_moved_ = false;  // it moved since the last frame: scroll it into view
     void track_changed_lines(const std::string& text, const std::string& context, double now);
     std::vector<SpanHit> hits_;
+    std::optional<FreeMarks> marks_;
+    std::string last_toggle_key_;  // the number a click freed or locked last, and when
+    double last_toggle_time_ = -1e9;
     // The last frame's lines and when each last changed (ImGui time; -inf: not recently).
     std::vector<std::string> prev_lines_;
     std::vector<double> changed_at_;
@@ -140,6 +156,7 @@ private:
     std::string drag_param_;  // drag_path_'s parameter
     int drag_component_ = 0;
     float drag_acc_ = 0;
+    float drag_start_value_ = 0;  // the number when the press began (a click moves nothing)
     float drag_scale_ = 1;    // the content scale the drag's steps are divided by
     bool drag_held_ = false;  // last frame's draw saw the drag's number held
     // Typing a value in place.

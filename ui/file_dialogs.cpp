@@ -27,6 +27,8 @@ const char* dialog_title(FileDialog kind) {
     case FileDialog::WindowPng: return "Save window as PNG###file_dialog";
     case FileDialog::OpenLesson: return "Open lesson###file_dialog";
     case FileDialog::SaveAnswers: return "Save answers###file_dialog";
+    case FileDialog::EditLesson: return "Edit lesson###file_dialog";
+    case FileDialog::SaveLesson: return "Save lesson###file_dialog";
     default: return "###file_dialog";
     }
 }
@@ -231,6 +233,8 @@ void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
     case FileDialog::WindowPng: default_ = next_png_name(true); break;
     case FileDialog::OpenLesson: default_ = "lesson.json"; break;
     case FileDialog::SaveAnswers: default_ = "gltutor-answers.json"; break;
+    case FileDialog::EditLesson: default_ = "lesson.json"; break;
+    case FileDialog::SaveLesson: default_ = app.authoring_panel().path().empty() ? "lesson.json" : app.authoring_panel().path(); break;
     default: break;
     }
     app.more_frames();
@@ -293,6 +297,10 @@ void FileDialogs::file_dialog(TutorApp& app) {
     case FileDialog::WindowPng: ImGui::Text("The whole window, %dx%d pixels:", app.fb_width(), app.fb_height()); break;
     case FileDialog::OpenLesson: ImGui::TextUnformatted("A lesson file (gltutor lesson show lecture11 describes one):"); break;
     case FileDialog::SaveAnswers: ImGui::TextUnformatted("Your state in each exercise, for the lecturer's gltutor grade:"); break;
+    case FileDialog::EditLesson: ImGui::TextUnformatted("A lesson file to edit, or a built-in's name (lecture11) to edit a copy of:"); break;
+    case FileDialog::SaveLesson:
+        ImGui::TextUnformatted("The lesson, checked as gltutor lesson show checks it (OBJ models: in its folder):");
+        break;
     default: break;
     }
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
@@ -315,7 +323,7 @@ void FileDialogs::file_dialog(TutorApp& app) {
         ImGui::TextWrapped("%s", error_.c_str());
         ImGui::PopStyleColor();
     }
-    const char* verb = kind == FileDialog::OpenFile || kind == FileDialog::OpenLesson ? "Open" : kind == FileDialog::Export ? "Export" : "Save";
+    const char* verb = kind == FileDialog::OpenFile || kind == FileDialog::OpenLesson || kind == FileDialog::EditLesson ? "Open" : kind == FileDialog::Export ? "Export" : "Save";
     bool done = false;
     if (ImGui::Button(verb) || enter) {
         const std::string path = path_;
@@ -331,6 +339,8 @@ void FileDialogs::file_dialog(TutorApp& app) {
         case FileDialog::WindowPng: save_png(app, path, kind == FileDialog::WindowPng); break;
         case FileDialog::OpenLesson: ok = app.lesson_panel().open_named(path); break;
         case FileDialog::SaveAnswers: ok = app.lesson_panel().save_answers(path); break;
+        case FileDialog::EditLesson: ok = app.authoring_panel().edit_named(path); break;
+        case FileDialog::SaveLesson: ok = app.authoring_panel().save(path); break;
         default: break;
         }
         if (ok)

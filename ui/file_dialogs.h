@@ -19,7 +19,7 @@ namespace gt::ui {
 class TutorApp;
 
 // The in-window dialogs that ask for a path.
-enum class FileDialog { None, SaveSession, OpenFile, Export, ScreenPng, WindowPng, OpenLesson, SaveAnswers };
+enum class FileDialog { None, SaveSession, OpenFile, Export, ScreenPng, WindowPng, OpenLesson, SaveAnswers, EditLesson, SaveLesson };
 
 class FileDialogs {
   public:

@@ -52,7 +52,7 @@ std::string layout_json(const TutorApp& app) {
     json spans = json::array();
     for (const SpanHit& h : app.command_window().hits())
         spans.push_back({{"path", h.param_path}, {"component", h.component}, {"bool", h.is_bool},
-                         {"text", h.text}, {"rect", rect_json(h.rect)}, {"locked", h.locked}});
+                         {"text", h.text}, {"rect", rect_json(h.rect)}, {"locked", h.locked}, {"free", h.free_mark}});
     j["spans"] = spans;
     j["code"] = app.command_panel().shown().text;
     j["help"] = app.command_window().help();
@@ -134,6 +134,22 @@ std::string layout_json(const TutorApp& app) {
                 hints.push_back(st->hints[static_cast<size_t>(h)]);
             j["lesson"]["hints"] = hints;
         }
+    }
+    if (const AuthoringPanel& ap = app.authoring_panel(); ap.active()) {  // a lesson being written
+        const LessonDraft& d = ap.authoring()->draft();
+        json items = json::object();
+        for (const auto& [id, r] : ap.items()) items[id] = rect_json(r);
+        json steps = json::array();
+        for (const DraftStep& st : d.steps)
+            steps.push_back({{"title", st.title}, {"exercise", st.target.has_value()}, {"free", st.free}, {"pass", st.pass}});
+        json problems = json::array();
+        for (const AuthoringProblem& p : ap.problems())
+            problems.push_back({{"step", p.step}, {"error", p.level == ProblemLevel::Error}, {"what", p.what}});
+        j["authoring"] = {{"shown", ap.shown()}, {"trying", ap.trying()}, {"title", d.title}, {"path", d.path},
+                          {"selected", d.selected}, {"steps", steps}, {"items", items}, {"problems", problems},
+                          {"panel", rect_json(ap.panel_rect())}, {"picture_renders", ap.pictures().renders()},
+                          {"measures", ap.measure_count()}};
+        if (ap.advice()) j["authoring"]["suggested"] = ap.advice()->suggested;
     }
     j["text_input"] = io.WantTextInput;  // a text field has the keyboard
     return j.dump();

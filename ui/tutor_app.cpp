@@ -109,14 +109,27 @@ TutorApp::TutorApp(const AppOptions& opt)
                     [this](const std::string& name) { apply_preset(name); },
                     [this](const std::string& path) { open_model(path); },
                     [this] { more_frames(); }};
+    AuthoringHost ah;
+    ah.state = [this](Tutor t) -> TutorState& { return state(t); };
+    ah.tutor = [this] { return active_; };
+    ah.set_tutor = [this](Tutor t) { set_tutor(t); };
+    ah.status = [this](const std::string& s) { set_status(s); };
+    ah.note = [this](const std::string& s) { set_note(s); };
+    ah.cancel_edits = [this] { command_.cancel(active().editor); };
+    ah.ask_save_path = [this] { files_.open_dialog(*this, FileDialog::SaveLesson); };
+    ah.redraw_whole = [this] { compositor_.invalidate(); };
+    ah.lesson = &lesson_panel_;
+    authoring_panel_.attach(std::move(ah));
     if (opt.lesson)
         lesson_panel_.open(opt.lesson->lesson, opt.lesson->step);
     else if (opt.session && opt.session->lesson)
         lesson_panel_.restore(*opt.session->lesson);
+    if (opt.session && opt.session->authoring) authoring_panel_.restore(*opt.session->authoring);
 }
 
 TutorApp::~TutorApp() {
     lesson_panel_.release();
+    authoring_panel_.release();
     imgui_gl_shutdown();
 }
 
@@ -172,10 +185,11 @@ void TutorApp::undo(bool redo) {
     TutorState& ts = active();
     command_.cancel(ts.editor);
     lecture_panel_.stop_orbit(ts);  // Ctrl+Z takes back the whole orbit
+    // While a lesson is written, its changes and the Editor's are one history.
     if (redo)
-        ts.editor.redo();
+        authoring_panel_.redo(ts);
     else
-        ts.editor.undo();
+        authoring_panel_.undo(ts);
 }
 
 void TutorApp::drop_file(const std::string& path) {
@@ -273,10 +287,21 @@ Session TutorApp::session() const {
     }
     ses.lecture_panel = lecture_panel_.panel_open;
     ses.lesson = lesson_panel_.progress();
+    ses.authoring = authoring_panel_.draft();
+    if (authoring_panel_.trying()) {  // a Try it is not kept: the states from before it are
+        ses.lesson.reset();
+        for (Tutor t : {Tutor::LightMaterial, Tutor::LightPosition})
+            ses.scenes[static_cast<size_t>(t)] = *authoring_panel_.trial_scene(t);
+    }
     return ses;
 }
 
 void TutorApp::apply_session(const Session& ses, const std::string& label) {
+    authoring_panel_.back();  // a Try it ends
+    if (ses.authoring != authoring_panel_.draft()) {
+        if (ses.authoring) authoring_panel_.restore(*ses.authoring);
+        else authoring_panel_.stop();
+    }
     if (ses.lesson != lesson_panel_.progress()) lesson_panel_.close();  // another lesson, or none
     command_.cancel(active().editor);
     active().editor.end();
@@ -304,7 +329,7 @@ PanelContext TutorApp::panel_context() {
 
 ActionContext TutorApp::action_context() {
     return ActionContext{action_host_,   active(),      active_,    lecture_,       panel_context(),
-                         lecture_panel_, lesson_panel_, inspector_, command_,       keyboard_walk_,
+                         lecture_panel_, lesson_panel_, authoring_panel_, inspector_, command_, keyboard_walk_,
                          menu_bar_,      shortcuts_.open, requests_, files_.asking()};
 }
 
@@ -412,7 +437,7 @@ void TutorApp::redraw_whole() { compositor_.redraw_whole(ImGui::GetDrawData()); 
 
 bool TutorApp::settling() const {
     if (extra_frames_ > 0 || pending_model_ || files_.png_pending() || inspector_.readback_due() ||
-        lesson_panel_.settling())
+        lesson_panel_.settling() || authoring_panel_.settling())
         return true;
     // A window that appears is measured unseen for a frame or two (auto-resize, popups).
     if (const ImGuiContext* g = ImGui::GetCurrentContext())
@@ -446,7 +471,14 @@ void TutorApp::build_ui() {
         PanelContext pc = panel_context();
         lecture_panel_.update(pc, ImGui::GetIO().DeltaTime);  // the orbit's step, before the code is printed
         lesson_panel_.update(pc);  // the live score, a refused edit's reason
+        authoring_panel_.update(pc);  // the checks, the selected exercise measured
     }
+    // Writing a lesson: the selected step's free numbers marked, a click frees or locks one.
+    if (authoring_panel_.shown() && !authoring_panel_.trying())
+        command_.set_free_marks(FreeMarks{[this](const ParamDesc& p, int c) { return authoring_panel_.is_free(p, c); },
+                                          [this](const ParamDesc& p, int c) { authoring_panel_.toggle_free(p, c); }});
+    else
+        command_.set_free_marks(std::nullopt);
     built_tutor_ = active_;
     built_scene_ = active().scene();
     layout_window();
@@ -478,6 +510,7 @@ void TutorApp::build_ui() {
         PanelContext pc = panel_context();
         lecture_panel_.draw(pc);
         lesson_panel_.draw(pc);
+        authoring_panel_.draw(pc);
         inspector_.draw(pc);
         if (const std::string n = lecture_panel_.fallback_note(pc); !n.empty() && status_.text.empty()) set_status(n);
     }

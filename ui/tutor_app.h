@@ -8,7 +8,8 @@
 // TutorApp coordinates: the two tutors and the active one, the actions every front end calls
 // (the table of actions ui/shell/actions.h, which the menus ui/shell/menu_bar.h and the keys
 // ui/shell/shortcuts.h read; panels ui/command_panel.h, ui/view_panels.h, ui/lecture_panel.h,
-// ui/inspector_panel.h, dialogs ui/file_dialogs.h), and the frame: it
+// ui/inspector_panel.h, the lesson ui/lessons/ and its writing ui/authoring/, dialogs
+// ui/file_dialogs.h), and the frame: it
 // builds ImGui's frame, then hands the views' keys and the draw data to the compositor
 // (ui/frame/compositor.h), which decides what to draw again.
 #pragma once
@@ -27,6 +28,7 @@
 #include "core/state/editor.h"
 #include "core/state/scene.h"
 #include "core/state/state_json.h"
+#include "ui/authoring/authoring_panel.h"
 #include "ui/command_panel.h"
 #include "ui/command_window.h"
 #include "ui/file_dialogs.h"
@@ -206,6 +208,8 @@ public:
     const InspectorPanel& inspector() const { return inspector_; }
     LessonPanel& lesson_panel() { return lesson_panel_; }
     const LessonPanel& lesson_panel() const { return lesson_panel_; }
+    AuthoringPanel& authoring_panel() { return authoring_panel_; }
+    const AuthoringPanel& authoring_panel() const { return authoring_panel_; }
     const TutorViews& views() const { return views_; }
     const MenuBar& menu_bar() const { return menu_bar_; }
     const KeyboardWalk& keyboard_walk() const { return keyboard_walk_; }
@@ -264,6 +268,7 @@ private:
     LecturePanel lecture_panel_;
     InspectorPanel inspector_;
     LessonPanel lesson_panel_;
+    AuthoringPanel authoring_panel_;
     MenuBar menu_bar_;
     FileDialogs files_;
     Shortcuts shortcuts_;

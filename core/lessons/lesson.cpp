@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/lessons/builtin_lessons.h"
+#include "core/models/mesh.h"
 #include "core/state/json_document.h"
 
 namespace gt {
@@ -126,7 +127,22 @@ float pass_field(const JsonDocument& doc, const json& v, const std::string& path
     return static_cast<float>(d);
 }
 
-LessonStep step_from(const JsonDocument& doc, const json& node, const std::string& path) {
+// A model a lesson file names by path: relative to the file's folder and never above it, so that
+// a lesson and its OBJ files move together. The path becomes one the renderers open (the folder
+// joined to it); a model known by name (gltutor models) is left as it is.
+void model_beside_lesson(const JsonDocument& doc, Scene& s, const std::string& field, const std::string& folder) {
+    const std::string& name = s.model.name;
+    if (is_builtin_model(name) || is_classic_model(name)) return;
+    namespace fs = std::filesystem;
+    const fs::path rel = fs::path(name).lexically_normal();
+    const std::string legal = "; legal: a model by name (gltutor models) or an OBJ file in the lesson's folder or "
+                              "below it, as a path relative to the lesson file";
+    if (rel.is_absolute()) doc.fail(field, json(name).dump() + " is an absolute path" + legal);
+    if (rel.empty() || *rel.begin() == "..") doc.fail(field, json(name).dump() + " is above the lesson's folder" + legal);
+    s.model.name = (fs::path(folder) / rel).lexically_normal().string();
+}
+
+LessonStep step_from(const JsonDocument& doc, const json& node, const std::string& path, const std::string& folder) {
     if (!node.is_object()) doc.fail(path, "expected a step (an object with a title), got " + describe_json(node));
     static const std::set<std::string> known{"title", "text", "state", "target", "free", "pass", "hints"};
     for (auto it = node.begin(); it != node.end(); ++it)
@@ -138,8 +154,13 @@ LessonStep step_from(const JsonDocument& doc, const json& node, const std::strin
     if (node.contains("text")) st.text = text_field(doc, node["text"], path + ".text", kMaxLessonTextChars, true);
     st.state = default_scene(Tutor::LightMaterial);
     if (node.contains("state")) st.state = scene_from_document(doc, node["state"], path + ".state", st.state);
-    if (node.contains("target"))
+    if (!folder.empty()) model_beside_lesson(doc, st.state, path + ".state.model.name", folder);
+    if (node.contains("target")) {
         st.target = scene_from_document(doc, node["target"], path + ".target", st.state, StateBase::OverStart);
+        const json& t = node["target"];
+        if (!folder.empty() && t.contains("model") && t["model"].is_object() && t["model"].contains("name"))
+            model_beside_lesson(doc, *st.target, path + ".target.model.name", folder);
+    }
     if (node.contains("free")) st.free = free_field(doc, node["free"], path + ".free");
     if (node.contains("pass")) {
         if (!st.target) doc.fail(path + ".pass", "a step without a target is not scored; legal: pass with a target");
@@ -171,7 +192,7 @@ LessonStep step_from(const JsonDocument& doc, const json& node, const std::strin
 
 }  // namespace
 
-Lesson parse_lesson(const std::string& text, const std::string& source) {
+Lesson parse_lesson(const std::string& text, const std::string& source, const std::string& folder) {
     if (text.size() > kMaxStateFileBytes)  // the state file's limit, named for this file
         throw LessonError(source + ": " + std::to_string(text.size()) + " bytes is too large for a lesson file; legal: at most " +
                           std::to_string(kMaxStateFileBytes) + " bytes");
@@ -196,7 +217,7 @@ Lesson parse_lesson(const std::string& text, const std::string& source) {
         if (steps.empty() || steps.size() > static_cast<size_t>(kMaxLessonSteps))
             doc.fail("steps", std::to_string(steps.size()) + " steps; legal: 1.." + std::to_string(kMaxLessonSteps));
         for (size_t i = 0; i < steps.size(); ++i)
-            lesson.steps.push_back(step_from(doc, steps[i], "steps[" + std::to_string(i) + "]"));
+            lesson.steps.push_back(step_from(doc, steps[i], "steps[" + std::to_string(i) + "]", folder));
         return lesson;
     } catch (const LessonError&) {
         throw;
@@ -235,7 +256,12 @@ Lesson load_lesson(const std::string& name_or_path) {
     } catch (const std::runtime_error& e) {
         throw LessonError(e.what());
     }
-    return parse_lesson(text, name_or_path);
+    return parse_lesson(text, name_or_path, lesson_folder(name_or_path));
+}
+
+std::string lesson_folder(const std::string& path) {
+    const std::string dir = std::filesystem::path(path).parent_path().string();
+    return dir.empty() ? "." : dir;
 }
 
 }  // namespace gt

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/state/lesson_draft.h"
 #include "core/state/param_lock.h"
 #include "core/state/params.h"
 #include "core/state/scene.h"
@@ -36,17 +37,9 @@ struct LessonError : StateError {
     using StateError::StateError;
 };
 
-// Limits beyond the state file's size and nesting (kMaxStateFileBytes, kMaxStateNesting).
-constexpr int kMaxLessonSteps = 500;        // a whole course; 100 000 is a broken file
-constexpr size_t kMaxLessonTextChars = 4000; // a step's text; a title or a hint: kMaxLessonLineChars
-constexpr size_t kMaxLessonLineChars = 400;
-constexpr int kMaxLessonHints = 16;
-
-// The default `pass`: the largest mean difference, in /255 over the pixels the model covers in
-// either picture, that still passes. Measured on the built-in exercises at 256x256 (docs/lessons.md,
-// "Lessons"): a change a student barely sees (diffuse 0.02, shininess 10 -> 12) is about 1 to 3;
-// a change they clearly see (diffuse 0.1, shininess 10 -> 20) is 7 or more.
-constexpr float kDefaultPass = 3.0f;
+// Limits beyond the state file's size and nesting (kMaxStateFileBytes, kMaxStateNesting), and
+// the default `pass`: kMaxLessonSteps, kMaxLessonTextChars, kMaxLessonLineChars, kMaxLessonHints
+// and kDefaultPass, in core/state/lesson_draft.h (a lesson being written has them too).
 
 // One free parameter: a whole row of the table or one component of it.
 struct FreeParam {
@@ -92,8 +85,13 @@ struct LessonOpen {
     int step = 1;
 };
 
-// Parses a lesson; `source` names it in errors. Throws LessonError.
-Lesson parse_lesson(const std::string& text, const std::string& source);
+// Parses a lesson; `source` names it in errors. Throws LessonError. `folder`: a lesson file's
+// folder (lesson_folder), where the OBJ models it names by path are: each a path relative to it,
+// never above it, and read as that folder joined to it. Empty (a built-in, a test's text):
+// models are taken as written.
+Lesson parse_lesson(const std::string& text, const std::string& source, const std::string& folder = "");
+// The folder of a lesson file ("." for a file in the current directory).
+std::string lesson_folder(const std::string& path);
 
 // The built-in lessons, by name ("lecture11").
 const std::vector<std::string>& builtin_lesson_names();

@@ -36,7 +36,7 @@ void Editor::end() {
 
 void Editor::commit(const Scene& before, std::string label) {
     if (before == scene_) return;  // a click that changed nothing is no step
-    undo_.push_back({before, scene_, std::move(label)});
+    undo_.push_back({before, scene_, std::move(label), next_id_++});
     if (undo_.size() > limit_) undo_.erase(undo_.begin());
     redo_.clear();
 }

@@ -3,6 +3,7 @@
 // (an exercise, core/state/param_lock.h) it changes only free components, whatever the edit.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +57,14 @@ public:
     std::string undo_label() const { return undo_.empty() ? "" : undo_.back().label; }
     std::string redo_label() const { return redo_.empty() ? "" : redo_.back().label; }
     size_t undo_depth() const { return undo_.size(); }
+    // Where the history stands: the id of the step undo() would revert (0 with none). Ids are
+    // never reused, so another history kept beside this one (a lesson being written,
+    // core/lessons/authoring.h) can tell whether its own last step came after this one.
+    uint64_t position() const { return undo_.empty() ? 0 : undo_.back().id; }
+    // The id the newest step ever committed got (0 with none): a step newer than an id.
+    uint64_t last_id() const { return next_id_ - 1; }
+    // Forgets what redo() would bring back (another history's step came after).
+    void clear_redo() { redo_.clear(); }
     // Forgets every step: undo stops here (a lesson's step starts afresh; undoing across it
     // would bring back the free values of the step before).
     void clear_history() {
@@ -68,6 +77,7 @@ private:
         Scene before;
         Scene after;
         std::string label;
+        uint64_t id = 0;
     };
     void commit(const Scene& before, std::string label);
     // `s` with its locked components taken from the current scene; notes a refusal.
@@ -81,6 +91,7 @@ private:
     std::optional<ParamLock> lock_;
     std::string refusal_;
     std::vector<Step> undo_, redo_;
+    uint64_t next_id_ = 1;
 };
 
 }  // namespace gt

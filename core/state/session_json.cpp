@@ -1,10 +1,11 @@
 // session_json.cpp: the session file (both tutors, their pages, lecture mode, a lesson's
-// progress), read with the state file's located reader so its errors name lines too.
+// progress, a lesson being written), read with the state file's located reader so its errors name lines too.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include "core/image/image.h"
+#include "core/state/lesson_draft_json.h"
 #include "core/state/state_json.h"
 #include "core/state/state_json_parts.h"
 
@@ -82,6 +83,7 @@ std::string session_to_json(const Session& ses) {
         l["states"] = std::move(states);
         root["lesson"] = std::move(l);
     }
+    if (ses.authoring) root["authoring"] = draft_json(*ses.authoring);
     return write_json(root) + "\n";
 }
 
@@ -109,6 +111,9 @@ Session session_from_json(const std::string& text, const std::string& source) {
             ses.lecture_panel = it->get<bool>();
         } else if (k == "lesson") {
             ses.lesson = lesson_progress_from_node(*it, Located{text, source, where, ""});
+        } else if (k == "authoring") {
+            const JsonDocument doc{text, source, json(), where};  // the draft's states, read as a lesson's are
+            ses.authoring = draft_from_json(doc, *it, "authoring");
         } else if (Tutor t; parse_tutor(k, t)) {
             const json& part = *it;
             if (!part.is_object()) top.fail(k, "expected an object with \"page\" and \"state\"");

@@ -400,6 +400,48 @@ std::string scene_to_json(const Scene& scene) {
 
 namespace {
 
+// The members of `to` that differ from `from`: objects field by field, the lights one by one
+// ({} for a light that is the same, none after the last that differs), anything else whole.
+json diff_node(const json& from, const json& to) {
+    json out = json::object();
+    for (auto it = to.begin(); it != to.end(); ++it) {
+        const std::string& k = it.key();
+        if (from.contains(k) && from[k] == *it) continue;
+        if (from.contains(k) && from[k].is_object() && it->is_object()) {
+            out[k] = diff_node(from[k], *it);
+        } else if (k == "lights" && from.contains(k) && from[k].is_array() && it->is_array()) {
+            json lights = json::array();
+            size_t last = 0;
+            for (size_t i = 0; i < it->size(); ++i) {
+                const json d = i < from[k].size() ? diff_node(from[k][i], (*it)[i]) : (*it)[i];
+                lights.push_back(d);
+                if (!d.empty()) last = i + 1;
+            }
+            lights.erase(lights.begin() + static_cast<long>(last), lights.end());
+            out[k] = std::move(lights);
+        } else {
+            out[k] = *it;
+        }
+    }
+    // A field `from` has and `to` leaves out: a student shader's stage, which is then empty.
+    for (auto it = from.begin(); it != from.end(); ++it) {
+        if (to.contains(it.key())) continue;
+        if (it->is_string()) out[it.key()] = "";
+        if (it->is_object()) out[it.key()] = diff_node(*it, json::object());
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string scene_diff_json(const Scene& base, const Scene& s) {
+    std::string out;
+    write_value(out, state_json_parts::scene_diff(base, s), 0);
+    return out + "\n";
+}
+
+namespace {
+
 json parse_located(const std::string& text, const std::string& source, std::map<std::string, size_t>& where) {
     if (text.size() > kMaxStateFileBytes)
         throw StateError(source + ": " + std::to_string(text.size()) +
@@ -495,6 +537,11 @@ json parse_with_lines(const std::string& text, const std::string& source, std::m
     return parse_located(text, source, where);
 }
 Scene scene_at(const json& node, const Located& loc, Tutor fallback_tutor) { return scene_from_node(node, loc, fallback_tutor); }
+json scene_diff(const Scene& base, const Scene& s) {
+    json d = diff_node(json::parse(scene_to_json(base)), json::parse(scene_to_json(s)));
+    d.erase("tutor");
+    return d;
+}
 
 }  // namespace state_json_parts
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/state/lesson_draft.h"
 #include "core/state/scene.h"
 
 namespace gt {
@@ -26,6 +27,11 @@ constexpr int kMaxStateNesting = 32;  // arrays and objects inside one another
 
 // The scene as JSON text (two-space indent, arrays on one line, floats exact and short).
 std::string scene_to_json(const Scene& s);
+// Only the fields of `s` that differ from `base`, as a state over it (a lesson's step over its
+// tutor's defaults, its target over its start): read over `base` it gives `s` back, and a
+// student shader's stage that `base` has and `s` has not is written as "". "{}" when equal.
+// The tutor is not compared: the caller writes it where the reader needs it.
+std::string scene_diff_json(const Scene& base, const Scene& s);
 
 // Parses a state (within kMaxStateFileBytes and kMaxStateNesting). Fields absent from the text
 // keep the tutor's defaults: the tutor named in the text, else `fallback_tutor`. `source` names
@@ -51,6 +57,7 @@ struct Session {
     std::array<int, 2> selected_lights{0, 0};  // the light each tutor's pages show, 0..7
     bool lecture_panel = false;                // the lecture controls panel (F6) open
     std::optional<LessonProgress> lesson;      // a lesson open (older sessions have none)
+    std::optional<LessonDraft> authoring;      // a lesson being written (ui/authoring/)
     bool operator==(const Session&) const = default;
 };
 std::string session_to_json(const Session& s);

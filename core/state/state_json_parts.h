@@ -41,6 +41,8 @@ struct Located {
 std::string describe_value(const json& v);
 // The state file's layout (two-space indent, numbers as people write them); no final newline.
 std::string write_json(const json& v);
+// scene_diff_json's tree: the fields of `s` that differ from `base`.
+json scene_diff(const Scene& base, const Scene& s);
 // Parses within the state file's limits, noting where each field is.
 json parse_with_lines(const std::string& text, const std::string& source, std::map<std::string, size_t>& where);
 // The state in `node` (an object); omitted fields take the defaults of its tutor. Throws StateError.

@@ -9,6 +9,7 @@
 
 #include "core/state/params.h"
 #include "ui/command_window.h"
+#include "ui/authoring/authoring_panel.h"
 #include "ui/escape_order.h"
 #include "ui/inspector_panel.h"
 #include "ui/lessons/lesson_panel.h"
@@ -112,17 +113,24 @@ std::vector<Action> build_table() {
         Action& a = add(row(Key::Undo, "Undo", {key('z', kCtrl)}, {{"Edit", 10}}));
         a.repeats = true;
         a.f1 = "undo / redo";
-        a.label = [](const ActionContext& c) { return "Undo " + c.ts.editor.undo_label(); };
-        // An open step (the orbit running) is one to take back too: undo ends it first.
-        a.enabled = [](const ActionContext& c) { return c.ts.editor.can_undo() || c.ts.editor.in_transaction(); };
+        a.label = [](const ActionContext& c) { return "Undo " + c.authoring.undo_label(c.ts); };
+        // An open step (the orbit running) is one to take back too: undo ends it first. While
+        // a lesson is written, its changes are steps of the same history.
+        a.enabled = [](const ActionContext& c) {
+            return c.ts.editor.can_undo() || c.ts.editor.in_transaction() ||
+                   (c.authoring.authoring() && !c.authoring.trying() && c.authoring.authoring()->can_undo(c.ts.editor));
+        };
         a.run = [](ActionContext& c) { c.host.undo(false); };
     }
     {
         Action& a = add(row(Key::Redo, "Redo", {key('y', kCtrl), key('z', kCtrl | kShift)}, {{"Edit", 20}}));
         a.repeats = true;
         a.f1 = "undo / redo";
-        a.label = [](const ActionContext& c) { return "Redo " + c.ts.editor.redo_label(); };
-        a.enabled = [](const ActionContext& c) { return c.ts.editor.can_redo(); };
+        a.label = [](const ActionContext& c) { return "Redo " + c.authoring.redo_label(c.ts); };
+        a.enabled = [](const ActionContext& c) {
+            return c.ts.editor.can_redo() ||
+                   (c.authoring.authoring() && !c.authoring.trying() && c.authoring.authoring()->can_redo(c.ts.editor));
+        };
         a.run = [](ActionContext& c) { c.host.undo(true); };
     }
     f1(add(row(Key::CopyCode, "Copy code", {key('c', kCtrl)}, {{"Export", 10}})), "copy the code / export a .c file").run =
@@ -253,6 +261,58 @@ std::vector<Action> build_table() {
         Action& a = add(row(Key::LessonClose, "Close lesson", {}, {{"Lesson", 90}}));
         a.enabled = lesson_open;
         a.run = [](ActionContext& c) { c.lesson.close(); };
+    }
+
+    // ---- Lesson: writing one (ui/authoring/authoring_panel.h) ----
+    const auto writing = [](const ActionContext& c) { return c.authoring.shown() && !c.authoring.trying(); };
+    add(row(Key::AuthorNew, "New lesson", {}, {{"Lesson", 100, true}})).run = [](ActionContext& c) {
+        c.authoring.back();  // from a Try it first
+        c.lesson.close();
+        c.authoring.start_new();
+    };
+    {
+        Action& a = add(row(Key::AuthorEditOpen, "Edit this lesson", {}, {{"Lesson", 110}}));
+        a.enabled = [](const ActionContext& c) { return c.lesson.is_open() && !c.authoring.trying(); };
+        a.run = [](ActionContext& c) { c.authoring.edit_open_lesson(); };
+    }
+    add(row(Key::AuthorEditFile, "Edit lesson...", {}, {{"Lesson", 120}})).run = [](ActionContext& c) {
+        c.host.open_dialog(FileDialog::EditLesson);
+    };
+    {
+        Action& a = add(row(Key::AuthorAddStep, "Add step", {}, {{"Lesson", 130}}));
+        a.enabled = writing;
+        a.run = [](ActionContext& c) { c.authoring.add_step(); };
+    }
+    {
+        Action& a = add(row(Key::AuthorAddExercise, "Add exercise here", {}, {{"Lesson", 140}}));
+        a.enabled = writing;
+        a.run = [](ActionContext& c) { c.authoring.add_exercise(); };
+    }
+    {
+        Action& a = add(row(Key::AuthorSetTarget, "Set target here", {}, {{"Lesson", 150}}));
+        a.enabled = [writing](const ActionContext& c) { return writing(c) && c.authoring.authoring()->selected_step(); };
+        a.run = [](ActionContext& c) { c.authoring.set_target(); };
+    }
+    {
+        Action& a = add(row(Key::AuthorTry, "Try it", {}, {{"Lesson", 160}}));
+        a.enabled = [](const ActionContext& c) {
+            return c.authoring.shown() && (c.authoring.trying() || c.authoring.authoring()->selected_step());
+        };
+        a.checked = [](const ActionContext& c) { return c.authoring.trying(); };
+        a.run = [](ActionContext& c) {
+            if (c.authoring.trying()) c.authoring.back();
+            else c.authoring.try_step();
+        };
+    }
+    {
+        Action& a = add(row(Key::AuthorSave, "Save lesson...", {}, {{"Lesson", 170}}));
+        a.enabled = [writing](const ActionContext& c) { return writing(c) && !c.authoring.authoring()->draft().steps.empty(); };
+        a.run = [](ActionContext& c) { c.host.open_dialog(FileDialog::SaveLesson); };
+    }
+    {
+        Action& a = add(row(Key::AuthorStop, "Stop writing the lesson", {}, {{"Lesson", 180}}));
+        a.enabled = [](const ActionContext& c) { return c.authoring.active(); };
+        a.run = [](ActionContext& c) { c.authoring.stop(); };
     }
 
     // ---- View, Help ----

@@ -25,6 +25,7 @@ struct Requests;
 class CommandWindow;
 class InspectorPanel;
 class LessonPanel;
+class AuthoringPanel;
 class MenuBar;
 class MenuWriter;
 class KeyboardWalk;
@@ -59,6 +60,9 @@ enum class Key {
     // Menu items without a key.
     SaveSessionAs, OpenObj, Quit, ResetWorldView, Normalize,
     OpenLesson, LessonPanelToggle, LessonReset, LessonCheck, LessonSaveAnswers, LessonClose,
+    // Writing a lesson (ui/authoring/authoring_panel.h).
+    AuthorNew, AuthorEditOpen, AuthorEditFile, AuthorAddStep, AuthorAddExercise, AuthorSetTarget, AuthorTry,
+    AuthorSave, AuthorStop,
     MenuBar,        // F10 (or Alt alone): the menu bar from the keyboard
     // The command window's keyboard focus (ui/command_window.h).
     FocusNext, FocusPrev, StepUp, StepDown, StepUpFine, StepDownFine, StepUpTen, StepDownTen,
@@ -111,6 +115,7 @@ struct ActionContext {
     PanelContext panel;  // the lecture and lesson panels act with it
     LecturePanel& lecture_panel;
     LessonPanel& lesson;
+    AuthoringPanel& authoring;  // a lesson being written
     InspectorPanel& inspector;
     CommandWindow& command;  // the code's keyboard focus
     KeyboardWalk& walk;      // Tab beyond the code, into the panels
