@@ -186,7 +186,9 @@ TEST(SceneDiff, AStateWrittenOverItsBaseReadsBackToItself) {
         const std::string text = scene_diff_json(base, s);
         const JsonDocument doc = parse_json_document(text, "diff.json");
         EXPECT_EQ(scene_from_document(doc, doc.root, "", base, StateBase::OverStart), s) << text;
-        if (s == base) EXPECT_EQ(text, "{}\n");
+        if (s == base) {
+            EXPECT_EQ(text, "{}\n");
+        }
     }
     // A shader the base has and the state has not is written as "".
     Scene with = default_scene(Tutor::LightMaterial);
@@ -365,7 +367,24 @@ TEST(AuthoringChecks, TheDraftIsPartOfTheSessionFile) {
     ses.authoring->path = "somewhere/lesson.json";
     ses.authoring->steps[1].target = ses.authoring->steps[1].state;  // unfinished: kept as it is
     const std::string text = session_to_json(ses);
-    EXPECT_EQ(session_from_json(text, "session.json"), ses) << text;
+    const Session back = session_from_json(text, "session.json");
+    ASSERT_TRUE(back.authoring);
+    EXPECT_EQ(back.authoring->title, ses.authoring->title);
+    EXPECT_EQ(back.authoring->path, ses.authoring->path);
+    EXPECT_EQ(back.authoring->selected, ses.authoring->selected);
+    ASSERT_EQ(back.authoring->steps.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+        const DraftStep &a = back.authoring->steps[i], &b = ses.authoring->steps[i];
+        EXPECT_EQ(a.state, b.state) << i << "\n" << scene_diff_json(a.state, b.state);
+        EXPECT_EQ(a.target, b.target) << i;
+        if (a.target && b.target) {
+            EXPECT_EQ(*a.target, *b.target) << i << "\n" << scene_diff_json(*a.target, *b.target);
+        }
+        EXPECT_EQ(a.free, b.free) << i;
+        EXPECT_EQ(a.pass, b.pass) << i;
+        EXPECT_EQ(a.hints, b.hints) << i;
+    }
+    EXPECT_EQ(back, ses);
     // A bad field is one error naming it and its line.
     std::string bad = text;
     bad.replace(bad.find("\"selected\": 2"), 13, "\"selected\": -4");

@@ -49,7 +49,11 @@ bool run_lesson_row(RunningTutor& t, const std::string& row) {
     if (!opened) return false;
     t.mouse(cx(item["rect"]), cy(item["rect"]));
     t.xdo("click 1");
-    return t.wait_layout([](const json& j) { return j["menu_items"].empty(); });
+    return t.wait_layout([](const json& j) {
+        for (const json& it : j["menu_items"])
+            if (it["menu"] == "Lesson") return false;
+        return true;
+    });
 }
 
 float value_of(const json& span) { return span.empty() ? NAN : std::stof(span["text"].get<std::string>()); }
@@ -103,14 +107,14 @@ TEST(AuthoringWindow, AThreeStepLessonFromNothingSavedShownAndGraded) {
     std::filesystem::create_directories(dir + "/xdg");
     const std::string file = dir + "/written.json";
     {
-        RunningTutor t(xserver, "authoring-1", "", dir + "/xdg");
+        RunningTutor t(xserver, "", "authoring-1", "", dir + "/xdg");
         ASSERT_TRUE(t.started()) << t.err();
         ASSERT_TRUE(run_lesson_row(t, "New lesson")) << t.layout().dump();
         ASSERT_TRUE(t.wait_layout([](const json& j) { return j.contains("authoring") && j["authoring"]["shown"] == true; }));
         // Step 1: a text step, the torus as it opens.
         ASSERT_TRUE(run_lesson_row(t, "Add step"));
         ASSERT_TRUE(t.wait_layout([](const json& j) { return steps_of(j) == 1; }));
-        // Step 2: an exercise, from the grey torus to a red one (two drags, then Set target here).
+        // Step 2: an exercise, from the bluish torus to a red one (two drags, then Set target here).
         ASSERT_TRUE(run_lesson_row(t, "Add exercise here"));
         ASSERT_TRUE(t.wait_layout([](const json& j) { return steps_of(j) == 2; }));
         ASSERT_TRUE(drag_toward(t, "material.front.diffuse", 1, 0.2f, 0.03f, 0.005f)) << t.layout()["code"];
@@ -151,7 +155,7 @@ TEST(AuthoringWindow, AThreeStepLessonFromNothingSavedShownAndGraded) {
         })) << t.session_text();
         EXPECT_EQ(t.kill_with(SIGKILL), -1);
     }
-    RunningTutor t(xserver, "authoring-2", "", dir + "/xdg");
+    RunningTutor t(xserver, "", "authoring-2", "", dir + "/xdg");
     ASSERT_TRUE(t.started()) << t.err();
     ASSERT_TRUE(t.wait_layout([](const json& j) { return steps_of(j) == 3; })) << t.layout().dump();
     const json restored = t.layout()["authoring"];

@@ -103,7 +103,9 @@ void set_at_path(json& root, const std::string& path, json value) {
 
 void write_value(std::string& out, const json& v, int depth) {
     const std::string pad(static_cast<size_t>(depth) * 2, ' ');
-    if (v.is_object()) {
+    if (v.is_object() && v.empty()) {
+        out += "{}";  // a state equal to its base, a light unchanged
+    } else if (v.is_object()) {
         out += "{\n";
         size_t i = 0;
         for (auto it = v.begin(); it != v.end(); ++it, ++i) {

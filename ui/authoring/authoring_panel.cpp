@@ -117,7 +117,12 @@ void AuthoringPanel::step_list(PanelContext& c) {
         char label[480];
         std::snprintf(label, sizeof label, "%d. %s%s%s", n, s.target ? "[exercise] " : "", s.title.c_str(),
                       errors ? "  (!)" : warnings ? "  (?)" : "");
-        if (ImGui::Selectable(label, authoring_->selected() == static_cast<int>(i), 0, ImVec2(0, side))) select(static_cast<int>(i));
+        const bool selected = authoring_->selected() == static_cast<int>(i);
+        if (ImGui::Selectable(label, selected, 0, ImVec2(0, side))) select(static_cast<int>(i));
+        if (selected && scrolled_to_ != authoring_->selected()) {  // a new selection: into view
+            ImGui::SetScrollHereY(0.5f);
+            scrolled_to_ = authoring_->selected();
+        }
         note_item("step " + std::to_string(n));
         ImGui::PopID();
     }
@@ -251,10 +256,15 @@ void AuthoringPanel::draw(PanelContext& c) {
         if (button("Try it", "try", has_step)) try_step();
         ImGui::SameLine();
         if (button("Save lesson...", "save", !d.steps.empty()) && host_.ask_save_path) host_.ask_save_path();
-        ImGui::Separator();
-        step_list(c);
-        step_editor(c);
+        // What gltutor found first (it says what to do next), then the steps, then the fields.
         checks_and_pass(c);
+        ImGui::Separator();
+        const float row = static_cast<float>(StepPictures::kSide) * (c.lecture ? 1.0f : 0.75f) + ImGui::GetStyle().ItemSpacing.y;
+        const float rows = static_cast<float>(std::min<size_t>(std::max<size_t>(d.steps.size(), 1), 3));
+        ImGui::BeginChild("##steps", ImVec2(0, rows * row + ImGui::GetStyle().WindowPadding.y), false);
+        step_list(c);
+        ImGui::EndChild();
+        step_editor(c);
         const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
         panel_rect_ = {p.x, p.y, sz.x, sz.y};
         // The content's height settles over a frame or two after a change (wrapped text).

@@ -155,6 +155,7 @@ private:
     Rect panel_rect_{};
     std::map<std::string, Rect> items_;
     int layout_frames_ = 0;
+    int scrolled_to_ = -1;  // the selected step the list last scrolled to
     float last_height_ = 0;
 };
 
