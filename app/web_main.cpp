@@ -34,8 +34,10 @@
 #include <string>
 
 #include "app/glfw_keys.h"
+#include "app/web/a11y_mirror.h"
 #include "app/web/gl_state_cache.h"
 #include "app/web/page_present.h"
+#include "app/web/touch_input.h"
 #include "core/lessons/lesson.h"
 #include "core/state/state_json.h"
 #include "ui/tutor_app.h"
@@ -302,6 +304,7 @@ void tick() {
         emscripten_log(EM_LOG_ERROR, "gltutor: error: %s", e.what());
     }
     if (drew) p.presenter.present(p.app->damage(), fb_w, fb_h);
+    if (built) web::update_mirror();  // the accessible mirror follows the frame (app/web/a11y_mirror.h)
     release_held_keys();
     p.quiet = drew ? 0 : p.quiet + 1;
     // A frame of a drag's moves alone, built once, leaves nothing to settle: the next build
@@ -513,6 +516,7 @@ int main(int argc, char** argv) {
     glfwSetWindowFocusCallback(p.win, on_focus);
     glfwSetCursorEnterCallback(p.win, on_enter);
     glfwSetDropCallback(p.win, on_drop);
+    web::install_touch_input();  // a finger as the mouse (app/web/touch_input.h)
     ImGuiIO& io = ImGui::GetIO();
     io.GetClipboardTextFn = clipboard_get;  // emscripten's GLFW has no clipboard
     io.SetClipboardTextFn = clipboard_set;
@@ -525,6 +529,7 @@ int main(int argc, char** argv) {
                                    });
 
     p.app = std::make_unique<ui::TutorApp>(ao);
+    web::attach_mirror(*p.app, note_input);
     request_frame();
     return 0;
 }

@@ -227,16 +227,7 @@ void CommandWindow::draw(const CodeText& code, Editor& ed, const CodeStyle& st, 
             const bool done = ImGui::IsItemDeactivated();
             ImGui::PopFont();
             if (enter) {
-                char* end = nullptr;
-                const float v = std::strtof(type_buf_, &end);
-                if (end == type_buf_ || std::isnan(v) || std::isinf(v)) {
-                    error_ = std::string("'") + type_buf_ + "' is not a number; legal: " + p->range_text();
-                } else {
-                    ed.begin("type " + sp.param_path);
-                    ed.set(*p, sp.component, v);
-                    ed.end();
-                    error_.clear();
-                }
+                type_value(ed, *p, sp.component, type_buf_);
                 type_path_.clear();
             } else if (done || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
                 type_path_.clear();  // Esc or a click elsewhere: the value stays as it was

@@ -91,6 +91,9 @@ public:
     // end it wraps). ImGui's own keyboard focus is let go, so that the keys are the code's alone.
     void focus_next(bool back);
     void clear_focus() { focus_.clear(); }
+    // The focus on the target with this key (as the page's accessible mirror focuses a number);
+    // false, and the focus unchanged, when the code drawn last has no such target.
+    bool focus_key(const std::string& key);
     // The focus is on the last target (back: the first): Tab goes on beyond the code.
     bool focus_at_end(bool back) const {
         return !focus_.empty() && !targets_.empty() && (back ? targets_.front() : targets_.back()).key == focus_;
@@ -106,6 +109,11 @@ public:
     // Enter (enter = true) or Space: a number is typed in place (Enter only), a switch toggles,
     // a colour opens its picker.
     void activate_focused(Editor& ed, bool enter);
+    // A value typed for (path, component), as the field Enter and a double-click open takes it:
+    // one undo step, clamped; text that is not a number changes nothing and error() says so,
+    // naming the parameter and its legal range; a locked number refuses, and error() says why.
+    // Returns whether the value was set.
+    bool type_value(Editor& ed, const ParamDesc& p, int component, const std::string& text);
 
     // Lines whose text changed recently fade from highlighted to plain over this long (the
     // fade holds while a number is dragged).

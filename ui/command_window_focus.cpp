@@ -10,8 +10,10 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "ui/edit.h"
 
@@ -108,6 +110,35 @@ void CommandWindow::focus_next(bool back) {
     // ImGui's own navigation lets go (of a panel, the code's child): the arrows, Space and Enter
     // are the code's alone now.
     ImGui::FocusWindow(nullptr);
+}
+
+bool CommandWindow::focus_key(const std::string& key) {
+    for (const FocusTarget& t : targets_)
+        if (t.key == key) {
+            if (focus_ != key) focus_moved_ = true;
+            focus_ = key;
+            return true;
+        }
+    return false;
+}
+
+bool CommandWindow::type_value(Editor& ed, const ParamDesc& p, int component, const std::string& text) {
+    if (const auto why = ed.locked_reason(p, component)) {
+        error_ = *why;
+        return false;
+    }
+    char* end = nullptr;
+    const float v = std::strtof(text.c_str(), &end);
+    while (end && std::isspace(static_cast<unsigned char>(*end))) ++end;
+    if (end == text.c_str() || (end && *end) || std::isnan(v) || std::isinf(v)) {
+        error_ = "'" + text + "' is not a number for " + p.path + "; legal: " + p.range_text();
+        return false;
+    }
+    ed.begin("type " + p.path);
+    ed.set(p, component, v);
+    ed.end();
+    error_.clear();
+    return true;
 }
 
 void CommandWindow::step_focused(Editor& ed, float steps) {

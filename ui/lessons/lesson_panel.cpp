@@ -127,6 +127,15 @@ void LessonPanel::compare_overlay(PanelContext& c) {
     }
 }
 
+std::string LessonPanel::score_text() const {
+    if (!live_mean_ || !current()) return "";
+    const double pass = current()->pass;
+    char score[128];
+    std::snprintf(score, sizeof score, "difference %.1f/255, passes at %.1f%s", *live_mean_, pass,
+                  *live_mean_ <= pass ? ": Check it" : "");
+    return score;
+}
+
 void LessonPanel::draw(PanelContext& c) {
     items_.clear();
     if (!is_open()) return;
@@ -216,12 +225,10 @@ void LessonPanel::draw(PanelContext& c) {
             }
             if (live_mean_) {
                 const double pass = s.pass;
-                char score[128];
-                std::snprintf(score, sizeof score, "difference %.1f/255, passes at %.1f%s", *live_mean_, pass,
-                              *live_mean_ <= pass ? ": Check it" : "");
+                const std::string score = score_text();
                 const float frac = static_cast<float>(std::clamp(1.0 - *live_mean_ / std::max(8 * pass, 1.0), 0.0, 1.0));
                 ImGui::SameLine();
-                ImGui::ProgressBar(frac, ImVec2(-1, 0), score);
+                ImGui::ProgressBar(frac, ImVec2(-1, 0), score.c_str());
                 note_item("score");
             }
             if (check_) {

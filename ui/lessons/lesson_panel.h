@@ -105,6 +105,8 @@ public:
     const std::map<std::string, Rect>& items() const { return items_; }
     // The verdict line Check gave ("" before a Check): what the panel shows.
     std::string verdict() const;
+    // The live score as the panel shows it ("difference 3.1/255, passes at 3.0"; "" when none).
+    std::string score_text() const;
     void release();  // GL resources, with the context current
 
 private:
