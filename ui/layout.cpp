@@ -45,10 +45,35 @@ Candidate beside(const LayoutInput& in, float top, float content_h, float scale)
     return c;
 }
 
+// Portrait (a phone, a tablet held upright): the screen view, the world view below it and the
+// code below both, each as wide as the window, so that none of them (nor the lesson panel over
+// the world view) is a narrow strip.
+Candidate stacked(const LayoutInput& in, float top, float content_h, float scale) {
+    Candidate c = below(in, top, content_h, scale);
+    Layout& l = c.layout;
+    l.stacked = true;
+    const float views_h = l.world.h;
+    const float half = std::floor(views_h / 2);
+    l.screen = {0, top, in.width, half};
+    l.world = {0, top + half, in.width, views_h - half};
+    c.score = std::min(in.width, half);
+    return c;
+}
+
 Candidate best_at(const LayoutInput& in, float top, float content_h, float scale) {
     Candidate b = below(in, top, content_h, scale), s = beside(in, top, content_h, scale);
     // Prefer the classic arrangement unless beside is clearly better.
-    return b.score >= 0.85f * s.score ? b : s;
+    Candidate best = b.score >= 0.85f * s.score ? b : s;
+    if (content_h > 1.2f * in.width) {
+        const Candidate t = stacked(in, top, content_h, scale);
+        if (t.score > best.score) best = t;
+    }
+    return best;
+}
+
+// Below the views (or stacked), the code is as wide as the window: it must fit across it too.
+bool fits_across(const Candidate& c, const LayoutInput& in) {
+    return !c.layout.command_below || in.code_width * c.layout.code_scale + in.chrome_width <= in.width;
 }
 
 }  // namespace
@@ -59,7 +84,8 @@ Layout compute_layout(const LayoutInput& in) {
     // Views smaller than this (a share of the window) are not worth having: shrink the code.
     const float min_view = 0.25f * std::min(in.width, content_h);
     Candidate c = best_at(in, top, content_h, 1.0f);
-    for (float scale = 0.95f; c.score < min_view && scale >= 0.5f; scale -= 0.05f)
+    for (float scale = 0.95f; (c.score < min_view || (c.layout.stacked && !fits_across(c, in))) && scale >= 0.5f;
+         scale -= 0.05f)
         c = best_at(in, top, content_h, scale);
     c.layout.menu = {0, 0, in.width, top};
     return c.layout;

@@ -3,7 +3,9 @@
 //
 // Demonstrates a layout that follows the window: the command window is measured from the code
 // it shows, and goes below the two views (the classic tutors' arrangement) or beside them,
-// whichever leaves the views bigger; when neither leaves room, the code is scaled down.
+// whichever leaves the views bigger; when neither leaves room, the code is scaled down. A
+// portrait window (a phone, a tablet upright) stacks the two views and the code instead, each
+// as wide as the window, the code scaled to fit across it.
 #pragma once
 
 #include <string>
@@ -28,6 +30,7 @@ struct LayoutInput {
 struct Layout {
     Rect menu, world, screen, command;
     bool command_below = true;  // below the views (else at the right)
+    bool stacked = false;       // portrait: screen view, world view and code one above the other
     float code_scale = 1;       // the code font's scale, <= 1 when the code did not fit
 };
 

@@ -39,6 +39,7 @@ std::string layout_json(const TutorApp& app) {
     j["world"] = rect_json(layout.world);
     j["command"] = rect_json(layout.command);
     j["command_below"] = layout.command_below;
+    j["stacked"] = layout.stacked;
     const CodeStyle st = app.code_style(layout.code_scale);
     j["code_font_px"] = st.font_px;
     j["code_line_height"] = st.line_height;
@@ -59,6 +60,8 @@ std::string layout_json(const TutorApp& app) {
     j["error"] = app.command_window().error();
     j["undo_depth"] = ts.editor.undo_depth();
     j["light"] = ts.light;
+    j["world_camera"] = {{"yaw", ts.world_camera.yaw}, {"pitch", ts.world_camera.pitch}, {"distance", ts.world_camera.distance}};
+    j["picking_colour"] = app.command_window().picking_colour();
     j["lecture_panel"] = rect_json(app.lecture_panel().panel_rect());
     j["shader_window"] = rect_json(app.lecture_panel().shader_rect());
     j["inspector"] = rect_json(app.inspector().panel_rect());

@@ -127,6 +127,19 @@ void LessonPanel::compare_overlay(PanelContext& c) {
     }
 }
 
+namespace {
+
+// The next item on this line if it fits in the panel, else at the start of the next (a narrow
+// window, a phone held upright): no button or score is cut at the panel's edge.
+void same_line_if_fits(float next_width, float spacing = -1) {
+    const float sp = spacing < 0 ? ImGui::GetStyle().ItemSpacing.x : spacing;
+    if (ImGui::GetItemRectMax().x + sp + next_width <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
+        ImGui::SameLine(0, spacing);
+}
+float button_width(const char* label) { return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x; }
+
+}  // namespace
+
 std::string LessonPanel::score_text() const {
     if (!live_mean_ || !current()) return "";
     const double pass = current()->pass;
@@ -185,27 +198,28 @@ void LessonPanel::draw(PanelContext& c) {
         ImGui::Spacing();
         // Which steps passed: one mark per step, the exercises as boxes.
         for (int i = 1; i <= steps(); ++i) {
-            if (i > 1) ImGui::SameLine(0, 2);
             const bool ex = lesson_->steps[static_cast<size_t>(i - 1)].is_exercise();
             const char* mark = i == step_ ? (ex ? (passed(i) ? "[*]" : "[ ]") : "(o)")
                                           : ex ? (passed(i) ? " * " : " . ") : " - ";
+            if (i > 1) same_line_if_fits(button_width(mark), 2);
             ImGui::PushID(i);
             if (ImGui::SmallButton(mark)) go_to(i);
+            note_item("mark " + std::to_string(i));
             ImGui::PopID();
         }
         if (ImGui::Button("< Prev")) prev();
         note_item("prev");
-        ImGui::SameLine();
+        same_line_if_fits(button_width("Next >"));
         if (ImGui::Button("Next >")) next();
         note_item("next");
-        ImGui::SameLine();
+        same_line_if_fits(button_width("Reset step"));
         if (ImGui::Button("Reset step")) reset_step();
         note_item("reset");
         if (s.is_exercise()) {
             ImGui::Separator();
             for (int m = 0; m < kCompareModes; ++m) {
-                if (m) ImGui::SameLine();
                 const CompareMode cm = static_cast<CompareMode>(m);
+                if (m) same_line_if_fits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + button_width(compare_mode_name(cm)));
                 if (ImGui::RadioButton(compare_mode_name(cm), mode_ == cm)) set_mode(cm);
                 note_item("mode " + std::to_string(m));
             }
@@ -219,7 +233,7 @@ void LessonPanel::draw(PanelContext& c) {
             if (ImGui::Button("Check")) check(c);
             note_item("check");
             if (hints_shown_ < static_cast<int>(s.hints.size())) {
-                ImGui::SameLine();
+                same_line_if_fits(button_width(hints_shown_ ? "Another hint" : "Hint"));
                 if (ImGui::Button(hints_shown_ ? "Another hint" : "Hint")) next_hint();
                 note_item("hint");
             }
@@ -227,7 +241,7 @@ void LessonPanel::draw(PanelContext& c) {
                 const double pass = s.pass;
                 const std::string score = score_text();
                 const float frac = static_cast<float>(std::clamp(1.0 - *live_mean_ / std::max(8 * pass, 1.0), 0.0, 1.0));
-                ImGui::SameLine();
+                same_line_if_fits(button_width(score.c_str()));
                 ImGui::ProgressBar(frac, ImVec2(-1, 0), score.c_str());
                 note_item("score");
             }
