@@ -111,7 +111,7 @@ TEST(A11yMirror, ActionsAreTheTablesRowsWithTheirState) {
     EXPECT_NEAR(item(m, "material.front.diffuse#0")->value, item(before, "material.front.diffuse#0")->value + 0.005f, 1e-5);
     EXPECT_TRUE(ui::diff(m, m).empty());
     // Another page: the items are others.
-    ui.app().set_page(Page::LightModel);
+    ui.app().set_page(ui::Page::LightModel);
     ui.frames(3);
     EXPECT_TRUE(ui::diff(m, mirror_of(ui)).structure);
 }
@@ -153,7 +153,7 @@ TEST(A11yMirror, DescribesWhatTheCanvasShows) {
 }
 
 TEST(PortraitLayout, StacksTheViewsAndTheCodeAtAPhonesAndATabletsSize) {
-    for (const auto [w, h] : {std::pair{412.0f, 915.0f}, std::pair{820.0f, 1180.0f}}) {
+    for (const auto& [w, h] : {std::pair{412.0f, 915.0f}, std::pair{820.0f, 1180.0f}}) {
         ui::LayoutInput in;
         in.width = w;
         in.height = h;

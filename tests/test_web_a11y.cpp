@@ -192,6 +192,8 @@ TEST(WebPageA11y, AFingerDragsANumberOrbitsAndZoomsTheWorldViewAndOpensAPicker) 
     EXPECT_NE(t["cam1"]["yaw"], t["cam0"]["yaw"]) << "a finger orbits the world view";
     EXPECT_LT(t["cam2"]["distance"].get<float>(), t["cam1"]["distance"].get<float>() - 0.5f) << "spreading fingers zoom in";
     EXPECT_TRUE(t["picker"].get<bool>()) << "a long press on a colour opens its picker";
+    EXPECT_EQ(t["counts"]["long_presses"], 1) << t["counts"];
+    EXPECT_EQ(t["counts"]["drags"], 2) << t["counts"];
 }
 
 TEST(WebPageA11y, PortraitLayoutsOverlapNothingAndCutNoWidget) {

@@ -63,12 +63,10 @@ Candidate stacked(const LayoutInput& in, float top, float content_h, float scale
 Candidate best_at(const LayoutInput& in, float top, float content_h, float scale) {
     Candidate b = below(in, top, content_h, scale), s = beside(in, top, content_h, scale);
     // Prefer the classic arrangement unless beside is clearly better.
-    Candidate best = b.score >= 0.85f * s.score ? b : s;
-    if (content_h > 1.2f * in.width) {
-        const Candidate t = stacked(in, top, content_h, scale);
-        if (t.score > best.score) best = t;
-    }
-    return best;
+    // Portrait: stacked, even where the views side by side would be a little larger (tall
+    // strips, and a lesson panel too narrow for its words over one of them).
+    if (content_h > 1.2f * in.width) return stacked(in, top, content_h, scale);
+    return b.score >= 0.85f * s.score ? b : s;
 }
 
 // Below the views (or stacked), the code is as wide as the window: it must fit across it too.

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -179,7 +181,7 @@ EM_JS(void, js_mirror_apply, (const char* json), {
             c.textContent = it.n + ': ' + it.t;
             c.setAttribute('aria-checked', it.x ? 'true' : 'false');
         } else {
-            c.textContent = it.n + (it.t ? ' (' + it.t + ')' : '');
+            c.textContent = it.n + (it.t ? " (" + it.t + ")" : "");
             if (it.p)
                 c.setAttribute('aria-pressed', it.x ? 'true' : 'false');
             else
@@ -206,7 +208,8 @@ EM_JS(void, js_mirror_apply, (const char* json), {
         m.rows = rows;
         m.code.replaceChildren(...code);
         const blocks = [];
-        for (const [g, list] of groups) {
+        for (const entry of groups) {  /* no destructuring: Debian's acorn optimiser mangles it */
+            const g = entry[0], list = entry[1];
             let b = m.groups.get(g);
             if (!b) {
                 b = document.createElement('div');
@@ -268,9 +271,16 @@ const char* role_name(ui::MirrorRole r) {
     return "";
 }
 
+// A float in the seven digits it holds (0.8f is 0.8 on the page, not 0.800000011920929).
+double decimal(float v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.7g", static_cast<double>(v));
+    return std::strtod(b, nullptr);
+}
+
 nlohmann::json item_json(const ui::MirrorItem& it) {
     nlohmann::json j{{"k", it.key}, {"r", role_name(it.role)}, {"g", it.group}, {"n", it.name}, {"t", it.text},
-                     {"h", it.help}, {"v", it.value}, {"d", it.disabled}, {"x", it.checked}, {"p", it.checkable}};
+                     {"h", it.help}, {"v", decimal(it.value)}, {"d", it.disabled}, {"x", it.checked}, {"p", it.checkable}};
     if (it.role == ui::MirrorRole::Number) {
         j["min"] = it.min;
         j["max"] = std::isfinite(it.max) ? nlohmann::json(it.max) : nlohmann::json();

@@ -2,6 +2,7 @@
 #include "app/web/touch_input.h"
 
 #include <emscripten.h>
+#include <imgui.h>
 
 // Listens on the window, ahead of the canvas's own listeners (emscripten's GLFW listens for
 // touches on the canvas, and would press the left button where the mouse last was): a touch on
@@ -43,6 +44,7 @@ EM_JS(void, js_install_touch_input, (), {
         handler(e);
     }, {capture : true, passive : false});
     on('touchstart', (e) => {
+        Module.ccall('gltutor_touch_started', null, [], []);
         if (e.touches.length >= 2) {
             end_finger();  // a second finger: the drag so far ends, and the pinch begins
             pinch = spread(e);
@@ -111,3 +113,8 @@ namespace gt::web {
 void install_touch_input() { js_install_touch_input(); }
 
 }  // namespace gt::web
+
+// A finger is less precise than a mouse: every widget (a number, a step mark, a button) takes a
+// press a few pixels around it too (ImGui's own allowance for touch). Set on each touch, as a
+// theme change (lecture mode) sets the style afresh.
+extern "C" EMSCRIPTEN_KEEPALIVE void gltutor_touch_started() { ImGui::GetStyle().TouchExtraPadding = ImVec2(3, 3); }

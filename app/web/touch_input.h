@@ -7,8 +7,9 @@
 // left-button drag from where it landed; a tap is a click (two quick taps a double-click,
 // which types a value); a finger held still for half a second is a right click (a colour's
 // picker); two fingers pinching are the wheel over the point between them (the world view's
-// zoom). Touches elsewhere on the page (the accessible mirror) are the browser's as before.
-// Touches only the canvas #canvas and listeners on the window.
+// zoom); while a finger is the pointer, every widget takes a press a few pixels around it
+// (ImGui's TouchExtraPadding). Touches elsewhere on the page (the accessible mirror) are the browser's as before.
+// Touches only the canvas #canvas, listeners on the window and ImGui's style.
 #pragma once
 
 namespace gt::web {

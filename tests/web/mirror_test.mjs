@@ -181,7 +181,8 @@ await load('fresh=1&lesson=lecture11&step=5', {width: 1280, height: 800});
 {
   const l = await layout();
   const check = (await mirrorElements()).find((e) => e.role === 'button' && e.name.startsWith('Check'));
-  await page.click(element(check.key));
+  await page.focus(element(check.key));  // as a keyboard or a screen reader presses it
+  await page.keyboard.press('Enter');
   await page.waitForFunction(() => document.querySelector('#gltutor-live .gltutor-verdict').textContent !== '',
                              {timeout: deadline}).catch(() => fail('no verdict in the live region'));
   await settled();
@@ -207,7 +208,6 @@ await load('fresh=1', {width: 412, height: 915, hasTouch: true, isMobile: true, 
   const before = await state();
   const [x, y] = centre(kd.rect);
   await touch('touchStart', [[x, y]]);
-  await settled();
   for (let d = 10; d <= 50; d += 10) {
     await touch('touchMove', [[x + d, y]]);
     await settled();
@@ -220,8 +220,7 @@ await load('fresh=1', {width: 412, height: 915, hasTouch: true, isMobile: true, 
   // One finger in the world view orbits it; two fingers spreading zoom it.
   const cam0 = l.world_camera;
   const [wx, wy] = centre(l.world);
-  await touch('touchStart', [[wx, wy]]);
-  await settled();
+  await touch('touchStart', [[wx, wy]]);  // and moving at once (held still, it would be a long press)
   for (let d = 15; d <= 60; d += 15) {
     await touch('touchMove', [[wx + d, wy]]);
     await settled();
@@ -242,8 +241,9 @@ await load('fresh=1', {width: 412, height: 915, hasTouch: true, isMobile: true, 
   l = await layout();
   const kd2 = l.spans.find((s) => s.path === 'material.front.diffuse' && s.component === 1);
   const [px, py] = centre(kd2.rect);
+  const presses = await page.evaluate(() => Module.touchInput.long_presses);
   await touch('touchStart', [[px, py]]);
-  await page.waitForFunction(() => Module.touchInput && Module.touchInput.long_presses > 0, {timeout: deadline})
+  await page.waitForFunction((n) => Module.touchInput.long_presses > n, {timeout: deadline}, presses)
       .catch(() => fail('no long press'));
   await settled();
   const picker = (await layout()).picking_colour;
