@@ -54,6 +54,18 @@ json read_json(const std::string& name) { return json::parse(slurp(mirror_run() 
 
 Scene scene_of(const json& state) { return scene_from_json(state.dump(), "the page's state", Tutor::LightMaterial); }
 
+long pixels_changed(const Image& a, const Image& b) {
+    long n = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])) > 2) {
+                    ++n;
+                    break;
+                }
+    return n;
+}
+
 double mean_difference(const Image& a, const Image& b) {
     double sum = 0;
     for (int y = 0; y < a.height; ++y)
@@ -72,17 +84,8 @@ bool overlap(const json& a, const json& b) {
     return ax < bx + bw && bx < ax + aw && ay < by + bh && by < ay + ah;
 }
 
-#define SKIP_WITHOUT_PAGE()                     \
-    do {                                        \
-        const std::string why = missing();      \
-        if (!why.empty()) GTEST_SKIP() << why;  \
-        if (mirror_run().empty()) return;       \
-    } while (0)
 
-}  // namespace
-
-TEST(WebPageA11y, TheMirrorAgreesWithEveryDrawnNumber) {
-    SKIP_WITHOUT_PAGE();
+void TheMirrorAgreesWithEveryDrawnNumber() {
     const json m = read_json("mirror.json");
     const Scene s = scene_of(m["state"]);
     std::map<std::string, json> elements;
@@ -125,8 +128,7 @@ TEST(WebPageA11y, TheMirrorAgreesWithEveryDrawnNumber) {
         << m["canvas"];
 }
 
-TEST(WebPageA11y, KeysInTheMirrorChangeTheSceneOneStepEachAndThePictureFollows) {
-    SKIP_WITHOUT_PAGE();
+void KeysInTheMirrorChangeTheSceneOneStepEachAndThePictureFollows() {
     const json k = read_json("keys.json");
     const ParamDesc& kd = *find_param("material.front.diffuse");
     float v = k["before"]["material"]["front"]["diffuse"][0];
@@ -154,7 +156,7 @@ TEST(WebPageA11y, KeysInTheMirrorChangeTheSceneOneStepEachAndThePictureFollows) 
     const std::string dir = mirror_run() + "/a11y/";
     const Image before = read_png(dir + "key_before.png"), after = read_png(dir + "key_after.png");
     ASSERT_EQ(before.width, after.width);
-    EXPECT_GT(mean_difference(before, after), 0.5) << "the keys moved the picture";
+    EXPECT_GT(pixels_changed(before, after), 1000) << "the keys moved the picture";
     write_text(dir + "keyed.json", k["keyed"].dump());
     const RunResult r = run("env -u DISPLAY " + gltutor() + " render --state " + dir + "keyed.json --size " +
                             std::to_string(after.width) + "x" + std::to_string(after.height) + " --out " + dir + "keyed_render.png");
@@ -162,8 +164,7 @@ TEST(WebPageA11y, KeysInTheMirrorChangeTheSceneOneStepEachAndThePictureFollows) 
     EXPECT_LE(mean_difference(read_png(dir + "keyed_render.png"), after), 0.5);
 }
 
-TEST(WebPageA11y, AxeFindsNoWcag21AOrAAViolation) {
-    SKIP_WITHOUT_PAGE();
+void AxeFindsNoWcag21AOrAAViolation() {
     const json runs = read_json("axe.json");
     ASSERT_EQ(runs.size(), 3u);
     for (const json& r : runs) {
@@ -172,8 +173,7 @@ TEST(WebPageA11y, AxeFindsNoWcag21AOrAAViolation) {
     }
 }
 
-TEST(WebPageA11y, TheLiveRegionSaysTheScoreAndTheVerdict) {
-    SKIP_WITHOUT_PAGE();
+void TheLiveRegionSaysTheScoreAndTheVerdict() {
     const json l = read_json("lesson.json");
     const std::string verdict = l["lesson"]["verdict"];
     ASSERT_FALSE(verdict.empty());
@@ -183,8 +183,7 @@ TEST(WebPageA11y, TheLiveRegionSaysTheScoreAndTheVerdict) {
     EXPECT_NE(l["canvas"].get<std::string>().find("Score: difference"), std::string::npos) << l["canvas"];
 }
 
-TEST(WebPageA11y, AFingerDragsANumberOrbitsAndZoomsTheWorldViewAndOpensAPicker) {
-    SKIP_WITHOUT_PAGE();
+void AFingerDragsANumberOrbitsAndZoomsTheWorldViewAndOpensAPicker() {
     const json t = read_json("touch.json");
     EXPECT_GT(t["dragged"]["after"].get<float>(), t["dragged"]["before"].get<float>() + 0.05f) << t["dragged"];
     EXPECT_EQ(t["dragged"]["undo_depth"], 1) << "one drag, one undo step";
@@ -196,8 +195,7 @@ TEST(WebPageA11y, AFingerDragsANumberOrbitsAndZoomsTheWorldViewAndOpensAPicker) 
     EXPECT_EQ(t["counts"]["drags"], 2) << t["counts"];
 }
 
-TEST(WebPageA11y, PortraitLayoutsOverlapNothingAndCutNoWidget) {
-    SKIP_WITHOUT_PAGE();
+void PortraitLayoutsOverlapNothingAndCutNoWidget() {
     const json layouts = read_json("layouts.json");
     ASSERT_EQ(layouts.size(), 2u);
     for (const json& l : layouts) {
@@ -216,5 +214,38 @@ TEST(WebPageA11y, PortraitLayoutsOverlapNothingAndCutNoWidget) {
             EXPECT_TRUE(inside(r, panel)) << size << " lesson widget '" << id << "' " << r << " is cut by the panel " << panel;
         // Every number of the code across the command window: none cut at its right edge.
         for (const json& r : l["spans"]) EXPECT_TRUE(inside(r, l["command"], 2)) << size << " " << r;
+    }
+}
+
+}  // namespace
+
+// One browser for all of it: each part a scope of its own in the report.
+TEST(WebPageA11y, MirrorKeysAxeLiveRegionTouchAndPortraitLayouts) {
+    const std::string why = missing();
+    if (!why.empty()) GTEST_SKIP() << why;
+    if (mirror_run().empty()) return;
+    {
+        SCOPED_TRACE("TheMirrorAgreesWithEveryDrawnNumber");
+        TheMirrorAgreesWithEveryDrawnNumber();
+    }
+    {
+        SCOPED_TRACE("KeysInTheMirrorChangeTheSceneOneStepEachAndThePictureFollows");
+        KeysInTheMirrorChangeTheSceneOneStepEachAndThePictureFollows();
+    }
+    {
+        SCOPED_TRACE("AxeFindsNoWcag21AOrAAViolation");
+        AxeFindsNoWcag21AOrAAViolation();
+    }
+    {
+        SCOPED_TRACE("TheLiveRegionSaysTheScoreAndTheVerdict");
+        TheLiveRegionSaysTheScoreAndTheVerdict();
+    }
+    {
+        SCOPED_TRACE("AFingerDragsANumberOrbitsAndZoomsTheWorldViewAndOpensAPicker");
+        AFingerDragsANumberOrbitsAndZoomsTheWorldViewAndOpensAPicker();
+    }
+    {
+        SCOPED_TRACE("PortraitLayoutsOverlapNothingAndCutNoWidget");
+        PortraitLayoutsOverlapNothingAndCutNoWidget();
     }
 }
