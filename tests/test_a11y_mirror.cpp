@@ -20,33 +20,36 @@ using namespace gt::test;
 
 namespace {
 
-ui::Mirror mirror_of(UiHarness& ui) {
+ui::Mirror mirror_of(UiHarness &ui) {
     ui::Mirror m;
     m.items = ui::code_items(ui.app().command_window().hits(), ui.app().active().editor);
     const ui::ActionContext c = ui.app().action_context();
-    for (ui::MirrorItem& it : ui::action_items(c)) m.items.push_back(std::move(it));
+    for (ui::MirrorItem &it : ui::action_items(c))
+        m.items.push_back(std::move(it));
     m.text.status = ui.app().status();
     return m;
 }
 
-const ui::MirrorItem* item(const ui::Mirror& m, const std::string& key) {
-    for (const ui::MirrorItem& it : m.items)
-        if (it.key == key) return &it;
+const ui::MirrorItem *item(const ui::Mirror &m, const std::string &key) {
+    for (const ui::MirrorItem &it : m.items)
+        if (it.key == key)
+            return &it;
     return nullptr;
 }
 
-}  // namespace
+} // namespace
 
 TEST(A11yMirror, NamesEveryParameterInWords) {
     EXPECT_EQ(ui::param_words(*find_param("lights[0].position"), 0), "light 0 position, x");
     EXPECT_EQ(ui::param_words(*find_param("lights[3].spot_cutoff"), 0), "light 3 spot cutoff");
-    EXPECT_EQ(ui::param_words(*find_param("material.front.diffuse"), 1), "front material diffuse, green");
+    EXPECT_EQ(ui::param_words(*find_param("material.front.diffuse"), 1),
+              "front material diffuse, green");
     EXPECT_EQ(ui::param_words(*find_param("light_model.ambient"), 3), "light model ambient, alpha");
     EXPECT_EQ(ui::param_words(*find_param("light_model.two_side"), 0), "light model two side");
     EXPECT_EQ(ui::param_words(*find_param("camera.eye"), 2), "camera eye, z");
     // Every row has words of its own: no two parameters (or components) sound the same.
     std::set<std::string> seen;
-    for (const ParamDesc& p : param_table())
+    for (const ParamDesc &p : param_table())
         for (int k = 0; k < std::max(1, p.count); ++k) {
             const std::string w = ui::param_words(p, k);
             EXPECT_TRUE(seen.insert(w).second) << w << " twice (" << p.path << ")";
@@ -58,10 +61,11 @@ TEST(A11yMirror, HoldsEveryDrawnNumberWithItsTextValueAndRange) {
     UiHarness ui(1280, 800);
     const ui::Mirror m = mirror_of(ui);
     int numbers = 0;
-    for (const ui::SpanHit& h : ui.app().command_window().hits()) {
-        const ParamDesc* p = find_param(h.param_path);
-        if (!p) continue;
-        const ui::MirrorItem* it = item(m, h.param_path + "#" + std::to_string(h.component));
+    for (const ui::SpanHit &h : ui.app().command_window().hits()) {
+        const ParamDesc *p = find_param(h.param_path);
+        if (!p)
+            continue;
+        const ui::MirrorItem *it = item(m, h.param_path + "#" + std::to_string(h.component));
         ASSERT_TRUE(it) << h.param_path;
         EXPECT_EQ(it->text, h.text);
         EXPECT_FLOAT_EQ(it->value, ui::param_value(ui.scene(), *p, h.component));
@@ -70,8 +74,8 @@ TEST(A11yMirror, HoldsEveryDrawnNumberWithItsTextValueAndRange) {
         EXPECT_EQ(it->step, p->step);
         numbers += it->role == ui::MirrorRole::Number;
     }
-    EXPECT_GE(numbers, 20);  // the Material page's light and material numbers
-    const ui::MirrorItem* kd = item(m, "material.front.diffuse#0");
+    EXPECT_GE(numbers, 20); // the Material page's light and material numbers
+    const ui::MirrorItem *kd = item(m, "material.front.diffuse#0");
     ASSERT_TRUE(kd);
     EXPECT_EQ(kd->name, "front material diffuse, red");
     EXPECT_EQ(kd->group, "Code");
@@ -80,17 +84,19 @@ TEST(A11yMirror, HoldsEveryDrawnNumberWithItsTextValueAndRange) {
 TEST(A11yMirror, ActionsAreTheTablesRowsWithTheirState) {
     UiHarness ui(1280, 800);
     ui::Mirror m = mirror_of(ui);
-    const ui::MirrorItem* undo = item(m, "action:" + std::to_string(static_cast<int>(ui::Key::Undo)));
+    const ui::MirrorItem *undo =
+        item(m, "action:" + std::to_string(static_cast<int>(ui::Key::Undo)));
     ASSERT_TRUE(undo);
     EXPECT_EQ(undo->role, ui::MirrorRole::Button);
     EXPECT_EQ(undo->group, "Edit");
     EXPECT_EQ(undo->text, "Ctrl+Z");
-    EXPECT_TRUE(undo->disabled);  // nothing to undo yet
+    EXPECT_TRUE(undo->disabled); // nothing to undo yet
     // The command window's own walk and Quit are not buttons; every other row of this tutor is.
     EXPECT_FALSE(item(m, "action:" + std::to_string(static_cast<int>(ui::Key::StepUp))));
     EXPECT_FALSE(item(m, "action:" + std::to_string(static_cast<int>(ui::Key::Quit))));
     EXPECT_TRUE(item(m, "action:" + std::to_string(static_cast<int>(ui::Key::LessonCheck))));
-    const ui::MirrorItem* flat = item(m, "action:" + std::to_string(static_cast<int>(ui::Key::Flat)));
+    const ui::MirrorItem *flat =
+        item(m, "action:" + std::to_string(static_cast<int>(ui::Key::Flat)));
     ASSERT_TRUE(flat);
     EXPECT_TRUE(flat->checkable);
     EXPECT_FALSE(flat->checked);
@@ -104,11 +110,13 @@ TEST(A11yMirror, ActionsAreTheTablesRowsWithTheirState) {
     const ui::MirrorDiff d = ui::diff(before, m);
     EXPECT_FALSE(d.structure);
     std::set<std::string> changed;
-    for (size_t i : d.changed) changed.insert(m.items[i].key);
+    for (size_t i : d.changed)
+        changed.insert(m.items[i].key);
     EXPECT_TRUE(changed.count("material.front.diffuse#0"));
     EXPECT_TRUE(changed.count("action:" + std::to_string(static_cast<int>(ui::Key::Undo))));
     EXPECT_LE(changed.size(), 4u) << "only what changed";
-    EXPECT_NEAR(item(m, "material.front.diffuse#0")->value, item(before, "material.front.diffuse#0")->value + 0.005f, 1e-5);
+    EXPECT_NEAR(item(m, "material.front.diffuse#0")->value,
+                item(before, "material.front.diffuse#0")->value + 0.005f, 1e-5);
     EXPECT_TRUE(ui::diff(m, m).empty());
     // Another page: the items are others.
     ui.app().set_page(ui::Page::LightModel);
@@ -118,14 +126,14 @@ TEST(A11yMirror, ActionsAreTheTablesRowsWithTheirState) {
 
 TEST(A11yMirror, ATypedValueIsSetOrRefusedWithTheFieldAndItsRange) {
     UiHarness ui(1280, 800);
-    ui::CommandWindow& cw = ui.app().command_window();
-    Editor& ed = ui.app().active().editor;
-    const ParamDesc& shininess = *find_param("material.front.shininess");
+    ui::CommandWindow &cw = ui.app().command_window();
+    Editor &ed = ui.app().active().editor;
+    const ParamDesc &shininess = *find_param("material.front.shininess");
     const size_t depth = ed.undo_depth();
     EXPECT_TRUE(cw.type_value(ed, shininess, 0, " 64 "));
     EXPECT_EQ(ui.scene().front.shininess, 64);
     EXPECT_EQ(ed.undo_depth(), depth + 1);
-    EXPECT_TRUE(cw.type_value(ed, shininess, 0, "500"));  // clamped, as a drag is
+    EXPECT_TRUE(cw.type_value(ed, shininess, 0, "500")); // clamped, as a drag is
     EXPECT_EQ(ui.scene().front.shininess, 128);
     EXPECT_FALSE(cw.type_value(ed, shininess, 0, "6x"));
     EXPECT_EQ(cw.error(), "'6x' is not a number for material.front.shininess; legal: [0, 128]");
@@ -153,7 +161,7 @@ TEST(A11yMirror, DescribesWhatTheCanvasShows) {
 }
 
 TEST(PortraitLayout, StacksTheViewsAndTheCodeAtAPhonesAndATabletsSize) {
-    for (const auto& [w, h] : {std::pair{412.0f, 915.0f}, std::pair{820.0f, 1180.0f}}) {
+    for (const auto &[w, h] : {std::pair{412.0f, 915.0f}, std::pair{820.0f, 1180.0f}}) {
         ui::LayoutInput in;
         in.width = w;
         in.height = h;
@@ -164,7 +172,7 @@ TEST(PortraitLayout, StacksTheViewsAndTheCodeAtAPhonesAndATabletsSize) {
         in.chrome_height = 90;
         const ui::Layout l = ui::compute_layout(in);
         EXPECT_TRUE(l.stacked) << w << "x" << h;
-        for (const ui::Rect* r : {&l.screen, &l.world, &l.command}) {
+        for (const ui::Rect *r : {&l.screen, &l.world, &l.command}) {
             EXPECT_EQ(r->x, 0);
             EXPECT_EQ(r->w, w);
         }

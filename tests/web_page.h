@@ -11,7 +11,7 @@
 namespace gt::test {
 
 inline std::string web_dir() {
-    const char* d = std::getenv("GLTUTOR_WEB_DIR");
+    const char *d = std::getenv("GLTUTOR_WEB_DIR");
     return d ? d : std::string(GLTUTOR_SOURCE_DIR) + "/build-web";
 }
 
@@ -19,13 +19,16 @@ inline std::string web_dir() {
 inline std::string missing() {
     namespace fs = std::filesystem;
     const std::string web = web_dir();
-    for (const char* f : {"gltutor.html", "gltutor.js", "gltutor.wasm", "gltutor.data"})
-        if (!fs::exists(web + "/" + f)) return web + "/" + f + " is not built (scripts/web.sh builds it)";
-    if (!fs::exists("/usr/bin/chromium")) return "no /usr/bin/chromium (Debian's chromium package)";
+    for (const char *f : {"gltutor.html", "gltutor.js", "gltutor.wasm", "gltutor.data"})
+        if (!fs::exists(web + "/" + f))
+            return web + "/" + f + " is not built (scripts/web.sh builds it)";
+    if (!fs::exists("/usr/bin/chromium"))
+        return "no /usr/bin/chromium (Debian's chromium package)";
     if (!fs::exists(std::string(GLTUTOR_SOURCE_DIR) + "/tests/web/node_modules/puppeteer-core"))
         return "no tests/web/node_modules/puppeteer-core (npm ci in tests/web)";
-    if (run("node --version").status != 0) return "no node";
+    if (run("node --version").status != 0)
+        return "no node";
     return "";
 }
 
-}  // namespace gt::test
+} // namespace gt::test
