@@ -35,6 +35,8 @@
 
 #include "app/glfw_keys.h"
 #include "app/web/gl_state_cache.h"
+#include "app/web/lesson_site.h"
+#include "app/web/site_host.h"
 #include "app/web/page_present.h"
 #include "core/lessons/lesson.h"
 #include "core/state/state_json.h"
@@ -146,6 +148,7 @@ struct Page {
     std::string layout;     // gltutor_layout_json's answer
     std::string clipboard;  // ImGui's clipboard: what was copied, or pasted into the page
     std::set<std::string> quiet_saves;  // gltutor_save_png's files: not downloaded
+    web::LessonSite site;  // ?lesson= from the course site, its progress, Copy link
 };
 
 Page& page() {
@@ -315,6 +318,7 @@ void tick() {
     if (rq.toggle_fullscreen) js_toggle_fullscreen();
     // rq.quit: a page cannot close its tab; Esc has done its other work (closing a dialog).
     keep_session(false);
+    p.site.after_frame();
     if (p.input || p.quiet < 2 || p.app->settling() || p.app->animating()) request_frame();
 }
 
@@ -356,7 +360,7 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
 ui::AppOptions options_from_page(int argc, char** argv) {
     ui::AppOptions ao;
     bool fresh = false;
-    int lesson_step = 1;
+    std::string lesson, step;
     // The page's address gives these (?tutor=lightposition&lecture=1&fresh=1&model=al), as the
     // command line gives the desktop's; the page script turns them into arguments.
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -372,17 +376,13 @@ ui::AppOptions options_from_page(int argc, char** argv) {
             ao.model = v;
         } else if (k == "present") {  // for measuring: copy, preserve, blit or whole
             page().asked_present = web::present_named(v);
-        } else if (k == "lesson") {  // ?lesson=lecture11&step=4: the lesson panel on that step
-            try {
-                ao.lesson = LessonOpen{load_lesson(v), 1};
-            } catch (const std::exception& e) {
-                ao.startup_note = e.what();
-            }
+        } else if (k == "lesson") {  // ?lesson=week3&step=4: fetched from the site (app/web/lesson_site.h)
+            lesson = v;
         } else if (k == "step") {
-            lesson_step = std::atoi(v.c_str());
+            step = v;
         }
     }
-    if (ao.lesson) ao.lesson->step = std::clamp(lesson_step, 1, static_cast<int>(ao.lesson->lesson.steps.size()));
+    page().site.take_address(lesson, step, fresh);
     if (!fresh) {
         if (char* stored = js_stored_session()) {
             try {
@@ -396,6 +396,8 @@ ui::AppOptions options_from_page(int argc, char** argv) {
             std::free(stored);
         }
     }
+    page().site.take_session(ao.session);
+    ao.copy_link = [] { page().site.copy_link(); };
     ao.skip_unchanged_frames = true;
     ao.file_written = [](const std::string& path) {
         if (!page().quiet_saves.erase(path)) js_download(path.c_str());
@@ -454,7 +456,10 @@ EMSCRIPTEN_KEEPALIVE const char* gltutor_present() {
 }
 
 // The page is being hidden or closed: keep the session now.
-EMSCRIPTEN_KEEPALIVE void gltutor_page_hidden() { gt::keep_session(true); }
+EMSCRIPTEN_KEEPALIVE void gltutor_page_hidden() {
+    gt::keep_session(true);
+    gt::page().site.flush();
+}
 
 // What the page's renderer makes of a student's shader, as the Shader page builds it: whether
 // it built, and each diagnostic at the student's own line (the page's test holds them to the
@@ -525,6 +530,7 @@ int main(int argc, char** argv) {
                                    });
 
     p.app = std::make_unique<ui::TutorApp>(ao);
+    p.site.start(web::site_host(*p.app, [] { note_input(); }));
     request_frame();
     return 0;
 }

@@ -54,7 +54,8 @@ set_source_files_properties(core/code/export.cpp core/code/export_gl33.cpp PROPE
 file(GLOB_RECURSE web_ui_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/*.cpp)
 add_library(web_ui STATIC ${web_ui_sources})
 
-add_executable(gltutor app/web_main.cpp app/glfw_keys.cpp app/web/gl_state_cache.cpp app/web/page_present.cpp)
+add_executable(gltutor app/web_main.cpp app/glfw_keys.cpp app/web/gl_state_cache.cpp app/web/page_present.cpp
+  app/web/lesson_site.cpp app/web/site_host.cpp app/web/site_paths.cpp)
 target_link_libraries(gltutor PRIVATE web_ui web_core web_imgui)
 set(web_link
   ${web_flags} -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1

@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 file(GLOB GLTUTOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(gltutor_tests ${GLTUTOR_TEST_SOURCES})
+# The web page's plain-C++ rules (what ?lesson= may name), checked here where they build natively.
+target_sources(gltutor_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/web/site_paths.cpp)
 target_link_libraries(gltutor_tests PRIVATE gltutor_core PkgConfig::OSMESA GTest::gtest_main)
 # The tests' own code only drives the program, whose code keeps the build's flags: at -O1 with
 # line tables (failures name their file and line either way) it compiles in two thirds of the

@@ -29,30 +29,13 @@
 #include "core/state/params.h"
 #include "core/state/state_json.h"
 #include "export_test_util.h"
+#include "web_page.h"
 
 using namespace gt;
 using namespace gt::test;
 using nlohmann::json;
 
 namespace {
-
-std::string web_dir() {
-    const char* d = std::getenv("GLTUTOR_WEB_DIR");
-    return d ? d : std::string(GLTUTOR_SOURCE_DIR) + "/build-web";
-}
-
-// Why the page cannot be tested here, or "".
-std::string missing() {
-    namespace fs = std::filesystem;
-    const std::string web = web_dir();
-    for (const char* f : {"gltutor.html", "gltutor.js", "gltutor.wasm", "gltutor.data"})
-        if (!fs::exists(web + "/" + f)) return web + "/" + f + " is not built (scripts/web.sh builds it)";
-    if (!fs::exists("/usr/bin/chromium")) return "no /usr/bin/chromium (Debian's chromium package)";
-    if (!fs::exists(std::string(GLTUTOR_SOURCE_DIR) + "/tests/web/node_modules/puppeteer-core"))
-        return "no tests/web/node_modules/puppeteer-core (npm ci in tests/web)";
-    if (run("node --version").status != 0) return "no node";
-    return "";
-}
 
 struct Named {
     std::string name;
@@ -296,7 +279,7 @@ long changed_pixels(const Image& a, const Image& b) {
 // (A wireframe of GL_LINE alone is left to the emulator's own test, WithoutPolygonMode...: a
 // line has no back face, and GL_FLAT takes another vertex.)
 TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
-    const std::string why = missing();
+    const std::string why = web_page_missing();
     if (!why.empty()) GTEST_SKIP() << why;
     const std::string work = temp_dir() + "/web_page";
     std::filesystem::remove_all(work);
@@ -471,7 +454,7 @@ TEST(WebPage, ShowsWhatRenderShowsDragsANumberAndCopiesTheExportedCode) {
 // then passes. The page's numbers are the desktop's (`gltutor grade` of the same states) up to
 // the two renderers' rounding.
 TEST(WebPage, ScoresAndSolvesAnExercise) {
-    const std::string why = missing();
+    const std::string why = web_page_missing();
     if (!why.empty()) GTEST_SKIP() << why;
     const std::string work = temp_dir() + "/web_lesson";
     std::filesystem::remove_all(work);

@@ -36,6 +36,14 @@ int count_lines(const std::string& text) {
            (!text.empty() && text.back() != '\n' ? 1 : 0);
 }
 
+// "lecture11-answers.json", "week3-answers.json" (lessons/week3.json): the lesson's, so that a
+// class's files say which lesson they answer (the page downloads the file by this name).
+std::string answers_file_name(const Lesson* lesson) {
+    if (!lesson) return "gltutor-answers.json";
+    const std::string stem = std::filesystem::path(lesson->source).stem().string();
+    return (stem.empty() ? "gltutor" : stem) + "-answers.json";
+}
+
 std::string file_name(const std::string& path) {
     return std::filesystem::path(path).filename().string();
 }
@@ -230,7 +238,7 @@ void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
     case FileDialog::ScreenPng: default_ = next_png_name(false); break;
     case FileDialog::WindowPng: default_ = next_png_name(true); break;
     case FileDialog::OpenLesson: default_ = "lesson.json"; break;
-    case FileDialog::SaveAnswers: default_ = "gltutor-answers.json"; break;
+    case FileDialog::SaveAnswers: default_ = answers_file_name(app.lesson_panel().lesson()); break;
     default: break;
     }
     app.more_frames();

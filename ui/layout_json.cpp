@@ -120,7 +120,9 @@ std::string layout_json(const TutorApp& app) {
         for (const auto& [id, r] : lp.items()) items[id] = rect_json(r);
         j["lesson"] = {{"step", lp.step()}, {"steps", lp.steps()}, {"panel", rect_json(lp.panel_rect())},
                        {"items", items}, {"verdict", lp.verdict()}, {"live_scores", lp.live_scores()},
-                       {"passed", lp.last_check() && lp.last_check()->passed}};
+                       {"passed", lp.last_check() && lp.last_check()->passed},
+                       {"lesson_title", lp.lesson()->title}, {"source", lp.lesson()->source},
+                       {"steps_passed", lp.passed_steps()}};
         if (lp.live_mean()) j["lesson"]["live_mean"] = *lp.live_mean();
         if (const std::optional<StepScore>& c = lp.last_check()) {  // what Check said, as numbers
             j["lesson"]["check_mean"] = c->mean;

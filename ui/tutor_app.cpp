@@ -97,6 +97,7 @@ TutorApp::TutorApp(const AppOptions& opt)
                     [this] { reset_all(); },
                     [this](bool redo) { undo(redo); },
                     [this] { copy_code(); },
+                    opt.copy_link,
                     [this](FileDialog d) { files_.open_dialog(*this, d); },
                     [this] { files_.ask_for_file_to_open(*this); },
                     [this] { files_.ask_for_obj_to_open(); },

@@ -68,6 +68,9 @@ struct AppOptions {
     // for a path (what is chosen arrives through drop_file).
     std::function<void(const std::string& path)> file_written;
     std::function<void()> open_file_picker;
+    // copy_link: Export > Copy link, an address of the page that opens this state and lesson
+    // step (app/web/lesson_site.h); unset, the item is greyed out.
+    std::function<void()> copy_link;
     // The framebuffer keeps each frame's pixels until the next one draws (a window that
     // presents with glXCopySubBufferMESA, an offscreen context): a frame then draws only what
     // changed (ui/frame/compositor.h), and damage() says where.

@@ -44,6 +44,7 @@ void LessonPanel::enter_step(int step) {
 
 void LessonPanel::open(Lesson lesson, int step) {
     close();
+    confirm_reset_ = false;
     lesson_ = std::move(lesson);
     passed_.clear();
     states_.clear();
@@ -102,6 +103,15 @@ void LessonPanel::reset_step() {
     ed.replace(s->state, "reset step " + std::to_string(step_));
     check_.reset();
     hints_shown_ = 0;
+}
+
+void LessonPanel::reset_progress() {
+    confirm_reset_ = false;
+    if (!lesson_) return;
+    passed_.clear();
+    states_.clear();
+    step_ = 0;  // entered afresh, from the step's start
+    enter_step(1);
 }
 
 void LessonPanel::check(PanelContext& c) {

@@ -192,6 +192,17 @@ void LessonPanel::draw(PanelContext& c) {
         ImGui::SameLine();
         if (ImGui::Button("Reset step")) reset_step();
         note_item("reset");
+        ImGui::SameLine();
+        if (ImGui::Button("Reset progress")) ask_reset_progress();
+        note_item("reset progress");
+        if (confirm_reset_) {
+            ImGui::TextUnformatted("Start this lesson over? Every step's answer goes.");
+            if (ImGui::Button("Start over")) reset_progress();
+            note_item("start over");
+            ImGui::SameLine();
+            if (ImGui::Button("Keep")) confirm_reset_ = false;
+            note_item("keep");
+        }
         if (s.is_exercise()) {
             ImGui::Separator();
             for (int m = 0; m < kCompareModes; ++m) {

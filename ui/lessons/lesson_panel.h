@@ -62,6 +62,11 @@ public:
     void next() { go_to(step_ + 1); }
     void prev() { go_to(step_ - 1); }
     void reset_step();     // the step's start again (one undo step)
+    // Reset progress: the panel asks first (Start over / Keep), then the lesson starts again at
+    // step 1, every step from its start, none passed.
+    void ask_reset_progress() { confirm_reset_ = is_open(); }
+    bool asking_reset_progress() const { return confirm_reset_; }
+    void reset_progress();
     // Scores the step at the grading size: passed or not, and the term that differs most.
     void check(PanelContext& c);
     void next_hint();      // one more of the step's hints
@@ -100,8 +105,8 @@ public:
     bool settling() const { return is_open() && panel_open && layout_frames_ > 0; }
     Rect panel_rect() const { return is_open() && panel_open ? panel_rect_ : Rect{}; }
     // Where this frame drew its widgets ("text": the step's scrolling words; "next", "prev",
-    // "reset", "check", "hint", "mode 0".."mode 3", "slider", "blend"), for tests that click
-    // them.
+    // "reset", "reset progress", "start over", "keep", "check", "hint", "mode 0".."mode 3",
+    // "slider", "blend"), for tests that click them.
     const std::map<std::string, Rect>& items() const { return items_; }
     // The verdict line Check gave ("" before a Check): what the panel shows.
     std::string verdict() const;
@@ -130,6 +135,7 @@ private:
     std::optional<StepScore> check_;
     int hints_shown_ = 0;
     std::string last_refusal_;
+    bool confirm_reset_ = false;  // Reset progress asked: the panel asks to confirm
 
     Rect panel_rect_{};
     float text_h_ = 0, footer_h_ = 0;  // last frame's: the step's words, the buttons below them

@@ -129,6 +129,12 @@ std::vector<Action> build_table() {
         [](ActionContext& c) { c.host.copy_code(); };
     f1(add(row(Key::ExportCode, "Export C file...", {key('e', kCtrl)}, {{"Export", 20}})), "copy the code / export a .c file")
         .run = [](ActionContext& c) { c.host.open_dialog(FileDialog::Export); };
+    {
+        // The web page's: an address that opens this state and lesson step (app/web/lesson_site.h).
+        Action& a = add(row(Key::CopyLink, "Copy link", {}, {{"Export", 30, true}}));
+        a.enabled = [](const ActionContext& c) { return static_cast<bool>(c.host.copy_link); };
+        a.run = [](ActionContext& c) { c.host.copy_link(); };
+    }
 
     // ---- Page (in tutor_pages' order) ----
     for (const Action& a : {page_row(Key::M, Page::Material, {key('m')}, 10, kLightMaterial),
@@ -238,6 +244,14 @@ std::vector<Action> build_table() {
         Action& a = add(row(Key::LessonReset, "Reset step", {}, {{"Lesson", 60}}));
         a.enabled = lesson_open;
         a.run = [](ActionContext& c) { c.lesson.reset_step(); };
+    }
+    {
+        Action& a = add(row(Key::LessonResetProgress, "Reset progress", {}, {{"Lesson", 65}}));
+        a.enabled = lesson_open;
+        a.run = [](ActionContext& c) {  // the panel asks first
+            c.lesson.panel_open = true;
+            c.lesson.ask_reset_progress();
+        };
     }
     {
         Action& a = add(row(Key::LessonCheck, "Check", {}, {{"Lesson", 70}}));

@@ -59,6 +59,7 @@ enum class Key {
     // Menu items without a key.
     SaveSessionAs, OpenObj, Quit, ResetWorldView, Normalize,
     OpenLesson, LessonPanelToggle, LessonReset, LessonCheck, LessonSaveAnswers, LessonClose,
+    LessonResetProgress, CopyLink,
     MenuBar,        // F10 (or Alt alone): the menu bar from the keyboard
     // The command window's keyboard focus (ui/command_window.h).
     FocusNext, FocusPrev, StepUp, StepDown, StepUpFine, StepDownFine, StepUpTen, StepDownTen,
@@ -95,6 +96,7 @@ struct ActionHost {
     std::function<void()> reset_page, reset_all;
     std::function<void(bool redo)> undo;
     std::function<void()> copy_code;
+    std::function<void()> copy_link;     // the web page's address of this state; unset on the desktop
     std::function<void(FileDialog)> open_dialog;
     std::function<void()> ask_file_to_open, ask_obj_to_open;
     std::function<void()> save_session;  // where it was saved last, or ask the first time
