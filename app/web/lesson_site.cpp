@@ -42,11 +42,11 @@ EM_JS(void, js_site_fetch, (const char* path_c, int max), {
             const url = new URL(path, location.href);
             const folder = new URL('.', location.href);
             if (url.origin !== location.origin || !url.pathname.startsWith(folder.pathname))
-                throw new Error('not a file under the page\'s folder');
+                throw new Error("not a file under the page's folder");
             // same-origin: a redirect to another site fails too.
             const r = await fetch(url, {mode: 'same-origin', credentials: 'same-origin', cache: 'no-cache'});
             status = r.status;
-            if (!r.ok) throw new Error('HTTP ' + r.status + (r.status === 404 ? ' (not on this site)' : ''));
+            if (!r.ok) throw new Error('HTTP ' + r.status + (r.status === 404 ? ' (not on this site)' : ""));
             const too_big = () => new Error('larger than ' + max + ' bytes; legal: at most ' + max);
             if (Number(r.headers.get('Content-Length') || 0) > max) throw too_big();
             const reader = r.body.getReader();
@@ -74,7 +74,7 @@ EM_JS(void, js_site_fetch, (const char* path_c, int max), {
             } catch (e) {
                 throw new Error('not UTF-8 text');
             }
-            call(status, text, '');
+            call(status, text, "");
         } catch (e) {
             call(status, null, String(e && e.message || e));
         }
@@ -87,7 +87,7 @@ EM_JS(bool, js_site_read_link, (int max), {
     const q = new URLSearchParams(location.hash.slice(1));
     if (!q.has('s')) return false;
     const s = q.get('s');
-    const step = q.get('step') || '';
+    const step = q.get('step') || "";
     const call = (text, error) => {
         const str = (v) => {
             if (v === null) return 0;
@@ -104,7 +104,7 @@ EM_JS(bool, js_site_read_link, (int max), {
     };
     (async () => {
         try {
-            if (!/^[A-Za-z0-9_-]*$/.test(s)) throw new Error('its state is not base64url; legal: A-Z, a-z, 0-9, - and _');
+            if (/[^A-Za-z0-9_-]/.test(s)) throw new Error('its state is not base64url; legal: A-Z, a-z, 0-9, - and _');
             if (s.length > max) throw new Error('its state is ' + s.length + ' characters; legal: at most ' + max);
             let b = s.replace(/-/g, '+').replace(/_/g, '/');
             while (b.length % 4) b += '=';
@@ -147,7 +147,7 @@ EM_JS(bool, js_site_read_link, (int max), {
             } catch (e) {
                 throw new Error('its state is not UTF-8 text');
             }
-            call(text, '');
+            call(text, "");
         } catch (e) {
             call(null, String(e && e.message || e));
         }
@@ -157,7 +157,7 @@ EM_JS(bool, js_site_read_link, (int max), {
 
 // The address without its link: a reload opens the lesson's kept progress, not the link again.
 EM_JS(void, js_site_drop_link, (), {
-    if (location.hash) history.replaceState(history.state, '', location.pathname + location.search);
+    if (location.hash) history.replaceState(history.state, "", location.pathname + location.search);
 });
 
 // An address of this page that opens STATE (JSON) on LESSON's STEP ("" for none), put on the
@@ -175,11 +175,12 @@ EM_JS(void, js_site_copy_link, (const char* lesson_c, const char* step_c, const 
     (async () => {
         const packed = new Uint8Array(await new Response(
             new Blob([state]).stream().pipeThrough(new CompressionStream('deflate-raw'))).arrayBuffer());
-        let bin = '';
+        let bin = "";
         for (let i = 0; i < packed.length; i += 0x8000) bin += String.fromCharCode.apply(null, packed.subarray(i, i + 0x8000));
-        const s = btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
-        const query = lesson ? '?lesson=' + encodeURIComponent(lesson).replace(/%2F/g, '/') : '';
-        const url = location.origin + location.pathname + query + '#s=' + s + (step ? '&step=' + step : '');
+        // (No regular expression with a slash in it: the C preprocessor would see a comment.)
+        const s = btoa(bin).split('+').join('-').split('/').join('_').split('=')[0];
+        const query = lesson ? '?lesson=' + encodeURIComponent(lesson).replace(/%2F/g, '/') : "";
+        const url = location.origin + location.pathname + query + '#s=' + s + (step ? '&step=' + step : "");
         try {
             if (!navigator.clipboard) throw new Error('no clipboard');
             await navigator.clipboard.writeText(url);
@@ -234,7 +235,7 @@ EM_JS(char*, js_site_store, (const char* key, const char* text), {
         localStorage.setItem(UTF8ToString(key), UTF8ToString(text));
         return 0;
     } catch (e) {
-        const m = String(e && e.name || e) + (e && e.message ? ': ' + e.message : '');
+        const m = String(e && e.name || e) + (e && e.message ? ': ' + e.message : "");
         const n = lengthBytesUTF8(m) + 1;
         const p = _malloc(n);
         stringToUTF8(m, p, n);
@@ -279,6 +280,8 @@ void LessonSite::take_session(std::optional<Session>& session) {
     if (!session || !session->lesson) return;
     const auto& names = builtin_lesson_names();
     if (std::find(names.begin(), names.end(), session->lesson->lesson) != names.end()) return;
+    // A file opened from the student's own disk (Open lesson...) is no file of the site's.
+    if (!site_lesson_path(session->lesson->lesson).refusal.empty()) return;
     session_lesson_ = session->lesson->lesson;
     session->lesson.reset();
 }
@@ -364,7 +367,7 @@ void LessonSite::finish() {
             ses.scenes[static_cast<size_t>(s->tutor)] = *s;
             ses.active = s->tutor;
             host_.apply_session(ses, "open a link");
-            note_ = "Opened the link's state into " + tutor_name(s->tutor) + " (Ctrl+Z: undo)";
+            note_ = std::string("Opened the link's state into ") + tutor_name(s->tutor) + " (Ctrl+Z: undo)";
         }
     }
     if (link_ || link_failed_) js_site_drop_link();
