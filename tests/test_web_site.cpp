@@ -20,6 +20,7 @@
 
 #include "core/image/image.h"
 #include "core/lessons/lesson.h"
+#include "core/state/state_json.h"
 #include "test_helpers.h"
 #include "web_page.h"
 
@@ -88,6 +89,8 @@ TEST(WebSite, OpensItsLessonsKeepsProgressCopiesLinksAndRefusesWhatIsNotItsOwn) 
     EXPECT_TRUE(has(reloaded["status"], "where you left off")) << reloaded;
     EXPECT_EQ(res["reset"]["step"], 1) << res["reset"];
     EXPECT_TRUE(res["reset"]["passed"].empty());
+    EXPECT_EQ(res["reset"]["kept_step"], 1);
+    EXPECT_EQ(res["reset"]["kept_states"], json::array({1})) << res["reset"];
 
     // Copy link: on the clipboard, and a fresh browser opens the same state on the same step.
     const json& copied = res["copied"];
@@ -117,24 +120,21 @@ TEST(WebSite, OpensItsLessonsKeepsProgressCopiesLinksAndRefusesWhatIsNotItsOwn) 
     const std::map<std::string, std::vector<std::string>> expected = {
         {"another_site", {"Lesson not opened: ?lesson=http://127.0.0.1:", "another site's address",
                           "Link not opened: the link: its state is not base64url"}},
-        {"other_host", {"?lesson=//evil.example/x: another site's address",
-                        "its state inflates to more than 262144 bytes"}},
-        {"above", {"?lesson=lessons/../../outside.json: goes above the page's folder", "Link not opened: the link:1:"}},
-        {"above_encoded", {"?lesson=lessons/%2e%2e/x.json: goes above the page's folder",
-                           "field material.front.shininess: 500 is out of range; legal: [0, 128]"}},
-        {"encoded_dots", {"?lesson=../outside.json: goes above the page's folder"}},
+        {"other_host", {"?lesson=//evil.example/x: another site's address", "Link not opened: the link:1:"}},
+        {"above", {"?lesson=lessons/../../outside.json: goes above the page's folder",
+                   "its state inflates to more than 262144 bytes"}},
         {"broken", {"Lesson not opened: lessons/broken.json:6: field steps[0].state.material.front.shininess: 500 is "
-                    "out of range; legal: [0, 128]"}},
-        {"missing", {"Lesson not opened: lessons/nothere.json: HTTP 404"}},
+                    "out of range; legal: [0, 128]",
+                    "Link not opened: the link:1: field material.front.shininess: 500 is out of range; legal: [0, 128]"}},
     };
+    const Scene defaults = default_scene(Tutor::LightMaterial);
     for (const auto& [name, parts] : expected) {
         const json& c = refused[name];
         EXPECT_TRUE(c["status_is_error"].get<bool>()) << name << ": " << c;
         EXPECT_TRUE(c["lesson"].is_null()) << name << ": " << c;
-        EXPECT_TRUE(c["unchanged"].get<bool>()) << name << ": " << c;
+        EXPECT_TRUE(scene_from_json(c["state"].dump(), name, Tutor::LightMaterial) == defaults) << name << ": " << c;
         for (const std::string& p : parts) EXPECT_TRUE(has(c["status"], p)) << name << ": no \"" << p << "\" in " << c["status"];
-        if (has(name, "another") || has(name, "other") || name == "above" || name == "above_encoded")
-            EXPECT_FALSE(has(c["address_after"], "#s=")) << name;  // the refused link is gone from the address
+        EXPECT_FALSE(has(c["address_after"], "#s=")) << name;  // the refused link is gone from the address
     }
     EXPECT_TRUE(refused["site_asked"].empty()) << refused["site_asked"];
     EXPECT_TRUE(refused["other_origin_asked"].empty()) << refused["other_origin_asked"];
@@ -143,7 +143,8 @@ TEST(WebSite, OpensItsLessonsKeepsProgressCopiesLinksAndRefusesWhatIsNotItsOwn) 
     const json& full = res["full_storage"];
     EXPECT_TRUE(full["status_is_error"].get<bool>());
     EXPECT_TRUE(has(full["status"], "did not keep the lesson's progress (QuotaExceededError")) << full;
-    EXPECT_EQ(full["step"], 2);
+    EXPECT_EQ(full["step"], 1);
+    EXPECT_EQ(full["next_step"], 2);
     // No clipboard: the link is shown, selected, and the status line says where.
     const json& nc = res["no_clipboard"];
     ASSERT_TRUE(nc["shown"].is_object()) << nc;

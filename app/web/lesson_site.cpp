@@ -37,6 +37,7 @@ EM_JS(void, js_site_fetch, (const char* path_c, int max), {
         _free(e);
     };
     (async () => {
+        await null;  // the answer always comes after the caller has returned
         let status = 0;
         try {
             const url = new URL(path, location.href);
@@ -103,6 +104,7 @@ EM_JS(bool, js_site_read_link, (int max), {
         _free(st);
     };
     (async () => {
+        await null;  // the answer always comes after the caller has returned
         try {
             if (/[^A-Za-z0-9_-]/.test(s)) throw new Error('its state is not base64url; legal: A-Z, a-z, 0-9, - and _');
             if (s.length > max) throw new Error('its state is ' + s.length + ' characters; legal: at most ' + max);
@@ -357,9 +359,7 @@ bool LessonSite::link_step(int steps, int& step) {
 
 void LessonSite::finish() {
     if (lesson_pending_ || link_pending_) return;
-    if (fetched_) {
-        open_lesson(*fetched_);
-    } else if (link_) {
+    if (!(fetched_ && open_lesson(*fetched_)) && link_) {
         // A state alone: it opens into the tutor it names, as an opened state file does.
         Session ses = host_.session();
         if (std::optional<Scene> s = link_scene(ses.active)) {
@@ -389,7 +389,7 @@ void LessonSite::say() {
     host_.redraw();
 }
 
-void LessonSite::open_lesson(const Fetched& f) {
+bool LessonSite::open_lesson(const Fetched& f) {
     const std::string& source = f.source;
     Lesson lesson;
     try {
@@ -403,7 +403,7 @@ void LessonSite::open_lesson(const Fetched& f) {
         }
     } catch (const std::exception& e) {
         errors_.push_back(std::string("Lesson not opened: ") + e.what());
-        return;
+        return false;
     }
     const int n = static_cast<int>(lesson.steps.size());
     std::optional<LessonProgress> kept = fresh_ ? std::nullopt : stored_progress(source, lesson.title);
@@ -422,10 +422,11 @@ void LessonSite::open_lesson(const Fetched& f) {
         }
     }
     ui::LessonPanel& panel = host_.lessons();
-    if (!panel.restore(p)) return;  // the panel said why
+    if (!panel.restore(p)) return false;  // the panel said why
     panel.panel_open = true;
     note_ = "Opened " + source + ": " + lesson.title + ", step " + std::to_string(panel.step()) + " of " +
             std::to_string(n) + " (" + how + ")";
+    return true;
 }
 
 std::optional<LessonProgress> LessonSite::stored_progress(const std::string& source, const std::string& title) {

@@ -70,7 +70,7 @@ private:
     };
     void finish();  // the lesson and the link both known: open them
     void say();     // what happened, in the status line: the errors, else the note
-    void open_lesson(const Fetched& f);
+    bool open_lesson(const Fetched& f);  // false: it did not open (errors_ says why)
     std::optional<LessonProgress> stored_progress(const std::string& source, const std::string& title);
     std::optional<Scene> link_scene(Tutor fallback);
     bool link_step(int steps, int& step);

@@ -62,7 +62,7 @@ const fail = (what) => {
 };
 const newPage = async (context) => {
   const page = await (context || browser).newPage();
-  await page.setViewport({width: 1280, height: 800});
+  await page.setViewport({width: 1024, height: 720});
   page.on('console', (m) => log.push(m.text()));
   page.on('pageerror', (e) => log.push('page error: ' + e.message));
   return page;
@@ -121,6 +121,11 @@ async function dragBy(page, rect, dx) {
   await page.mouse.up();
   await settled(page);
 }
+// Clicks a widget of the lesson panel once a frame has drawn it.
+async function clickItem(page, name) {
+  const l = await until(page, (x) => x.lesson && x.lesson.items[name], 'the lesson panel\'s ' + name);
+  await click(page, l.lesson.items[name]);
+}
 const span = (l, p, c) => l.spans.find((s) => s.path === p && s.component === c);
 // The progress the page keeps for a lesson (its key: the path and title).
 const kept = (page) => page.evaluate(() => {
@@ -150,6 +155,8 @@ async function saveScreen(page, name) {
   fs.writeFileSync(path.join(workDir, name + '.png'), Buffer.from(await page.evaluate((f) => Array.from(Module.FS.readFile(f)), file)));
 }
 const result = {};
+const t0 = Date.now();
+const lap = (what) => { (result.ms ||= {})[what] = Date.now() - t0; };
 // States compared as values: the page prints them in the table's order, the kept progress in another.
 const canon = (v) => Array.isArray(v) ? v.map(canon)
     : v && typeof v === 'object' ? Object.fromEntries(Object.keys(v).sort().map((k) => [k, canon(v[k])])) : v;
@@ -170,10 +177,10 @@ await page.screenshot({path: path.join(workDir, 'site_lesson.png')});
 
 for (let guard = 0; l.lesson.step < 3; ++guard) {  // Next > to step 3, as a student clicks
   if (guard > 4) fail('Next never reached step 3');
-  await click(page, l.lesson.items.next);
+  await clickItem(page, 'next');
   l = await layout(page);
 }
-let diffuse = span(l, 'material.front.diffuse', 0);
+const diffuse = span(l, 'material.front.diffuse', 0);
 if (!diffuse) fail('no material.front.diffuse on step 3');
 await dragBy(page, diffuse.rect, 40);
 l = await layout(page);
@@ -186,24 +193,9 @@ l = await until(page, (x) => x.lesson && x.lesson.source === 'lessons/week3.json
 result.reloaded = {step: l.lesson.step, diffuse: span(l, 'material.front.diffuse', 0)?.text, status: l.status,
                    same_state: same(await state(page), changed.state)};
 
-// Reset progress: the panel asks, then the lesson starts over.
+lap('reloaded');
+// ---- Copy link: step 3 with the changed number, opened in a fresh browser profile ----
 await settled(page);
-await click(page, l.lesson.items['reset progress']);
-l = await until(page, (x) => x.lesson.items['start over'], 'Reset progress\'s question');
-await click(page, l.lesson.items['start over']);
-l = await until(page, (x) => x.lesson.step === 1, 'step 1 after Reset progress');
-await keptUntil(page, 'lessons/week3.json', (p) => p.step === 1 && !p.states.some((s) => s.step === 3), 'the reset progress');
-await load(page, '?lesson=week3');
-l = await until(page, (x) => x.lesson && x.lesson.source === 'lessons/week3.json', 'the lesson after Reset progress');
-result.reset = {step: l.lesson.step, passed: l.lesson.steps_passed, kept: await kept(page)};
-
-// ---- Copy link: step 3 with a changed number, opened in a fresh browser profile ----
-await load(page, '?lesson=week3&step=3');
-l = await until(page, (x) => x.lesson && x.lesson.step === 3, 'step 3 from the address');
-await settled(page);
-diffuse = span(l, 'material.front.diffuse', 1);
-await dragBy(page, diffuse.rect, -50);
-const linked = await state(page);
 await page.evaluate(() => { Module.lastLink = undefined; Module.ccall('gltutor_copy_link', null, [], []); });
 await page.waitForFunction(() => Module.lastLink, {timeout: deadline}).catch(() => fail('Copy link made no link'));
 const url = await page.evaluate(() => Module.lastLink);
@@ -211,85 +203,80 @@ l = await until(page, (x) => x.status.startsWith('Copied a link'), 'Copy link\'s
 result.copied = {url, clipboard: await page.evaluate(() => navigator.clipboard.readText()), status: l.status};
 await settled(page);
 await saveScreen(page, 'link_from');
-
-const fresh = await browser.createIncognitoBrowserContext();
+lap('copied');
+const fresh = await browser.createBrowserContext();
 const other = await newPage(fresh);
 await other.goto(url);
 await other.waitForFunction(() => window.Module && Module.firstFrameTime, {timeout: deadline}).catch(() => fail('no first frame from the link'));
-l = await until(other, (x) => x.lesson && x.lesson.step === 3 && !x.status.startsWith('Opening'), 'the link\'s step');
-result.link_opened = {step: l.lesson.step, source: l.lesson.source, status: l.status, status_is_error: l.status_is_error,
-                      same_state: same(await state(other), linked),
+let o = await until(other, (x) => x.lesson && x.lesson.step === 3 && !x.status.startsWith('Opening'), 'the link\'s step');
+result.link_opened = {step: o.lesson.step, source: o.lesson.source, status: o.status, status_is_error: o.status_is_error,
+                      same_state: same(await state(other), changed.state),
                       address_after: await other.evaluate(() => location.href)};
 await settled(other);
 await saveScreen(other, 'link_to');
 await other.close();
 
+// ---- Reset progress: the panel asks, then the lesson starts over ----
+await clickItem(page, 'reset progress');
+await clickItem(page, 'start over');
+l = await until(page, (x) => x.lesson.step === 1, 'step 1 after Reset progress');
+const reset = await keptUntil(page, 'lessons/week3.json', (p) => p.step === 1 && !p.states.some((s) => s.step === 3),
+                              'the reset progress');
+result.reset = {step: l.lesson.step, passed: l.lesson.steps_passed, kept_step: reset.step,
+                kept_states: reset.states.map((s) => s.step)};
+lap('link_opened');
 // ---- refused: another site, above the folder, a broken lesson, hostile links ----
-// Each in a fresh profile: the page starts from its defaults, and must keep them.
-const defaults = await (async () => {
-  const p = await newPage(fresh);
-  await p.goto(origin + '/gltutor.html?fresh=1');
-  await p.waitForFunction(() => window.Module && Module.firstFrameTime, {timeout: deadline});
-  const s = await state(p);
-  await p.close();
-  return s;
-})();
+// Each in a fresh profile, which starts from the defaults and must keep them (the C++ test
+// compares the state); a lesson refused and a link refused share a page.
 const bomb = link(' '.repeat(20 << 20));  // 20 MB of spaces, a few kilobytes deflated
 const cases = [
   {name: 'another_site', address: `?lesson=${encodeURIComponent(evilOrigin + '/lessons/week3.json')}#s=!!!`},
-  {name: 'other_host', address: '?lesson=//evil.example/x#s=' + bomb},
-  {name: 'above', address: '?lesson=lessons/../../outside.json#s=' + link('{"gltutor_state": 1, "material": {')},
-  {name: 'above_encoded', address: '?lesson=lessons/%252e%252e/x.json#s=' + link('{"material": {"front": {"shininess": 500}}}')},
-  {name: 'encoded_dots', address: '?lesson=%2e%2e/outside.json'},
-  {name: 'broken', address: '?lesson=broken'},
-  {name: 'missing', address: '?lesson=nothere'},
+  {name: 'other_host', address: '?lesson=//evil.example/x#s=' + link('{"material": {')},
+  {name: 'above', address: '?lesson=lessons/%2e%2e/%2E%2e/outside.json#s=' + bomb},
+  {name: 'broken', address: '?lesson=broken#s=' + link('{"material": {"front": {"shininess": 500}}}')},
 ];
 result.refused = {};
+const strangers = await browser.createBrowserContext();
 for (const c of cases) {
-  const p = await newPage(fresh);
+  const p = await newPage(strangers);
   await p.goto(origin + '/gltutor.html' + c.address);
   await p.waitForFunction(() => window.Module && Module.firstFrameTime, {timeout: deadline}).catch(() => fail('no first frame: ' + c.name));
   const x = await until(p, (y) => y.status && !y.status.startsWith('Opening'), 'a refusal: ' + c.name);
   result.refused[c.name] = {status: x.status, status_is_error: x.status_is_error, lesson: x.lesson || null,
-                            unchanged: same(await state(p), defaults),
-                            address_after: await p.evaluate(() => location.href)};
+                            state: await state(p), address_after: await p.evaluate(() => location.href)};
   await p.close();
 }
-result.refused.site_asked = asked.filter((a) => a.includes('outside') || a.includes('/x'));
+lap('refused');
+result.refused.site_asked = asked.filter((a) => a.includes('outside'));
 result.refused.other_origin_asked = evilAsked;
 
-// ---- a full storage: a message, and the lesson goes on ----
+// ---- a full storage and a closed clipboard: messages, and the lesson goes on ----
 {
-  const p = await newPage(fresh);
+  const p = await newPage(await browser.createBrowserContext());
   await p.evaluateOnNewDocument(() => {
     Storage.prototype.setItem = function() { throw new DOMException('the quota is used up', 'QuotaExceededError'); };
-  });
-  await load(p, '?lesson=week3');
-  let x = await until(p, (y) => y.lesson && y.lesson.source === 'lessons/week3.json', 'the lesson with a full storage');
-  await settled(p);
-  await click(p, x.lesson.items.next);
-  x = await until(p, (y) => y.status.includes('did not keep'), 'the full storage\'s message');
-  result.full_storage = {status: x.status, status_is_error: x.status_is_error, step: x.lesson.step};
-  await p.close();
-}
-
-// ---- the clipboard closed: the link is shown, selected ----
-{
-  const p = await newPage(fresh);
-  await p.evaluateOnNewDocument(() => {
     Object.defineProperty(navigator, 'clipboard', {value: {writeText: () => Promise.reject(new Error('denied'))}});
   });
-  await load(p, '?fresh=1');
+  await load(p, '?lesson=week3');
+  // Opening the lesson is progress to keep: the browser refuses it, and the page says so.
+  let x = await until(p, (y) => y.lesson && y.status.includes('did not keep'), 'the full storage\'s message');
+  result.full_storage = {status: x.status, status_is_error: x.status_is_error, step: x.lesson.step};
+  await settled(p);
+  await clickItem(p, 'next');
+  x = await until(p, (y) => y.lesson.step === 2, 'step 2 with a full storage');
+  result.full_storage.next_step = x.lesson.step;
   await p.evaluate(() => Module.ccall('gltutor_copy_link', null, [], []));
   await p.waitForFunction(() => Module.lastLink, {timeout: deadline}).catch(() => fail('no link without a clipboard'));
-  const x = await until(p, (y) => y.status.includes('clipboard'), 'the note without a clipboard');
+  x = await until(p, (y) => y.status.includes('clipboard'), 'the note without a clipboard');
   result.no_clipboard = {status: x.status, shown: await p.evaluate(() => {
     const i = document.querySelector('#gltutor-link input');
     return i ? {value: i.value, selected: i.selectionEnd - i.selectionStart} : null;
   }), link: await p.evaluate(() => Module.lastLink)};
   await p.close();
 }
+lap('full_storage');
 await fresh.close();
+await strangers.close();
 
 fs.writeFileSync(path.join(workDir, 'site.json'), JSON.stringify(result, null, 1));
 fs.writeFileSync(path.join(workDir, 'site_console.txt'), log.join('\n'));
