@@ -301,6 +301,35 @@ TEST(LessonPanel, ProgressSurvivesASession) {
     std::filesystem::remove(lesson_path);
 }
 
+TEST(LessonPanel, ResetProgressAsksThenStartsTheLessonOver) {
+    UiHarness ui(1280, 800, lesson_options(2));
+    set_diffuse(ui, 0.9f, 0.5f, 0.1f);
+    ui::PanelContext pc = ui.app().panel_context();
+    panel(ui).check(pc);
+    ASSERT_TRUE(panel(ui).passed(2));
+    panel(ui).next();
+    ui.frames(2);
+    ui.click(UiHarness::centre(item(ui, "reset progress")));
+    ui.frames(2);
+    EXPECT_TRUE(panel(ui).asking_reset_progress());
+    EXPECT_EQ(panel(ui).step(), 3);  // asked, not yet done
+    ui.click(UiHarness::centre(item(ui, "keep")));
+    ui.frames(2);
+    EXPECT_FALSE(panel(ui).asking_reset_progress());
+    EXPECT_TRUE(panel(ui).passed(2));
+    ui.click(UiHarness::centre(item(ui, "reset progress")));
+    ui.frames(2);
+    ui.click(UiHarness::centre(item(ui, "start over")));
+    ui.frames(2);
+    EXPECT_EQ(panel(ui).step(), 1);
+    EXPECT_TRUE(panel(ui).passed_steps().empty());
+    panel(ui).next();
+    ui.frames(2);
+    EXPECT_FLOAT_EQ(ui.scene().front.diffuse[2], 0.9f);  // step 2 from its start again
+    ASSERT_TRUE(panel(ui).progress());
+    EXPECT_EQ(panel(ui).progress()->states.count(3), 0u);  // step 3's state went with the rest
+}
+
 TEST(LessonPanel, SaveAnswersReadsBack) {
     const std::string path = std::string(GLTUTOR_BINARY_DIR) + "/lesson-answers-test.json";
     UiHarness ui(1280, 800, lesson_options(2));
