@@ -1,5 +1,5 @@
 // web_page.h: where the page's tests find the built page (scripts/web.sh's build-web/, or
-// GLTUTOR_WEB_DIR) and why they cannot run here (tests/test_web.cpp, tests/test_web_a11y.cpp).
+// GLTUTOR_WEB_DIR) and why they cannot run here (test_web.cpp, test_web_a11y.cpp, test_web_site.cpp).
 #pragma once
 
 #include <cstdlib>
