@@ -166,6 +166,10 @@ if(GLTUTOR_WEB_PAGE_DIR)
   set(GLTUTOR_WEB_PAGE_FILES gltutor.html gltutor.js gltutor.wasm gltutor.data)
   list(TRANSFORM GLTUTOR_WEB_PAGE_FILES PREPEND ${GLTUTOR_WEB_PAGE_DIR}/)
   install(FILES ${GLTUTOR_WEB_PAGE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/gltutor/web)
+  # The lessons a course site serves beside the page (scripts/package.sh writes lecture11's).
+  if(EXISTS ${GLTUTOR_WEB_PAGE_DIR}/lessons)
+    install(DIRECTORY ${GLTUTOR_WEB_PAGE_DIR}/lessons DESTINATION ${CMAKE_INSTALL_DATADIR}/gltutor/web)
+  endif()
 endif()
 
 set(CPACK_GENERATOR DEB)

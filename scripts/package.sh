@@ -21,6 +21,8 @@ cp build-web/gltutor.{html,js,wasm,data} "build/$web/"
 mkdir -p "build/$web/lessons"
 build/gltutor lesson show lecture11 --format source >"build/$web/lessons/lecture11.json"
 tar -C build --owner=0 --group=0 -czf "build/$web.tar.gz" "$web"
+# The package's share/gltutor/web gets the same lessons/ (CMakeLists.txt installs it when present).
+rm -rf build-web/lessons && cp -r "build/$web/lessons" build-web/lessons
 rm -rf "build/$web"
 cmake -S . -B build -DGLTUTOR_WEB_PAGE_DIR="$root/build-web" >/dev/null
 cd build

@@ -23,6 +23,7 @@
 #include "core/image/image.h"
 #include "core/lessons/answers.h"
 #include "core/lessons/lesson.h"
+#include "core/lessons/score.h"
 #include "core/render/offscreen.h"
 #include "core/render/render.h"
 #include "core/shader/shader_starts.h"
@@ -123,6 +124,11 @@ std::vector<Named> web_scenes() {
         out.push_back({"soccerball_own_materials", s});
         s.model.name = "al";
         out.push_back({"al", s});
+        // Term isolation with the files' own materials (test_term_isolation_mtl.cpp holds
+        // render to "the terms alone add up to the whole"; here the page is held to render).
+        out.push_back({"al_diffuse_alone", term_alone(s, Term::Diffuse)});
+        s.model.name = "soccerball";
+        out.push_back({"soccerball_specular_alone", term_alone(s, Term::Specular)});
     }
     {
         Scene s = default_scene(Tutor::LightMaterial);
