@@ -397,6 +397,9 @@ ui::AppOptions options_from_page(int argc, char** argv) {
         }
     }
     ao.skip_unchanged_frames = true;
+    // Built without pthreads: a model or lesson file is read on this thread, in the frame after
+    // the one that drew its progress bar (ui/shell/background_loads.h).
+    ao.loads = JobMode::Deferred;
     ao.file_written = [](const std::string& path) {
         if (!page().quiet_saves.erase(path)) js_download(path.c_str());
     };

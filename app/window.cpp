@@ -15,7 +15,11 @@
 //
 // Nothing lost: the session is saved a second after each change (core/state/autosave.h) into
 // a file this window alone owns (core/state/session_store.h), and again when the loop ends,
-// which SIGTERM, SIGINT and SIGHUP make it do (app/window_signals.h).
+// which SIGTERM, SIGINT and SIGHUP make it do (app/window_signals.h). The file is written by
+// a worker thread (core/state/session_writer.h); the end waits for it.
+//
+// Never frozen: model and lesson files are read on a worker (ui/shell/background_loads.h)
+// while the loop keeps drawing, the progress bar over the screen view.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -223,6 +227,10 @@ int run_window(const WindowOptions& opt) {
     glfwSetWindowPosCallback(win, on_moved);
     glfwGetFramebufferSize(win, &ws.fb_w, &ws.fb_h);
     ao.skip_unchanged_frames = true;
+    // Model and lesson files are read off this thread (ui/shell/background_loads.h); a load
+    // that ends wakes the event wait.
+    ao.loads = JobMode::Thread;
+    ao.wake = [] { glfwPostEmptyEvent(); };
 
     int status = 0;
     {
@@ -231,7 +239,9 @@ int run_window(const WindowOptions& opt) {
         // The session is written shortly after each change (core/state/autosave.h), so a crash
         // or a kill loses at most the last second or so.
         std::optional<Autosave> autosave;
-        if (store && store->owns()) autosave.emplace(*store, app.session());
+        // Written by a worker thread (core/state/session_writer.h): the UI thread only
+        // serialises it; a failed write wakes the loop to say so.
+        if (store && store->owns()) autosave.emplace(*store, app.session(), Autosave::Background{[] { glfwPostEmptyEvent(); }});
         // A stop signal closes the window as its close button does.
         const auto should_close = [&] {
             if (stop->received()) glfwSetWindowShouldClose(win, GLFW_TRUE);
@@ -255,6 +265,9 @@ int run_window(const WindowOptions& opt) {
                         glfwWaitEvents();
                     quiet = 0;
                     if (should_close()) break;
+                    // A worker's news (a failed session write) is told even if no frame follows.
+                    if (autosave)
+                        if (const auto failed = autosave->save_if_due(glfwGetTime())) app.set_status(*failed);
                 }
                 // Paced to the display: no build sooner than one refresh after the last. Input
                 // meanwhile is taken at once (ImGui sees its latest state); nothing spins.
@@ -280,7 +293,8 @@ int run_window(const WindowOptions& opt) {
                 if (opt.screenshot) app.invalidate();  // a picture of N frames draws all N
                 const bool drew = app.frame(fb_w, fb_h);
                 quiet = drew ? 0 : quiet + 1;
-                if (drew) ++frames;
+                // A picture of N frames is of N frames with its models loaded.
+                if (drew && !(opt.screenshot && app.loads().busy())) ++frames;
                 if (autosave) {
                     autosave->observe(app.session(), glfwGetTime());
                     if (const auto failed = autosave->save_if_due(glfwGetTime())) app.set_status(*failed);

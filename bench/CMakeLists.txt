@@ -23,3 +23,11 @@ if(TARGET gltutor_ui)
   add_executable(gltutor_shader_bench shader_bench.cpp)
   target_link_libraries(gltutor_shader_bench PRIVATE gltutor_ui PkgConfig::IMGUI PkgConfig::OSMESA)
 endif()
+
+# The window while a 4-million-triangle OBJ loads on a worker, against idle; the autosave's
+# cost to the UI thread, on it and on the session writer's worker.
+if(TARGET gltutor_ui)
+  add_executable(gltutor_load_bench load_bench.cpp)
+  target_include_directories(gltutor_load_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(gltutor_load_bench PRIVATE gltutor_ui PkgConfig::IMGUI PkgConfig::OSMESA)
+endif()

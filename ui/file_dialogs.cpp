@@ -237,7 +237,7 @@ void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
 }
 
 std::string FileDialogs::dialog_name() const {
-    if (kind_ == FileDialog::None) return "";
+    if (kind_ == FileDialog::None) return obj_shown_ ? "Open OBJ" : "";
     const std::string t = dialog_title(kind_);
     return t.substr(0, t.find("###"));
 }
@@ -329,7 +329,7 @@ void FileDialogs::file_dialog(TutorApp& app) {
             break;
         case FileDialog::ScreenPng:
         case FileDialog::WindowPng: save_png(app, path, kind == FileDialog::WindowPng); break;
-        case FileDialog::OpenLesson: ok = app.lesson_panel().open_named(path); break;
+        case FileDialog::OpenLesson: ok = app.open_lesson_file(path); break;
         case FileDialog::SaveAnswers: ok = app.lesson_panel().save_answers(path); break;
         default: break;
         }
@@ -354,7 +354,9 @@ void FileDialogs::obj_dialog(TutorApp& app) {
         open_obj_ = false;
     }
     ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36, 0), ImGuiCond_Appearing);
+    obj_shown_ = false;
     if (ImGui::BeginPopupModal("Open OBJ", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+        obj_shown_ = true;
         ImGui::TextUnformatted("A Wavefront .obj file (or drop one on the window):");
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
         ImGui::SetNextItemWidth(-1);
@@ -367,7 +369,9 @@ void FileDialogs::obj_dialog(TutorApp& app) {
         }
         if (ImGui::Button("Open") || enter) {
             app.open_model(obj_path_);
-            if (app.status().empty() || app.active().scene().model.name == obj_path_) ImGui::CloseCurrentPopup();
+            // Closed when it is loading (its progress bar takes over), loaded, or named a model in use.
+            if (app.loads().busy() || app.status().empty() || app.active().scene().model.name == obj_path_)
+                ImGui::CloseCurrentPopup();
         }
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))

@@ -71,6 +71,7 @@ class FileDialogs {
     };
     std::optional<PendingPng> pending_png_;
     bool open_obj_ = false;  // the OBJ dialog is to open
+    bool obj_shown_ = false; // it was drawn this frame
     char obj_path_[1024] = {};
 };
 

@@ -27,6 +27,16 @@ std::string layout_json(const TutorApp& app) {
     j["partial_frames"] = counters.partial_frames;
     j["view_parts"] = counters.view_parts;
     j["dragging"] = app.command_window().dragging();
+    // The model or lesson file being read off the UI thread (ui/shell/background_loads.h):
+    // null when none; else its name, its progress and the progress bar's Cancel button.
+    if (const BackgroundLoads& loads = app.loads(); loads.busy())
+        j["loading"] = {{"what", loads.what()},
+                        {"fraction", loads.fraction()},
+                        {"overlay", rect_json(app.progress_overlay().rect())},
+                        {"cancel", rect_json(app.progress_overlay().cancel_rect())}};
+    else
+        j["loading"] = nullptr;
+    j["model"] = app.active().scene().model.name;
     j["tutor"] = tutor_name(app.tutor());
     const TutorState& ts = app.active();
     j["page"] = page_title(ts.page);

@@ -28,7 +28,7 @@ std::array<float, 4> colour_of(const ImVec4& c) { return {c.x, c.y, c.z, c.w}; }
 TutorApp::TutorApp(const AppOptions& opt)
     : lecture_(opt.lecture), content_scale_(opt.content_scale > 0 ? opt.content_scale : 1),
       font_path_(opt.font_path), compositor_(views_, opt.preserved_framebuffer, opt.skip_unchanged_frames),
-      files_(opt.file_written, opt.open_file_picker) {
+      files_(opt.file_written, opt.open_file_picker), loads_mode_(opt.loads), loads_(opt.loads, opt.wake) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is computed, not remembered
     io.LogFilename = nullptr;
@@ -108,7 +108,8 @@ TutorApp::TutorApp(const AppOptions& opt)
                     },
                     [this](const std::string& name) { apply_preset(name); },
                     [this](const std::string& path) { open_model(path); },
-                    [this] { more_frames(); }};
+                    [this] { more_frames(); },
+                    [this] { return cancel_load(); }};
     if (opt.lesson)
         lesson_panel_.open(opt.lesson->lesson, opt.lesson->step);
     else if (opt.session && opt.session->lesson)
@@ -239,6 +240,12 @@ void TutorApp::open_model(const std::string& path) {
     TutorState& ts = active();
     ModelChoice choice = ts.scene().model;
     choice.name = path;
+    if (loads_from_file(choice) && !renderer().holds(choice)) {
+        loads_.open_model(active_, choice);
+        loads_.set_started_at(ImGui::GetCurrentContext() ? ImGui::GetTime() : 0);
+        if (!loads_in_background()) apply_finished_loads();  // read already (JobMode::Inline)
+        return;
+    }
     try {
         const Mesh& m = renderer().mesh(choice);
         command_.cancel(ts.editor);
@@ -250,8 +257,86 @@ void TutorApp::open_model(const std::string& path) {
     }
 }
 
+bool TutorApp::open_lesson_file(const std::string& path) {
+    if (!loads_in_background()) return lesson_panel_.open_named(path);
+    loads_.open_lesson(path, 1);
+    loads_.set_started_at(ImGui::GetTime());
+    return true;
+}
+
+bool TutorApp::cancel_load() {
+    if (!loads_.cancel()) return false;
+    apply_finished_loads();
+    return true;
+}
+
+void TutorApp::apply_finished_loads() {
+    while (std::optional<FinishedLoad> f = loads_.take_finished()) apply_load(*f);
+}
+
+// A load that ended, on the UI thread: its GL upload and its one change of the state.
+void TutorApp::apply_load(FinishedLoad& f) {
+    TutorState& ts = state(f.tutor);
+    const std::string& name = f.kind == LoadKind::OpenLesson ? std::string() : f.model.name;
+    if (f.kind == LoadKind::OpenLesson) {
+        if (f.lesson) {
+            lesson_panel_.open(std::move(*f.lesson), f.step);
+            clear_status();
+        } else if (!f.cancelled) {
+            set_status(f.error);
+        }
+        return;
+    }
+    if (f.mesh) {
+        const Mesh& m = views_.adopt(f.model, std::move(*f.mesh));
+        if (f.kind == LoadKind::OpenModel) {
+            if (f.tutor == active_) command_.cancel(ts.editor);
+            ts.editor.set_text(param("model.name"), name);
+        }
+        if (ts.scene().model.name == name) ts.last_good_model = name;
+        if (f.kind == LoadKind::OpenModel || !m.warnings.empty())  // a startup note stays
+            set_status(m.warnings.empty() ? std::string() : m.warnings.front());
+        extra_frames_ = 2;
+        return;
+    }
+    if (f.kind == LoadKind::OpenModel) {
+        if (f.cancelled)
+            set_note("Cancelled: " + name + " was not opened (nothing changed)");
+        else
+            set_status(f.error);
+        return;
+    }
+    // The scene named a model that did not load, or whose loading was cancelled: back to the
+    // last one that loaded, as a bad state file's model falls back (one undo step).
+    if (ts.scene().model.name == name && name != ts.last_good_model) {
+        ts.editor.set_text(param("model.name"), ts.last_good_model);
+        if (f.cancelled)
+            set_note("Cancelled: " + name + " was not loaded; the model is " + ts.last_good_model + " (Ctrl+Z: try again)");
+        else
+            set_status(f.error);
+    }
+}
+
+ModelChoice TutorApp::drawn_model(const TutorState& ts, const ModelChoice& m) {
+    if (!loads_in_background() || !loads_from_file(m) || renderer().holds(m)) return m;
+    ModelChoice instead = m;
+    instead.name = ts.last_good_model;
+    if (instead.name == m.name || (loads_from_file(instead) && !renderer().holds(instead)))
+        instead.name = default_scene(ts.scene().tutor).model.name;
+    return instead;
+}
+
 // A state file may name a model that does not load; fall back rather than draw nothing.
 void TutorApp::check_model(TutorState& ts) {
+    const ModelChoice& model = ts.scene().model;
+    if (loads_in_background() && loads_from_file(model) && !renderer().holds(model)) {
+        // Read off the UI thread; the last model that loaded draws meanwhile (drawn_model).
+        if (!loads_.busy()) {
+            loads_.load_scene_model(active_, model);
+            loads_.set_started_at(ImGui::GetTime());
+        }
+        return;
+    }
     try {
         renderer().mesh(ts.scene().model);
         ts.last_good_model = ts.scene().model.name;
@@ -357,6 +442,7 @@ void TutorApp::build_frame(int fb_width, int fb_height) {
         io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
     imgui_gl_new_frame();
     ImGui::NewFrame();
+    apply_finished_loads();  // before anything draws: the new model from this frame on
     if (pending_model_) {
         open_model(*pending_model_);
         pending_model_.reset();
@@ -386,6 +472,7 @@ FrameInput TutorApp::frame_input() {
     const bool shader_page = active().page == Page::ShaderVersion;
     in.views = {views_.key(false, active(), screen, world, line_width, shader_page),
                 views_.key(true, active(), screen, world, line_width, shader_page)};
+    for (ViewKey& k : in.views) k.scene.model = drawn_model(active(), k.scene.model);
     if (!in.views[0].gl33) {
         in.views[0].compare = lesson_panel_.compare_key();  // an exercise: the target too
         // The Shader page compares the student's shader with GL's own, when asked.
@@ -411,7 +498,7 @@ FrameInput TutorApp::frame_input() {
 void TutorApp::redraw_whole() { compositor_.redraw_whole(ImGui::GetDrawData()); }
 
 bool TutorApp::settling() const {
-    if (extra_frames_ > 0 || pending_model_ || files_.png_pending() || inspector_.readback_due() ||
+    if (extra_frames_ > 0 || pending_model_ || loads_.busy() || files_.png_pending() || inspector_.readback_due() ||
         lesson_panel_.settling())
         return true;
     // A window that appears is measured unseen for a frame or two (auto-resize, popups).
@@ -480,6 +567,12 @@ void TutorApp::build_ui() {
         lesson_panel_.draw(pc);
         inspector_.draw(pc);
         if (const std::string n = lecture_panel_.fallback_note(pc); !n.empty() && status_.text.empty()) set_status(n);
+    }
+    if (loads_.busy()) {
+        const LoadShown shown{loads_.what(), loads_.fraction(), ImGui::GetTime() - loads_.started_at()};
+        if (progress_overlay_.draw(shown, layout_.screen, lecture_)) cancel_load();
+    } else {
+        progress_overlay_.hide();
     }
     files_.obj_dialog(*this);
     shortcuts_.window();

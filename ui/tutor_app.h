@@ -38,8 +38,10 @@
 #include "ui/pages.h"
 #include "ui/shader/shader_page.h"
 #include "ui/shell/actions.h"
+#include "ui/shell/background_loads.h"
 #include "ui/shell/keyboard_walk.h"
 #include "ui/shell/menu_bar.h"
+#include "ui/shell/progress_overlay.h"
 #include "ui/shell/shortcuts.h"
 #include "ui/theme.h"
 #include "ui/tutor_views.h"
@@ -75,6 +77,13 @@ struct AppOptions {
     // --lesson LESSON [--step N]: the lesson panel opens on that step (read and checked before
     // the window opened; the step is within the lesson).
     std::optional<LessonOpen> lesson;
+    // How a model file or a lesson file is read (ui/shell/background_loads.h): Inline (at once,
+    // the state changed when open_model returns: offscreen tests and tools), Thread (the
+    // window: off the UI thread, a progress bar meanwhile), Deferred (the page: on the UI
+    // thread, after a frame that shows the progress bar). wake: called on the worker thread
+    // when a load ends (the window's event wait ends then).
+    JobMode loads = JobMode::Inline;
+    std::function<void()> wake;
 };
 
 // What the UI asks of the platform after a frame.
@@ -184,7 +193,18 @@ public:
     // One of the 19 classic materials (Ka, Kd, Ks, Se), as one undoable step.
     void apply_preset(const std::string& name);
     // Loads a model before it becomes the state: a bad file leaves the model and says why.
+    // A file is read as AppOptions::loads says; the scene names it once it has loaded.
     void open_model(const std::string& path);
+    // A lesson file from the dialog, read as AppOptions::loads says; the panel opens it then.
+    // Returns false when it failed at once (the status line says why).
+    bool open_lesson_file(const std::string& path);
+    // The model or lesson file being read, and its progress bar.
+    const BackgroundLoads& loads() const { return loads_; }
+    const ProgressOverlay& progress_overlay() const { return progress_overlay_; }
+    // Cancel (the overlay's button, Esc): the load in progress is dropped and nothing changes
+    // (but for a model the scene already named, which goes back to the last one that loaded).
+    // Returns whether a load was in progress.
+    bool cancel_load();
     // Both tutors, their pages, the lecture panel and mode, as one undo step per tutor.
     void apply_session(const Session& ses, const std::string& label);
     Session session() const;                      // both tutors, their pages, lecture
@@ -246,6 +266,12 @@ private:
     void build_ui();
     void layout_window();
     void check_model(TutorState& ts);
+    void apply_finished_loads();
+    void apply_load(FinishedLoad& f);
+    bool loads_in_background() const { return loads_mode_ != JobMode::Inline; }
+    // The model a view draws for this tutor: its scene's, or, while that one is still being
+    // read, the last one that loaded.
+    ModelChoice drawn_model(const TutorState& ts, const ModelChoice& m);
     void apply_fonts_if_needed();
     Viewport to_gl(const Rect& r) const;
     FrameInput frame_input();
@@ -274,6 +300,9 @@ private:
     int extra_frames_ = 2;
     StatusLine status_;
     std::optional<std::string> pending_model_;
+    JobMode loads_mode_ = JobMode::Inline;
+    BackgroundLoads loads_;
+    ProgressOverlay progress_overlay_;
     int fb_width_ = 1, fb_height_ = 1;
     Viewport screen_viewport_{};  // the screen view this frame, GL pixels
     int build_count_ = 0;         // frames built (drawn or found unchanged)

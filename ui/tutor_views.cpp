@@ -49,6 +49,10 @@ ViewKey TutorViews::render_view(const ViewKey& key, const std::optional<Viewport
     bool drawn_by_gl33 = false;
     if (key.gl33) {
         try {
+            // A model loaded off the UI thread is adopted by the main renderer: the emulator
+            // takes a copy rather than reading the file again here.
+            if (!gl33_.holds(key.scene.model) && renderer_.holds(key.scene.model))
+                gl33_.adopt(key.scene.model, renderer_.mesh(key.scene.model));
             gl33_.draw_screen_view(key.scene, key.viewport);
             drawn_by_gl33 = true;
         } catch (const ModelError&) {

@@ -23,6 +23,9 @@ class TutorViews : public ViewPainter {
     ~TutorViews() override;  // with the GL context current
 
     ViewRenderer& renderer() { return renderer_; }
+    // A mesh loaded off the UI thread (ui/shell/background_loads.h), uploaded now; the views
+    // draw it from the next frame on.
+    const Mesh& adopt(const ModelChoice& m, Mesh mesh) { return renderer_.adopt(m, std::move(mesh)); }
     // An exercise's screen view: the student's picture compared with the target's.
     const CompareView& compare_view() const { return compare_; }
     // The screen view is drawn by the shader version's own shaders (its page is shown), unless

@@ -394,9 +394,9 @@ std::string model_cache_key(const ModelChoice& m) {
 }
 
 namespace {
-Mesh load_model_as_made(const ModelChoice& choice) {
+Mesh load_model_as_made(const ModelChoice& choice, Progress* progress) {
     if (is_builtin_model(choice.name)) return make_builtin_model(choice.name, choice.tessellation);
-    if (is_classic_model(choice.name)) return load_obj_model(classic_model_path(choice.name));
+    if (is_classic_model(choice.name)) return load_obj_model(classic_model_path(choice.name), progress);
     // A word that is neither a model's name nor an existing file is most likely a typo.
     std::error_code ec;
     if (!ends_with_obj(choice.name) && !std::filesystem::exists(choice.name, ec)) {
@@ -405,12 +405,12 @@ Mesh load_model_as_made(const ModelChoice& choice) {
         throw ModelError(choice.name + ": unknown model (models: " + list +
                          "; or a path to a .obj file)");
     }
-    return load_obj_model(choice.name);
+    return load_obj_model(choice.name, progress);
 }
 }  // namespace
 
-Mesh load_model(const ModelChoice& choice) {
-    Mesh m = load_model_as_made(choice);
+Mesh load_model(const ModelChoice& choice, Progress* progress) {
+    Mesh m = load_model_as_made(choice, progress);
     // The models gltutor tessellates itself, in the order software WebGL draws fastest; a
     // file's model is drawn as the file lists it (as the classic tutors do).
     if (is_own_tessellation(choice.name)) order_for_vertex_cache(m);

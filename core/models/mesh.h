@@ -72,14 +72,19 @@ std::string classic_model_path(const std::string& name);
 // is GLUT's glutSolidTorus(0.25, 0.75, n, n) as is, so the default view is the classic one).
 Mesh make_builtin_model(const std::string& name, int tessellation);
 
-// Loads a Wavefront OBJ (and its MTL) and unitizes it. Throws ModelError.
-Mesh load_obj_model(const std::string& path);
+class Progress;  // core/jobs/progress.h
+
+// Loads a Wavefront OBJ (and its MTL) and unitizes it. Throws ModelError. `progress` (may be
+// null) is told how far it has come (by the bytes parsed, then the faces built) and is checked
+// at least every tenth of a second: a cancel request throws gt::Cancelled.
+Mesh load_obj_model(const std::string& path, Progress* progress = nullptr);
 
 // What identifies the mesh a ModelChoice loads, for caches: the name, and a built-in's tessellation.
 std::string model_cache_key(const ModelChoice& m);
 
-// The model a ModelChoice names: a built-in, a classic model, or an OBJ path. Throws ModelError.
-Mesh load_model(const ModelChoice& choice);
+// The model a ModelChoice names: a built-in, a classic model, or an OBJ path. Throws ModelError
+// (or gt::Cancelled, as load_obj_model).
+Mesh load_model(const ModelChoice& choice, Progress* progress = nullptr);
 
 // Centre at the origin and scale so the largest half-extent is 1.
 void unitize(Mesh& m);

@@ -1,6 +1,7 @@
 // obj_check.cpp: the strict pre-scan of OBJ and MTL text (core/models/obj_check.h).
 #include "core/models/obj_check.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cfloat>
 #include <charconv>
@@ -36,7 +37,7 @@ std::string where(const std::string& file, size_t line) {
 
 // Reads a whole regular file; the outcome is the text or a problem (no line).
 std::optional<std::string> read_text(const std::string& path, uintmax_t limit,
-                                     std::string& problem) {
+                                     std::string& problem, const ProgressSpan& span) {
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
     if (ec || !fs::exists(st)) {
@@ -68,10 +69,16 @@ std::optional<std::string> read_text(const std::string& path, uintmax_t limit,
         return std::nullopt;
     }
     std::string text(static_cast<size_t>(size), '\0');
-    in.read(text.data(), static_cast<std::streamsize>(size));
-    if (static_cast<uintmax_t>(in.gcount()) != size) {
-        problem = "cannot read the whole file";
-        return std::nullopt;
+    constexpr size_t kChunk = 8 << 20;  // a cancel is seen within one chunk's read
+    for (size_t done = 0; done < text.size();) {
+        span.step(double(done) / double(text.size()));
+        const size_t n = std::min(kChunk, text.size() - done);
+        in.read(text.data() + done, static_cast<std::streamsize>(n));
+        if (static_cast<size_t>(in.gcount()) != n) {
+            problem = "cannot read the whole file";
+            return std::nullopt;
+        }
+        done += n;
     }
     // A UTF-8 byte order mark would hide the first keyword from both parsers.
     if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
@@ -157,7 +164,7 @@ bool parse_index(std::string_view tok, long long& out) {
 
 constexpr const char* kKindName[3] = {"vertex", "texture coordinate", "normal"};
 
-ObjScan scan_obj(const std::string& file, std::string_view text) {
+ObjScan scan_obj(const std::string& file, std::string_view text, const ProgressSpan& span) {
     ObjScan s;
     std::vector<uint32_t> face_group;
     std::vector<std::string> group_names{""};
@@ -178,6 +185,7 @@ ObjScan scan_obj(const std::string& file, std::string_view text) {
     };
 
     for_each_line(text, [&](size_t line, std::string_view l) {
+        if ((line & 0xffff) == 0) span.step(double(l.data() - text.data()) / double(std::max<size_t>(1, text.size())));
         Tokens t{l};
         std::string_view kw;
         if (!t.next(kw) || kw[0] == '#') return;

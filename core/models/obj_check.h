@@ -4,6 +4,8 @@
 // reads leniently and never names a line, is given it. Internal to core/models.
 #pragma once
 
+#include "core/jobs/progress.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -30,7 +32,10 @@ struct Problem {
 };
 
 // Reads a whole regular file; the outcome is the text or a problem (no line).
-std::optional<std::string> read_text(const std::string& path, uintmax_t limit, std::string& problem);
+// `span` is told the share read so far and checked every few megabytes (a cancel throws
+// gt::Cancelled).
+std::optional<std::string> read_text(const std::string& path, uintmax_t limit, std::string& problem,
+                                     const ProgressSpan& span = ProgressSpan(nullptr, 0, 0));
 // Byte-level check: no NUL or other control bytes (tab and line ends aside), no line longer
 // than kMaxLineBytes. Lines end at \n, \r\n or a lone \r, as tinyobjloader counts them.
 std::optional<Problem> check_bytes(std::string_view text);
@@ -97,7 +102,9 @@ struct ObjScan {
 };
 
 // Checks the OBJ text; throws ModelError naming the line of the first problem.
-ObjScan scan_obj(const std::string& file, std::string_view text);
+// `span`: the share scanned, reported and checked every 65536 lines.
+ObjScan scan_obj(const std::string& file, std::string_view text,
+                 const ProgressSpan& span = ProgressSpan(nullptr, 0, 0));
 
 enum MtlKey : unsigned { kKa = 1, kKd = 2, kKs = 4, kKe = 8, kNs = 16 };
 // Checks an MTL text; returns per newmtl (in order) its trimmed name and which keys it set.

@@ -39,6 +39,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/jobs/progress.h"
 #include "core/models/mesh.h"
 #include "core/models/obj_check.h"
 
@@ -56,6 +57,41 @@ struct ViewBuf : std::streambuf {
     explicit ViewBuf(std::string_view s) {
         char* p = const_cast<char*>(s.data());  // never written: the get area only
         setg(p, p, p + s.size());
+    }
+};
+
+// The same, handed out a chunk at a time so that the bytes read so far are the progress of
+// tinyobjloader's parse; a cancel request ends the stream early (the caller then checks).
+class CountedBuf : public std::streambuf {
+  public:
+    static constexpr size_t kChunk = 1 << 20;
+    CountedBuf(std::string_view s, ProgressSpan span) : text_(s), span_(span) {}
+
+  protected:
+    int_type underflow() override {
+        if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+        if (next_ >= text_.size()) return traits_type::eof();
+        span_.report(double(next_) / double(text_.size()));
+        if (span_.progress() && span_.progress()->cancelled()) return traits_type::eof();
+        char* p = const_cast<char*>(text_.data()) + next_;  // never written: the get area only
+        const size_t n = std::min(kChunk, text_.size() - next_);
+        setg(p, p, p + n);
+        next_ += n;
+        return traits_type::to_int_type(*p);
+    }
+
+  private:
+    std::string_view text_;
+    ProgressSpan span_;
+    size_t next_ = 0;
+};
+
+// Reports and checks every 2^16 steps of a loop of `total`.
+struct LoopTicks {
+    ProgressSpan span;
+    size_t total;
+    void operator()(size_t i) const {
+        if ((i & 0xffff) == 0) span.step(total ? double(i) / double(total) : 1.0);
     }
 };
 
@@ -184,7 +220,11 @@ glm::dvec3 position(const Collected& c, uint32_t i) {
 }
 
 Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
-           const std::map<std::string, Material>& materials) {
+           const std::map<std::string, Material>& materials, const ProgressSpan& span) {
+    // Shares of the build's time, as measured on a 4-million-triangle grid.
+    const LoopTicks facet_ticks{span.sub(0.0, 0.27), scan.face_corners.size()};
+    const LoopTicks smooth_ticks{span.sub(0.27, 0.9), c.v.size() / 3};
+    const LoopTicks fan_ticks{span.sub(0.9, 1.0), scan.face_corners.size()};
     const size_t nf = scan.face_corners.size();
     const size_t nv = c.v.size() / 3;
     const size_t ncorners = c.corner_v.size();
@@ -195,6 +235,7 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
     std::vector<glm::dvec3> facet(nf);
     std::vector<uint8_t> needs_normals(nf, 0);
     for (size_t f = 0; f < nf; ++f) {
+        facet_ticks(f);
         glm::dvec3 n(0);
         const size_t b = face_start[f], e = face_start[f + 1];
         for (size_t k = b; k < e; ++k) {
@@ -253,24 +294,30 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
     // come from a counting sort by position and each position's edges are sorted locally, so
     // the cost is O(corners log valence) even for a vertex shared by thousands of faces.
     {
+        const LoopTicks sort_ticks{span.sub(0.27, 0.27), nf};  // checks only: a cancel is seen here too
         std::vector<uint32_t> start(nv + 1, 0);
-        for (size_t f = 0; f < nf; ++f)
+        for (size_t f = 0; f < nf; ++f) {
+            sort_ticks(f);
             if (needs_normals[f])
                 for (size_t k = face_start[f]; k < face_start[f + 1]; ++k)
                     ++start[c.corner_v[k] + 1];
+        }
         for (size_t i = 0; i < nv; ++i) start[i + 1] += start[i];
         std::vector<uint32_t> fill(start.begin(), start.end() - 1);
         std::vector<std::pair<uint32_t, uint32_t>> incident(start[nv]);  // (corner, face)
-        for (size_t f = 0; f < nf; ++f)
+        for (size_t f = 0; f < nf; ++f) {
+            sort_ticks(f);
             if (needs_normals[f])
                 for (size_t k = face_start[f]; k < face_start[f + 1]; ++k)
                     incident[fill[c.corner_v[k]]++] = {uint32_t(k), uint32_t(f)};
+        }
 
         // Normals closer than this (plus a hair for rounding) are smooth: exactly 90 degrees,
         // a cube's edge, is a crease.
         const double cos_crease = std::cos(kCreaseDegrees * std::numbers::pi / 180) + 1e-5;
         std::vector<glm::dvec3> unit(nf);
         for (size_t f = 0; f < nf; ++f) {
+            sort_ticks(f);
             const double len = glm::length(facet[f]);
             unit[f] = len > 0 ? facet[f] / len : glm::dvec3(0);
         }
@@ -282,6 +329,7 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
             return x;
         };
         for (uint32_t p = 0; p < nv; ++p) {
+            smooth_ticks(p);
             const uint32_t b = start[p], d = start[p + 1] - b;
             if (d == 0) continue;
             edges.clear();
@@ -364,6 +412,7 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
         fail(file, 0, "no usable faces (all " + std::to_string(nf) + " faces are degenerate)");
     m.indices.resize(3 * size_t(total));
     for (size_t f = 0; f < nf; ++f) {
+        fan_ticks(f);
         const size_t key = size_t(scan.face_material[f] + 1);
         const size_t b = face_start[f];
         for (size_t k = b + 1; k + 1 < face_start[f + 1]; ++k) {
@@ -380,18 +429,25 @@ Mesh build(const std::string& file, const ObjScan& scan, const Collected& c,
 
 }  // namespace
 
-Mesh load_obj_model(const std::string& path) {
+Mesh load_obj_model(const std::string& path, Progress* progress) {
+    // The phases' shares of the time, as measured on a 4-million-triangle grid.
+    const ProgressSpan reading(progress, 0.0, 0.13), checking(progress, 0.13, 0.33),
+        parsing(progress, 0.33, 0.58), building(progress, 0.58, 0.99);
+    reading.step(0);
     const std::string file = printable(path, 300);
     std::string problem;
-    std::optional<std::string> text = read_text(path, kMaxObjBytes, problem);
+    std::optional<std::string> text = read_text(path, kMaxObjBytes, problem, reading);
     if (!text) {
         if (problem == "is a directory, not a file") problem = "is a directory, not an OBJ file";
         fail(file, 0, problem);
     }
     if (text->empty()) fail(file, 0, "empty file");
+    checking.step(0);
     if (auto bad = check_bytes(*text)) fail(file, bad->line, bad->what);
+    checking.step(0.15);
 
-    const ObjScan scan = scan_obj(file, *text);
+    const ObjScan scan = scan_obj(file, *text, checking.sub(0.15, 1));
+    parsing.step(0);
     if (scan.face_corners.empty())
         fail(file, 0, "no faces (" + std::to_string(scan.counts[0]) + " vertices, 0 faces)");
 
@@ -409,10 +465,11 @@ Mesh load_obj_model(const std::string& path) {
     cb.vertex_cb = on_vertex;
     cb.normal_cb = on_normal;
     cb.index_cb = on_face;
-    ViewBuf buf(*text);
+    CountedBuf buf(*text, parsing);
     std::istream in(&buf);
     std::string warn, err;
     tinyobj::LoadObjWithCallback(in, cb, &c, &reader, &warn, &err);
+    parsing.step(1);  // a cancel request ended the stream early: it stops here
     // The pre-scan and tinyobjloader must have seen the same file.
     if (c.mismatch || c.face != scan.face_corners.size() || c.v.size() != 3 * scan.counts[0] ||
         c.vn.size() != 3 * scan.counts[2])
@@ -423,7 +480,7 @@ Mesh load_obj_model(const std::string& path) {
             (c.corner_n[k] >= 0 && size_t(c.corner_n[k]) >= scan.counts[2]))
             fail(file, 0, "could not be read consistently (index out of range after parsing)");
 
-    Mesh built = build(file, scan, c, materials);
+    Mesh built = build(file, scan, c, materials, building);
     built.warnings = std::move(mesh.warnings);
 
     // Names used but defined nowhere; when an MTL file failed its own warning says it all.

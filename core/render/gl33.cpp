@@ -349,8 +349,20 @@ unsigned Gl33Renderer::program() { return ready() ? gpu_->program : 0; }
 Gl33Renderer::MeshBuffers& Gl33Renderer::buffers(const ModelChoice& m) {
     const std::string key = model_cache_key(m);
     if (MeshBuffers* held = gpu_->meshes.find(key)) return *held;
+    return add_buffers(m, key, load_model(m));  // throws ModelError; nothing is cached then
+}
+
+bool Gl33Renderer::holds(const ModelChoice& m) const { return gpu_->meshes.holds(model_cache_key(m)); }
+
+const Mesh& Gl33Renderer::adopt(const ModelChoice& m, Mesh mesh) {
+    const std::string key = model_cache_key(m);
+    if (MeshBuffers* held = gpu_->meshes.find(key)) return held->mesh;
+    return add_buffers(m, key, std::move(mesh)).mesh;
+}
+
+Gl33Renderer::MeshBuffers& Gl33Renderer::add_buffers(const ModelChoice& m, const std::string& key, Mesh mesh) {
     MeshBuffers b;
-    b.mesh = load_model(m);  // throws ModelError; nothing is cached then
+    b.mesh = std::move(mesh);
     // Only gltutor's own models: a file's mesh may pass through itself, where a closed surface
     // can show a back face nearest.
     b.closed = is_builtin_model(m.name) && closed_surface(b.mesh);

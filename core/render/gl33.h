@@ -76,6 +76,13 @@ public:
     const Mesh& mesh(const ModelChoice& m);
     // How many models the cache holds now.
     std::size_t cached_models() const;
+    // Whether the cache holds the mesh for this choice now (mesh() would not load it).
+    bool holds(const ModelChoice& m) const;
+    // Takes a mesh loaded elsewhere (off the UI thread, core/jobs/background_job.h) for this
+    // choice and uploads it, as mesh() would have after loading it; the mesh that follows is
+    // this one. With the context current.
+    const Mesh& adopt(const ModelChoice& m, Mesh mesh);
+
 
     // What Renderer::draw_screen_view draws, drawn by the emulator: the viewport cleared with
     // the scene's clear colour and the model lit by its command list. Throws ModelError for a
@@ -140,6 +147,7 @@ private:
     struct MeshBuffers;
     static void delete_buffers(const MeshBuffers& b);  // a mesh's vertex array and buffers
     MeshBuffers& buffers(const ModelChoice& m);
+    MeshBuffers& add_buffers(const ModelChoice& m, const std::string& key, Mesh mesh);
     MeshBuffers& begin(const Scene& s, const Viewport& vp);  // the program built, a fresh raster state
     // Draws `calls` (s lowered) into the viewport vp that begin() set up.
     void run(const Scene& s, const Viewport& vp, const std::vector<GlCall>& calls, MeshBuffers& mb,

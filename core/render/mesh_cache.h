@@ -52,6 +52,7 @@ class MeshCache {
         entries_.clear();
     }
     std::size_t size() const { return entries_.size(); }
+    bool holds(const std::string& key) const { return entries_.count(key) > 0; }
 
   private:
     struct Slot {

@@ -114,14 +114,26 @@ void end_viewport() { glDisable(GL_SCISSOR_TEST); }
 Renderer::Entry& Renderer::entry(const ModelChoice& m) {
     const std::string key = model_cache_key(m);
     if (std::unique_ptr<Entry>* held = cache_.find(key)) return **held;
+    return add_entry(key, load_model(m));  // throws ModelError; nothing is cached then
+}
+
+Renderer::Entry& Renderer::add_entry(const std::string& key, Mesh mesh) {
     auto e = std::make_unique<Entry>();
-    e->mesh = load_model(m);  // throws ModelError; nothing is cached then
+    e->mesh = std::move(mesh);
     e->list_plain = compile_mesh(e->mesh, 0, e->mesh.groups.size());
     for (size_t i = 0; i < e->mesh.groups.size(); ++i) e->group_lists.push_back(compile_mesh(e->mesh, i, i + 1));
     return *cache_.add(key, std::move(e), delete_lists);
 }
 
 const Mesh& Renderer::mesh(const ModelChoice& m) { return entry(m).mesh; }
+
+bool Renderer::holds(const ModelChoice& m) const { return cache_.holds(model_cache_key(m)); }
+
+const Mesh& Renderer::adopt(const ModelChoice& m, Mesh mesh) {
+    const std::string key = model_cache_key(m);
+    if (std::unique_ptr<Entry>* held = cache_.find(key)) return (*held)->mesh;
+    return add_entry(key, std::move(mesh)).mesh;
+}
 
 
 namespace {

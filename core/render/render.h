@@ -31,6 +31,13 @@ public:
     const Mesh& mesh(const ModelChoice& m);
     // How many models the cache holds now.
     std::size_t cached_models() const { return cache_.size(); }
+    // Whether the cache holds the mesh for this choice now (mesh() would not load it).
+    bool holds(const ModelChoice& m) const;
+    // Takes a mesh loaded elsewhere (off the UI thread, core/jobs/background_job.h) for this
+    // choice and uploads it, as mesh() would have after loading it; the mesh that follows is
+    // this one. With the context current.
+    const Mesh& adopt(const ModelChoice& m, Mesh mesh);
+
 
     // Clears the viewport with the scene's clear colour and draws what the scene's camera sees.
     void draw_screen_view(const Scene& s, const Viewport& vp);
@@ -83,6 +90,7 @@ private:
     static void delete_lists(const std::unique_ptr<Entry>& e);  // an entry's display lists
     MeshCache<std::unique_ptr<Entry>> cache_;
     Entry& entry(const ModelChoice& m);
+    Entry& add_entry(const std::string& key, Mesh mesh);
 };
 
 }  // namespace gt

@@ -331,6 +331,8 @@ std::vector<Action> build_table() {
             // A dialog, a popup, the colour picker or the menu bar's keyboard walk is in front of
             // every panel: Esc is theirs (ImGui sees the key too) and does not quit.
             if (c.command.picking_colour() || c.dialog_asking || popup_open() || c.menu_bar.keyboard_nav()) return;
+            // A load in progress is in front of everything else: its progress bar's Cancel.
+            if (c.host.cancel_load && c.host.cancel_load()) return;
             if (c.command.has_focus()) {
                 c.command.clear_focus();
                 return;

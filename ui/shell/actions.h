@@ -100,6 +100,7 @@ struct ActionHost {
     std::function<void()> save_session;  // where it was saved last, or ask the first time
     std::function<void(const std::string&)> apply_preset, open_model;
     std::function<void()> more_frames;   // let the UI settle after a key
+    std::function<bool()> cancel_load;   // a model or lesson file being read: stop (whether one was)
 };
 
 // What one action runs with: this frame's (or this key's) view of the app.
