@@ -2,8 +2,8 @@
 // (core/jobs/background_job.h) reports its progress and stops when cancelled; the tutor
 // (drawn offscreen over OSMesa) keeps drawing while a model loads on a worker, swaps it in with
 // one undo step, and a cancel leaves the state, the undo history and the pixels as they were;
-// the page's deferred mode draws the progress bar before it reads. The session is written by a
-// worker (core/state/session_writer.h): atomically, the latest of several, complete at the end.
+// the page's deferred mode draws the progress bar before it reads. (The session's writer
+// thread is tested in test_session_store.cpp.)
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,10 +13,6 @@
 
 #include "core/jobs/background_job.h"
 #include "core/models/mesh.h"
-#include "core/state/autosave.h"
-#include "core/state/session_store.h"
-#include "core/state/session_writer.h"
-#include "core/state/state_json.h"
 #include "grid_obj.h"
 #include "test_helpers.h"
 #include "ui_harness.h"
@@ -33,17 +29,11 @@ std::string grid(int n) {
     return p;
 }
 
-std::string fresh(const std::string& name) {
-    const std::string d = temp_dir() + "/bg-" + name;
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    return d;
-}
-
-Session edited(float shininess) {
-    Session s;
-    s.scenes[0].front.shininess = shininess;
-    return s;
+// The tutor offscreen, reading models on a worker as the window does, settled.
+ui::AppOptions on_a_worker() {
+    ui::AppOptions opt;
+    opt.loads = JobMode::Thread;
+    return opt;
 }
 
 // Frames as the window's loop builds them while it waits for `pred`.
@@ -120,9 +110,7 @@ TEST(ObjProgress, AnObjReportsItsProgressUpToTheEndAndACancelStopsIt) {
 }
 
 TEST(UiLoading, TheTutorKeepsDrawingWhileAModelLoadsOnAWorkerThenSwapsItIn) {
-    ui::AppOptions opt;
-    opt.loads = JobMode::Thread;
-    UiHarness ui(800, 600, opt);
+    UiHarness ui(800, 600, on_a_worker());
     ui.settle();
     const std::string path = grid(400);
     const Image before = ui.pixels();
@@ -144,9 +132,7 @@ TEST(UiLoading, TheTutorKeepsDrawingWhileAModelLoadsOnAWorkerThenSwapsItIn) {
 }
 
 TEST(UiLoading, CancelLeavesTheStateTheHistoryAndThePictureAsBefore) {
-    ui::AppOptions opt;
-    opt.loads = JobMode::Thread;
-    UiHarness ui(800, 600, opt);
+    UiHarness ui(800, 600, on_a_worker());
     ui.settle();
     const std::string path = grid(700);
     const Image before = ui.pixels();
@@ -166,17 +152,15 @@ TEST(UiLoading, CancelLeavesTheStateTheHistoryAndThePictureAsBefore) {
 }
 
 TEST(UiLoading, AFailedLoadSaysItsFileAndLineAndChangesNothing) {
-    ui::AppOptions opt;
-    opt.loads = JobMode::Thread;
-    UiHarness ui(800, 600, opt);
-    const std::string bad = fresh("bad") + "/bad.obj";
+    UiHarness ui(800, 600, on_a_worker());
+    const std::string bad = temp_dir() + "/bg-bad.obj";
     std::ofstream(bad) << "v 0 0 0\nv 1 0 0\nf 1 2 3\n";
     const Scene scene = ui.scene();
     ui.app().open_model(bad);
     ASSERT_TRUE(frames_until(ui, [&] { return !ui.app().loads().busy(); }));
     ui.frames(1);
     EXPECT_TRUE(ui.scene() == scene);
-    EXPECT_NE(ui.app().status().find("bad.obj:3:"), std::string::npos) << ui.app().status();
+    EXPECT_NE(ui.app().status().find("bg-bad.obj:3:"), std::string::npos) << ui.app().status();
 }
 
 TEST(UiLoading, ThePageDrawsTheProgressBarBeforeItReads) {
@@ -192,64 +176,4 @@ TEST(UiLoading, ThePageDrawsTheProgressBarBeforeItReads) {
     ui.frames(1);  // read in this frame, on this thread
     EXPECT_EQ(ui.scene().model.name, path);
     EXPECT_FALSE(ui.app().loads().busy());
-}
-
-TEST(SessionWriter, WritesOnItsWorkerTheLatestAtomicallyAndCompletelyByTheEnd) {
-    const std::string path = fresh("writer") + "/session.json";
-    const SessionStore store = SessionStore::claim(path);
-    std::thread::id wrote_on;
-    std::atomic<bool> stop{false};
-    std::atomic<int> torn{0}, reads{0};
-    {
-        SessionWriter w(store, [&] { wrote_on = std::this_thread::get_id(); });
-        // A reader that never sees half a file: every read is a whole session.
-        std::thread reader([&] {
-            while (!stop) {
-                if (!std::filesystem::exists(path)) continue;
-                try {
-                    load_session_file(path);
-                    ++reads;
-                } catch (...) {
-                    ++torn;
-                }
-            }
-        });
-        for (int i = 0; i < 60; ++i) w.submit(session_to_json(edited(static_cast<float>(i))));
-        w.flush();
-        EXPECT_NE(wrote_on, std::this_thread::get_id()) << "written by the worker";
-        EXPECT_LE(w.writes(), 60);
-        EXPECT_EQ(w.writes() + w.coalesced(), 60) << "each text written or replaced by a newer one";
-        w.submit(session_to_json(edited(99)));  // the last, just before the end
-        stop = true;
-        reader.join();
-    }
-    EXPECT_EQ(torn.load(), 0) << "reads: " << reads.load();
-    EXPECT_TRUE(load_session_file(path) == edited(99)) << "complete once the writer is gone";
-}
-
-TEST(SessionWriter, AnAutosaveInTheBackgroundSavesAndSaysWhenItFailed) {
-    const std::string dir = fresh("bg-autosave");
-    const std::string path = dir + "/session.json";
-    const SessionStore store = SessionStore::claim(path);
-    Autosave save(store, Session{}, Autosave::Background{});
-    save.observe(edited(20), 0);
-    EXPECT_FALSE(save.save_if_due(1));
-    save.save_now();  // waits for the worker
-    EXPECT_TRUE(load_session_file(path) == edited(20));
-    const std::string good = slurp(path);
-    // The temporary file cannot be made: the worker fails, and the next call says so once.
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-    std::filesystem::create_directories(tmp);
-    save.observe(edited(30), 2);
-    EXPECT_FALSE(save.save_if_due(3)) << "handed to the worker";
-    std::optional<std::string> msg;
-    ASSERT_TRUE(wait_until([&] { return (msg = save.save_if_due(3.5)).has_value(); }));
-    EXPECT_NE(msg->find("not saved"), std::string::npos) << *msg;
-    EXPECT_TRUE(save.failing());
-    EXPECT_EQ(slurp(path), good) << "the last good session, byte for byte";
-    std::filesystem::remove(tmp);
-    save.observe(edited(40), 5);
-    save.save_now();
-    EXPECT_FALSE(save.failing());
-    EXPECT_TRUE(load_session_file(path) == edited(40));
 }

@@ -1,19 +1,24 @@
 // test_session_store.cpp: nothing lost. The session file one window owns (a lock the OS
 // releases when its owner dies), its atomic writes, and the autosave's timing with a fake
 // clock: quiet for a second after the last change, never on every event of a drag; a failed
-// save keeps the last good file byte for byte and is tried again at the next change.
+// save keeps the last good file byte for byte and is tried again at the next change. The
+// window's writer thread (core/state/session_writer.h): the latest session, whole, by the end.
 #include <gtest/gtest.h>
 
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
+#include <thread>
 
 #include "core/state/autosave.h"
 #include "core/state/session_store.h"
+#include "core/state/session_writer.h"
 #include "core/state/state_json.h"
 #include "test_helpers.h"
+#include "x_server.h"
 
 using namespace gt;
 using namespace gt::test;
@@ -189,4 +194,64 @@ TEST(Autosave, SaveNowWritesEvenAnUnchangedSessionOnce) {
     EXPECT_EQ(save.saves(), 1);
     save.save_now();
     EXPECT_EQ(save.saves(), 1);
+}
+
+TEST(SessionWriter, WritesOnItsWorkerTheLatestAtomicallyAndCompletelyByTheEnd) {
+    const std::string path = fresh_dir("writer") + "/session.json";
+    const SessionStore store = SessionStore::claim(path);
+    std::thread::id wrote_on;
+    std::atomic<bool> stop{false};
+    std::atomic<int> torn{0}, reads{0};
+    {
+        SessionWriter w(store, [&] { wrote_on = std::this_thread::get_id(); });
+        // A reader that never sees half a file: every read is a whole session.
+        std::thread reader([&] {
+            while (!stop) {
+                if (!std::filesystem::exists(path)) continue;
+                try {
+                    load_session_file(path);
+                    ++reads;
+                } catch (...) {
+                    ++torn;
+                }
+            }
+        });
+        for (int i = 0; i < 60; ++i) w.submit(session_to_json(edited(static_cast<float>(i))));
+        w.flush();
+        EXPECT_NE(wrote_on, std::this_thread::get_id()) << "written by the worker";
+        EXPECT_LE(w.writes(), 60);
+        EXPECT_EQ(w.writes() + w.coalesced(), 60) << "each text written or replaced by a newer one";
+        w.submit(session_to_json(edited(99)));  // the last, just before the end
+        stop = true;
+        reader.join();
+    }
+    EXPECT_EQ(torn.load(), 0) << "reads: " << reads.load();
+    EXPECT_TRUE(load_session_file(path) == edited(99)) << "complete once the writer is gone";
+}
+
+TEST(SessionWriter, AnAutosaveInTheBackgroundSavesAndSaysWhenItFailed) {
+    const std::string dir = fresh_dir("bg-autosave");
+    const std::string path = dir + "/session.json";
+    const SessionStore store = SessionStore::claim(path);
+    Autosave save(store, Session{}, Autosave::Background{});
+    save.observe(edited(20), 0);
+    EXPECT_FALSE(save.save_if_due(1));
+    save.save_now();  // waits for the worker
+    EXPECT_TRUE(load_session_file(path) == edited(20));
+    const std::string good = slurp(path);
+    // The temporary file cannot be made: the worker fails, and the next call says so once.
+    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+    std::filesystem::create_directories(tmp);
+    save.observe(edited(30), 2);
+    EXPECT_FALSE(save.save_if_due(3)) << "handed to the worker";
+    std::optional<std::string> msg;
+    ASSERT_TRUE(wait_until([&] { return (msg = save.save_if_due(3.5)).has_value(); }));
+    EXPECT_NE(msg->find("not saved"), std::string::npos) << *msg;
+    EXPECT_TRUE(save.failing());
+    EXPECT_EQ(slurp(path), good) << "the last good session, byte for byte";
+    std::filesystem::remove(tmp);
+    save.observe(edited(40), 5);
+    save.save_now();
+    EXPECT_FALSE(save.failing());
+    EXPECT_TRUE(load_session_file(path) == edited(40));
 }

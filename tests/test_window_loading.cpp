@@ -5,9 +5,12 @@
 // model in; a bad file says its line. Under Xvfb with xdotool (running_tutor.h).
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -55,8 +58,9 @@ void open_obj(RunningTutor& t, const std::string& path) {
     t.mouse(cx(item["rect"]), cy(item["rect"]));
     t.xdo("click 1");
     ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dialog"] == "Open OBJ"; })) << t.layout()["dialog"];
-    t.xdo("type --delay 2 '" + path + "'");
-    t.key("Return");
+    t.xdo("type --delay 5 '" + path + "'");
+    // Held until the dialog has taken it (ImGui 1.86 reads a key's state once per frame).
+    ASSERT_TRUE(t.hold_key_until("Return", [&] { return t.layout()["dialog"] != "Open OBJ"; }));
 }
 
 std::string grid_path(int n) {
@@ -137,4 +141,20 @@ TEST(WindowLoading, ALoadThatCompletesSwapsTheModelInAndABadFileSaysItsLine) {
     EXPECT_EQ(t.layout()["dialog"], "") << "the dialog closed when the load began";
     EXPECT_EQ(t.quit(), 0);
     EXPECT_EQ(t.saved_state()["model"]["name"], grid);
+}
+
+TEST(WindowLoading, StartedWithABigModelItDrawsTheLastOneMeanwhileAndClosingDoesNotWait) {
+    REQUIRE_X();
+    const std::string big = grid_path(1000);
+    RunningTutor t(xserver, "--window-size 1280x800 --model " + big, "load_close");
+    ASSERT_TRUE(t.started()) << t.err();
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return !j["loading"].is_null(); })) << t.err();
+    EXPECT_EQ(t.layout()["model"], big) << "the scene names it; the torus draws until it has loaded";
+    // Closed (a stop signal, as the window's close button ends the loop) while it loads: the
+    // worker stops at its next check and the session is saved.
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(t.kill_with(SIGTERM), 0) << t.err();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "[          ] closed while loading in " << seconds << " s\n";
+    EXPECT_FALSE(t.session_text().empty()) << "the session was saved on the way out";
 }

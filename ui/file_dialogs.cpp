@@ -360,8 +360,9 @@ void FileDialogs::obj_dialog(TutorApp& app) {
         ImGui::TextUnformatted("A Wavefront .obj file (or drop one on the window):");
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
         ImGui::SetNextItemWidth(-1);
+        // The last path comes back selected: typing replaces it, an arrow key keeps it.
         const bool enter = ImGui::InputText("##path", obj_path_, sizeof obj_path_,
-                                            ImGuiInputTextFlags_EnterReturnsTrue);
+                                            ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
         if (!app.status().empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, code_palette(app.lecture()).error);
             ImGui::TextWrapped("%s", app.status().c_str());

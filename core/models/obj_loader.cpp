@@ -481,6 +481,7 @@ Mesh load_obj_model(const std::string& path, Progress* progress) {
             fail(file, 0, "could not be read consistently (index out of range after parsing)");
 
     Mesh built = build(file, scan, c, materials, building);
+    building.step(1);
     built.warnings = std::move(mesh.warnings);
 
     // Names used but defined nowhere; when an MTL file failed its own warning says it all.
