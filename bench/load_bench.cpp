@@ -18,6 +18,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/render/offscreen.h"
@@ -59,7 +60,8 @@ struct LoadRun {
     int frames_while_loading = 0;
 };
 
-LoadRun run_load(const std::string& obj, JobMode mode) {
+// paced: frames no sooner than 1/60 s apart, as the window builds them (else as fast as they go).
+LoadRun run_load(const std::string& obj, JobMode mode, bool paced) {
     OffscreenContext ctx(kW, kH);
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
@@ -85,7 +87,10 @@ LoadRun run_load(const std::string& obj, JobMode mode) {
         const double t0 = now_ms();
         app.open_model(obj);
         while (app.active().scene().model.name != obj) {
+            const double start = now_ms();
             const double ms = drag_frame(app, at, i++);
+            if (paced && ms < 1000.0 / 60)
+                std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(1000.0 / 60 - (now_ms() - start)));
             r.longest_ms = std::max(r.longest_ms, ms);
             if (app.loads().busy()) loading.push_back(ms);
             if (!app.loads().busy() && app.active().scene().model.name != obj) {
@@ -139,15 +144,19 @@ int main(int argc, char** argv) {
     std::printf("model: %s, %ld triangles, %.0f MB\n", obj.c_str(), 2L * n * n,
                 static_cast<double>(std::filesystem::file_size(obj)) / 1e6);
 
-    const LoadRun bg = run_load(obj, JobMode::Thread);
-    std::printf("UI loop, a drag in progress, 1280x800 (median frame):\n");
+    const LoadRun bg = run_load(obj, JobMode::Thread, false);
+    std::printf("UI loop, a drag in progress, 1280x800, frames as fast as they go (median frame):\n");
     std::printf("  idle              %6.2f ms  %6.1f frames/s\n", bg.idle_ms, 1000 / bg.idle_ms);
     std::printf("  while it loads    %6.2f ms  %6.1f frames/s  (%d frames; %.2f of idle)\n", bg.loading_ms,
                 1000 / bg.loading_ms, bg.frames_while_loading, bg.idle_ms / bg.loading_ms);
     std::printf("  load, request to drawn: %.2f s; longest frame (the GL upload): %.0f ms\n", bg.load_s,
                 bg.longest_ms);
-    const LoadRun inl = run_load(obj, JobMode::Inline);
-    std::printf("  the same load on the UI thread (before): %.2f s with no frame\n", inl.load_s);
+    const LoadRun win = run_load(obj, JobMode::Thread, true);
+    std::printf("the same, frames paced to 60 Hz as the window paces them: %d frames while it loads, load %.2f s, "
+                "longest frame %.0f ms\n",
+                win.frames_while_loading, win.load_s, win.longest_ms);
+    const LoadRun inl = run_load(obj, JobMode::Inline, false);
+    std::printf("the same load on the UI thread (before): %.2f s without a frame\n", inl.load_s);
 
     const double before = autosave_ms(dir + "/sync", false);
     const double after = autosave_ms(dir + "/bg", true);

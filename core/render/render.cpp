@@ -27,6 +27,9 @@ struct Renderer::Entry {
     Mesh mesh;
     // An OBJ model's groups, one list each: its own materials are applied between them as it is
     // drawn, through term isolation (a display list would keep the materials as compiled).
+    // Compiled when first drawn so (lightposition), not with the model: compiling a list of 4
+    // million triangles is most of a big model's time on the UI thread. A model of one group
+    // has the one list for both.
     std::vector<GLuint> group_lists;
     GLuint list_plain = 0;           // the scene's material for the whole model
 };
@@ -36,7 +39,8 @@ Renderer::~Renderer() = default;  // display lists and programs die with their c
 
 void Renderer::delete_lists(const std::unique_ptr<Entry>& e) {
     if (e->list_plain) glDeleteLists(e->list_plain, 1);
-    for (GLuint l : e->group_lists) glDeleteLists(l, 1);
+    for (GLuint l : e->group_lists)
+        if (l != e->list_plain) glDeleteLists(l, 1);
 }
 
 void Renderer::clear_cache() {
@@ -121,7 +125,6 @@ Renderer::Entry& Renderer::add_entry(const std::string& key, Mesh mesh) {
     auto e = std::make_unique<Entry>();
     e->mesh = std::move(mesh);
     e->list_plain = compile_mesh(e->mesh, 0, e->mesh.groups.size());
-    for (size_t i = 0; i < e->mesh.groups.size(); ++i) e->group_lists.push_back(compile_mesh(e->mesh, i, i + 1));
     return *cache_.add(key, std::move(e), delete_lists);
 }
 
@@ -143,9 +146,15 @@ bool uses_obj_materials(const Scene& s) { return s.tutor == Tutor::LightPosition
 
 // What draw_model() draws: the whole model in the scene's material, or each group in its own
 // material, as glMaterialfv sets it, with the terms switched off zeroed as in the scene's.
-std::function<void()> model_drawing(const Scene& s, const std::vector<GLuint>& group_lists, GLuint plain,
+std::function<void()> model_drawing(const Scene& s, std::vector<GLuint>& group_lists, GLuint plain,
                                     const Mesh& mesh) {
     if (!uses_obj_materials(s)) return [plain] { glCallList(plain); };
+    if (group_lists.empty()) {
+        if (mesh.groups.size() == 1)
+            group_lists.push_back(plain);
+        else
+            for (size_t i = 0; i < mesh.groups.size(); ++i) group_lists.push_back(compile_mesh(mesh, i, i + 1));
+    }
     return [&group_lists, &mesh, terms = s.terms] {
         for (size_t i = 0; i < group_lists.size(); ++i) {
             if (const auto& m = mesh.groups[i].material) apply_group_material(isolate_material(*m, terms));
