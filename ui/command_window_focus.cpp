@@ -10,8 +10,10 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "ui/edit.h"
 
@@ -51,7 +53,10 @@ void CommandWindow::update_focus(const Editor& ed, std::vector<FocusTarget> swat
     // A click elsewhere (a view, a panel, the menu bar) takes the focus away; so does a code
     // without the focused number (a light switched off).
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right))
-        if (!ImGui::IsWindowHovered(ImGuiHoveredFlags_RootAndChildWindows) && !picking_colour()) focus_.clear();
+        // (A press on a number in the code is the code's: its span is the active item by now.)
+        if (!ImGui::IsWindowHovered(ImGuiHoveredFlags_RootAndChildWindows | ImGuiHoveredFlags_AllowWhenBlockedByActiveItem) &&
+            !picking_colour())
+            focus_.clear();
     const FocusTarget* f = focused();
     if (!f) {
         focus_.clear();
@@ -108,6 +113,35 @@ void CommandWindow::focus_next(bool back) {
     // ImGui's own navigation lets go (of a panel, the code's child): the arrows, Space and Enter
     // are the code's alone now.
     ImGui::FocusWindow(nullptr);
+}
+
+bool CommandWindow::focus_key(const std::string& key) {
+    for (const FocusTarget& t : targets_)
+        if (t.key == key) {
+            if (focus_ != key) focus_moved_ = true;
+            focus_ = key;
+            return true;
+        }
+    return false;
+}
+
+bool CommandWindow::type_value(Editor& ed, const ParamDesc& p, int component, const std::string& text) {
+    if (const auto why = ed.locked_reason(p, component)) {
+        error_ = *why;
+        return false;
+    }
+    char* end = nullptr;
+    const float v = std::strtof(text.c_str(), &end);
+    while (end && std::isspace(static_cast<unsigned char>(*end))) ++end;
+    if (end == text.c_str() || (end && *end) || std::isnan(v) || std::isinf(v)) {
+        error_ = "'" + text + "' is not a number for " + p.path + "; legal: " + p.range_text();
+        return false;
+    }
+    ed.begin("type " + p.path);
+    ed.set(p, component, v);
+    ed.end();
+    error_.clear();
+    return true;
 }
 
 void CommandWindow::step_focused(Editor& ed, float steps) {

@@ -27,6 +27,8 @@ const char* dialog_title(FileDialog kind) {
     case FileDialog::WindowPng: return "Save window as PNG###file_dialog";
     case FileDialog::OpenLesson: return "Open lesson###file_dialog";
     case FileDialog::SaveAnswers: return "Save answers###file_dialog";
+    case FileDialog::EditLesson: return "Edit lesson###file_dialog";
+    case FileDialog::SaveLesson: return "Save lesson###file_dialog";
     default: return "###file_dialog";
     }
 }
@@ -34,6 +36,14 @@ const char* dialog_title(FileDialog kind) {
 int count_lines(const std::string& text) {
     return static_cast<int>(std::count(text.begin(), text.end(), '\n')) +
            (!text.empty() && text.back() != '\n' ? 1 : 0);
+}
+
+// "lecture11-answers.json", "week3-answers.json" (lessons/week3.json): the lesson's, so that a
+// class's files say which lesson they answer (the page downloads the file by this name).
+std::string answers_file_name(const Lesson* lesson) {
+    if (!lesson) return "gltutor-answers.json";
+    const std::string stem = std::filesystem::path(lesson->source).stem().string();
+    return (stem.empty() ? "gltutor" : stem) + "-answers.json";
 }
 
 std::string file_name(const std::string& path) {
@@ -217,6 +227,15 @@ void FileDialogs::ask_for_obj_to_open() {
 }
 
 void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
+    LessonPanel& lessons = app.lesson_panel();
+    if (kind == FileDialog::SaveAnswers && lessons.is_open() && !lessons.student()) {
+        name_dialog_.ask("", [this, &app](const std::string& name) {
+            app.lesson_panel().set_student(name);
+            open_dialog(app, FileDialog::SaveAnswers);
+        });
+        app.more_frames();
+        return;
+    }
     request_ = kind;
     error_.clear();
     switch (kind) {
@@ -230,19 +249,23 @@ void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
     case FileDialog::ScreenPng: default_ = next_png_name(false); break;
     case FileDialog::WindowPng: default_ = next_png_name(true); break;
     case FileDialog::OpenLesson: default_ = "lesson.json"; break;
-    case FileDialog::SaveAnswers: default_ = "gltutor-answers.json"; break;
+    case FileDialog::SaveAnswers: default_ = answers_file_name(app.lesson_panel().lesson()); break;
+    case FileDialog::EditLesson: default_ = "lesson.json"; break;
+    case FileDialog::SaveLesson: default_ = app.authoring_panel().path().empty() ? "lesson.json" : app.authoring_panel().path(); break;
     default: break;
     }
     app.more_frames();
 }
 
 std::string FileDialogs::dialog_name() const {
+    if (name_dialog_.asking()) return StudentNameDialog::kTitle;
     if (kind_ == FileDialog::None) return obj_shown_ ? "Open OBJ" : "";
     const std::string t = dialog_title(kind_);
     return t.substr(0, t.find("###"));
 }
 
 void FileDialogs::file_dialog(TutorApp& app) {
+    name_dialog_.draw(code_palette(app.lecture()).error);
     if (request_ != FileDialog::None) {
         const bool keep_error = !error_.empty();
         kind_ = request_;
@@ -293,6 +316,10 @@ void FileDialogs::file_dialog(TutorApp& app) {
     case FileDialog::WindowPng: ImGui::Text("The whole window, %dx%d pixels:", app.fb_width(), app.fb_height()); break;
     case FileDialog::OpenLesson: ImGui::TextUnformatted("A lesson file (gltutor lesson show lecture11 describes one):"); break;
     case FileDialog::SaveAnswers: ImGui::TextUnformatted("Your state in each exercise, for the lecturer's gltutor grade:"); break;
+    case FileDialog::EditLesson: ImGui::TextUnformatted("A lesson file to edit, or a built-in's name (lecture11) to edit a copy of:"); break;
+    case FileDialog::SaveLesson:
+        ImGui::TextUnformatted("The lesson, checked as gltutor lesson show checks it (OBJ models: in its folder):");
+        break;
     default: break;
     }
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
@@ -315,7 +342,7 @@ void FileDialogs::file_dialog(TutorApp& app) {
         ImGui::TextWrapped("%s", error_.c_str());
         ImGui::PopStyleColor();
     }
-    const char* verb = kind == FileDialog::OpenFile || kind == FileDialog::OpenLesson ? "Open" : kind == FileDialog::Export ? "Export" : "Save";
+    const char* verb = kind == FileDialog::OpenFile || kind == FileDialog::OpenLesson || kind == FileDialog::EditLesson ? "Open" : kind == FileDialog::Export ? "Export" : "Save";
     bool done = false;
     if (ImGui::Button(verb) || enter) {
         const std::string path = path_;
@@ -331,6 +358,8 @@ void FileDialogs::file_dialog(TutorApp& app) {
         case FileDialog::WindowPng: save_png(app, path, kind == FileDialog::WindowPng); break;
         case FileDialog::OpenLesson: ok = app.open_lesson_file(path); break;
         case FileDialog::SaveAnswers: ok = app.lesson_panel().save_answers(path); break;
+        case FileDialog::EditLesson: ok = app.authoring_panel().edit_named(path); break;
+        case FileDialog::SaveLesson: ok = app.authoring_panel().save(path); break;
         default: break;
         }
         if (ok)

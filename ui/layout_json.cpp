@@ -49,6 +49,7 @@ std::string layout_json(const TutorApp& app) {
     j["world"] = rect_json(layout.world);
     j["command"] = rect_json(layout.command);
     j["command_below"] = layout.command_below;
+    j["stacked"] = layout.stacked;
     const CodeStyle st = app.code_style(layout.code_scale);
     j["code_font_px"] = st.font_px;
     j["code_line_height"] = st.line_height;
@@ -62,13 +63,15 @@ std::string layout_json(const TutorApp& app) {
     json spans = json::array();
     for (const SpanHit& h : app.command_window().hits())
         spans.push_back({{"path", h.param_path}, {"component", h.component}, {"bool", h.is_bool},
-                         {"text", h.text}, {"rect", rect_json(h.rect)}, {"locked", h.locked}});
+                         {"text", h.text}, {"rect", rect_json(h.rect)}, {"locked", h.locked}, {"free", h.free_mark}});
     j["spans"] = spans;
     j["code"] = app.command_panel().shown().text;
     j["help"] = app.command_window().help();
     j["error"] = app.command_window().error();
     j["undo_depth"] = ts.editor.undo_depth();
     j["light"] = ts.light;
+    j["world_camera"] = {{"yaw", ts.world_camera.yaw}, {"pitch", ts.world_camera.pitch}, {"distance", ts.world_camera.distance}};
+    j["picking_colour"] = app.command_window().picking_colour();
     j["lecture_panel"] = rect_json(app.lecture_panel().panel_rect());
     j["shader_window"] = rect_json(app.lecture_panel().shader_rect());
     j["inspector"] = rect_json(app.inspector().panel_rect());
@@ -130,7 +133,9 @@ std::string layout_json(const TutorApp& app) {
         for (const auto& [id, r] : lp.items()) items[id] = rect_json(r);
         j["lesson"] = {{"step", lp.step()}, {"steps", lp.steps()}, {"panel", rect_json(lp.panel_rect())},
                        {"items", items}, {"verdict", lp.verdict()}, {"live_scores", lp.live_scores()},
-                       {"passed", lp.last_check() && lp.last_check()->passed}};
+                       {"passed", lp.last_check() && lp.last_check()->passed},
+                       {"lesson_title", lp.lesson()->title}, {"source", lp.lesson()->source},
+                       {"steps_passed", lp.passed_steps()}};
         if (lp.live_mean()) j["lesson"]["live_mean"] = *lp.live_mean();
         if (const std::optional<StepScore>& c = lp.last_check()) {  // what Check said, as numbers
             j["lesson"]["check_mean"] = c->mean;
@@ -144,6 +149,22 @@ std::string layout_json(const TutorApp& app) {
                 hints.push_back(st->hints[static_cast<size_t>(h)]);
             j["lesson"]["hints"] = hints;
         }
+    }
+    if (const AuthoringPanel& ap = app.authoring_panel(); ap.active()) {  // a lesson being written
+        const LessonDraft& d = ap.authoring()->draft();
+        json items = json::object();
+        for (const auto& [id, r] : ap.items()) items[id] = rect_json(r);
+        json steps = json::array();
+        for (const DraftStep& st : d.steps)
+            steps.push_back({{"title", st.title}, {"exercise", st.target.has_value()}, {"free", st.free}, {"pass", st.pass}});
+        json problems = json::array();
+        for (const AuthoringProblem& p : ap.problems())
+            problems.push_back({{"step", p.step}, {"error", p.level == ProblemLevel::Error}, {"what", p.what}});
+        j["authoring"] = {{"shown", ap.shown()}, {"trying", ap.trying()}, {"title", d.title}, {"path", d.path},
+                          {"selected", d.selected}, {"steps", steps}, {"items", items}, {"problems", problems},
+                          {"panel", rect_json(ap.panel_rect())}, {"picture_renders", ap.pictures().renders()},
+                          {"measures", ap.measure_count()}};
+        if (ap.advice()) j["authoring"]["suggested"] = ap.advice()->suggested;
     }
     j["text_input"] = io.WantTextInput;  // a text field has the keyboard
     return j.dump();

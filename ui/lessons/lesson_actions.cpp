@@ -44,6 +44,7 @@ void LessonPanel::enter_step(int step) {
 
 void LessonPanel::open(Lesson lesson, int step) {
     close();
+    confirm_reset_ = false;
     lesson_ = std::move(lesson);
     passed_.clear();
     states_.clear();
@@ -104,6 +105,15 @@ void LessonPanel::reset_step() {
     hints_shown_ = 0;
 }
 
+void LessonPanel::reset_progress() {
+    confirm_reset_ = false;
+    if (!lesson_) return;
+    passed_.clear();
+    states_.clear();
+    step_ = 0;  // entered afresh, from the step's start
+    enter_step(1);
+}
+
 void LessonPanel::check(PanelContext& c) {
     const LessonStep* s = current();
     if (!s || !s->is_exercise()) return;
@@ -153,6 +163,7 @@ bool LessonPanel::save_answers(const std::string& path) {
     keep_current_state();
     Answers a;
     a.lesson = lesson_->title;
+    a.student = student_.value_or("");
     for (const auto& [step, scene] : states_)
         if (step >= 1 && step <= steps() && lesson_->steps[static_cast<size_t>(step - 1)].is_exercise())
             a.states[step] = scene;

@@ -25,6 +25,7 @@ struct Requests;
 class CommandWindow;
 class InspectorPanel;
 class LessonPanel;
+class AuthoringPanel;
 class MenuBar;
 class MenuWriter;
 class KeyboardWalk;
@@ -59,6 +60,10 @@ enum class Key {
     // Menu items without a key.
     SaveSessionAs, OpenObj, Quit, ResetWorldView, Normalize,
     OpenLesson, LessonPanelToggle, LessonReset, LessonCheck, LessonSaveAnswers, LessonClose,
+    // Writing a lesson (ui/authoring/authoring_panel.h).
+    AuthorNew, AuthorEditOpen, AuthorEditFile, AuthorAddStep, AuthorAddExercise, AuthorSetTarget, AuthorTry,
+    AuthorSave, AuthorStop,
+    LessonResetProgress, CopyLink,
     MenuBar,        // F10 (or Alt alone): the menu bar from the keyboard
     // The command window's keyboard focus (ui/command_window.h).
     FocusNext, FocusPrev, StepUp, StepDown, StepUpFine, StepDownFine, StepUpTen, StepDownTen,
@@ -95,6 +100,7 @@ struct ActionHost {
     std::function<void()> reset_page, reset_all;
     std::function<void(bool redo)> undo;
     std::function<void()> copy_code;
+    std::function<void()> copy_link;     // the web page's address of this state; unset on the desktop
     std::function<void(FileDialog)> open_dialog;
     std::function<void()> ask_file_to_open, ask_obj_to_open;
     std::function<void()> save_session;  // where it was saved last, or ask the first time
@@ -112,6 +118,7 @@ struct ActionContext {
     PanelContext panel;  // the lecture and lesson panels act with it
     LecturePanel& lecture_panel;
     LessonPanel& lesson;
+    AuthoringPanel& authoring;  // a lesson being written
     InspectorPanel& inspector;
     CommandWindow& command;  // the code's keyboard focus
     KeyboardWalk& walk;      // Tab beyond the code, into the panels
