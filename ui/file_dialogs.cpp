@@ -259,7 +259,7 @@ void FileDialogs::open_dialog(TutorApp& app, FileDialog kind) {
 
 std::string FileDialogs::dialog_name() const {
     if (name_dialog_.asking()) return StudentNameDialog::kTitle;
-    if (kind_ == FileDialog::None) return "";
+    if (kind_ == FileDialog::None) return obj_shown_ ? "Open OBJ" : "";
     const std::string t = dialog_title(kind_);
     return t.substr(0, t.find("###"));
 }
@@ -356,7 +356,7 @@ void FileDialogs::file_dialog(TutorApp& app) {
             break;
         case FileDialog::ScreenPng:
         case FileDialog::WindowPng: save_png(app, path, kind == FileDialog::WindowPng); break;
-        case FileDialog::OpenLesson: ok = app.lesson_panel().open_named(path); break;
+        case FileDialog::OpenLesson: ok = app.open_lesson_file(path); break;
         case FileDialog::SaveAnswers: ok = app.lesson_panel().save_answers(path); break;
         case FileDialog::EditLesson: ok = app.authoring_panel().edit_named(path); break;
         case FileDialog::SaveLesson: ok = app.authoring_panel().save(path); break;
@@ -383,12 +383,15 @@ void FileDialogs::obj_dialog(TutorApp& app) {
         open_obj_ = false;
     }
     ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36, 0), ImGuiCond_Appearing);
+    obj_shown_ = false;
     if (ImGui::BeginPopupModal("Open OBJ", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+        obj_shown_ = true;
         ImGui::TextUnformatted("A Wavefront .obj file (or drop one on the window):");
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
         ImGui::SetNextItemWidth(-1);
+        // The last path comes back selected: typing replaces it, an arrow key keeps it.
         const bool enter = ImGui::InputText("##path", obj_path_, sizeof obj_path_,
-                                            ImGuiInputTextFlags_EnterReturnsTrue);
+                                            ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
         if (!app.status().empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, code_palette(app.lecture()).error);
             ImGui::TextWrapped("%s", app.status().c_str());
@@ -396,7 +399,9 @@ void FileDialogs::obj_dialog(TutorApp& app) {
         }
         if (ImGui::Button("Open") || enter) {
             app.open_model(obj_path_);
-            if (app.status().empty() || app.active().scene().model.name == obj_path_) ImGui::CloseCurrentPopup();
+            // Closed when it is loading (its progress bar takes over), loaded, or named a model in use.
+            if (app.loads().busy() || app.status().empty() || app.active().scene().model.name == obj_path_)
+                ImGui::CloseCurrentPopup();
         }
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
