@@ -1,6 +1,7 @@
 // gl33.cpp: the executor of the fixed-function pipeline in GLSL 3.30 core: it runs a command list
 // through GlStateTracker and uploads what it holds at each draw (the GLSL: gl33_source.cpp).
 #include "core/render/gl33.h"
+#include "core/render/gl33_overlay.h"
 #include "core/render/gl33_variant.h"
 
 #define GL_GLEXT_PROTOTYPES 1
@@ -224,9 +225,7 @@ struct Gl33Renderer::Gpu {
     // The emulator's uniforms in students' #version 330 programs, while generation() stays.
     std::map<GLuint, std::unique_ptr<Locations>> student_u;
     unsigned student_u_generation = 0;
-    // The overlay's program and its one streamed buffer; built with the main program.
-    GLuint overlay = 0, overlay_vao = 0, overlay_vbo = 0;
-    GLint overlay_view_projection = -1, overlay_point_size = -1, overlay_color = -1;
+    Gl33Overlay overlay;  // built with the main program
 };
 
 std::pair<GLuint, Locations*> Gl33Renderer::Gpu::per_vertex_for(const TracedGlState& st) {
@@ -264,10 +263,10 @@ Gl33Renderer::~Gl33Renderer() = default;  // GL objects die with their context
 const std::string& Gl33Renderer::variant_log() const { return gpu_->variant_log; }
 
 namespace {
-void delete_programs(GLuint& program, GLuint& overlay) {
+void delete_programs(GLuint& program, Gl33Overlay& overlay) {
     if (program) glDeleteProgram(program);
-    if (overlay) glDeleteProgram(overlay);
-    program = overlay = 0;
+    program = 0;
+    overlay.release_program();
 }
 }  // namespace
 
@@ -294,9 +293,7 @@ void Gl33Renderer::clear_cache() {
     gpu_->meshes.clear(delete_buffers);
     delete_programs(gpu_->program, gpu_->overlay);
     gpu_->drop_per_vertex();
-    if (gpu_->overlay_vao) glDeleteVertexArrays(1, &gpu_->overlay_vao);
-    if (gpu_->overlay_vbo) glDeleteBuffers(1, &gpu_->overlay_vbo);
-    gpu_->overlay_vao = gpu_->overlay_vbo = 0;
+    gpu_->overlay.release();
     gpu_->u.reset();
     gpu_->student_u.clear();
     clear_students();
@@ -332,14 +329,7 @@ bool Gl33Renderer::ready() {
         }
         // The overlay takes the main program's version line (and precision statements).
         const std::string header = vs_.substr(0, vs_.find(gl33_lighting_source()));
-        const ShaderBuild o = build_program(header + gl33_overlay_vertex_main(), header + gl33_overlay_fragment_main());
-        if (!o.program) log_ += o.log;
-        gpu_->overlay = o.program;
-        if (o.program) {
-            gpu_->overlay_view_projection = glGetUniformLocation(o.program, "view_projection");
-            gpu_->overlay_point_size = glGetUniformLocation(o.program, "point_size");
-            gpu_->overlay_color = glGetUniformLocation(o.program, "color");
-        }
+        log_ += gpu_->overlay.build(header);
     }
     return gpu_->program != 0;
 }
@@ -584,42 +574,7 @@ void Gl33Renderer::draw_world_view(const Scene& s, const Viewport& vp, const Wor
 }
 
 void Gl33Renderer::draw_overlay(const std::vector<OverlayBatch>& batches, const glm::mat4& view_projection) {
-    if (!gpu_->overlay) return;
-    if (!gpu_->overlay_vao) {
-        glGenVertexArrays(1, &gpu_->overlay_vao);
-        glGenBuffers(1, &gpu_->overlay_vbo);
-        glBindVertexArray(gpu_->overlay_vao);
-        glBindBuffer(GL_ARRAY_BUFFER, gpu_->overlay_vbo);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    }
-    std::vector<glm::vec3> all;
-    for (const OverlayBatch& b : batches) all.insert(all.end(), b.vertices.begin(), b.vertices.end());
-    glBindVertexArray(gpu_->overlay_vao);
-    glBindBuffer(GL_ARRAY_BUFFER, gpu_->overlay_vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(all.size() * sizeof(glm::vec3)), all.data(), GL_STREAM_DRAW);
-    glUseProgram(gpu_->overlay);
-    glUniformMatrix4fv(gpu_->overlay_view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-#ifndef __EMSCRIPTEN__
-    glEnable(GL_PROGRAM_POINT_SIZE);  // OpenGL ES always takes gl_PointSize
-#endif
-    GLint first = 0;
-    for (const OverlayBatch& b : batches) {
-        glUniform4f(gpu_->overlay_color, b.colour.r, b.colour.g, b.colour.b, 1.0f);
-        glUniform1f(gpu_->overlay_point_size, b.point_size);
-        if (!b.depth_write) glDepthMask(GL_FALSE);
-        const GLenum mode = b.kind == OverlayBatch::Kind::Points     ? GL_POINTS
-                            : b.kind == OverlayBatch::Kind::LineLoop ? GL_LINE_LOOP
-                                                                     : GL_LINES;
-        glDrawArrays(mode, first, static_cast<GLsizei>(b.vertices.size()));
-        if (!b.depth_write) glDepthMask(GL_TRUE);
-        first += static_cast<GLint>(b.vertices.size());
-    }
-#ifndef __EMSCRIPTEN__
-    glDisable(GL_PROGRAM_POINT_SIZE);
-#endif
-    glBindVertexArray(0);
-    glUseProgram(0);
+    gpu_->overlay.draw(batches, view_projection);
 }
 
 }  // namespace gt
