@@ -25,23 +25,17 @@ namespace gt {
 
 struct Renderer::Entry {
     Mesh mesh;
-    // An OBJ model's groups, one list each: its own materials are applied between them as it is
-    // drawn, through term isolation (a display list would keep the materials as compiled).
-    // Compiled when first drawn so (lightposition), not with the model: compiling a list of 4
-    // million triangles is most of a big model's time on the UI thread. A model of one group
-    // has the one list for both.
-    std::vector<GLuint> group_lists;
-    GLuint list_plain = 0;           // the scene's material for the whole model
+    // The mesh in three buffer objects (positions, normals, indices), drawn a group range at a
+    // time: an OBJ model's own materials are applied between its groups as it is drawn, through
+    // term isolation. Buffers, not display lists: uploading 4 million triangles is a copy, where
+    // compiling them into a list held the UI thread for seconds once a big model had loaded.
+    GLuint buffers[3] = {0, 0, 0};
 };
 
 Renderer::Renderer() : phong_vs_(gt::phong_vertex_source()), phong_fs_(gt::phong_fragment_source()) {}
-Renderer::~Renderer() = default;  // display lists and programs die with their context
+Renderer::~Renderer() = default;  // buffers and programs die with their context
 
-void Renderer::delete_lists(const std::unique_ptr<Entry>& e) {
-    if (e->list_plain) glDeleteLists(e->list_plain, 1);
-    for (GLuint l : e->group_lists)
-        if (l != e->list_plain) glDeleteLists(l, 1);
-}
+void Renderer::delete_lists(const std::unique_ptr<Entry>& e) { glDeleteBuffers(3, e->buffers); }
 
 void Renderer::clear_cache() {
     cache_.clear(delete_lists);
@@ -85,23 +79,32 @@ void apply_group_material(const Material& m) {
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
 }
 
-// The triangles of groups [first, last) in one display list.
-GLuint compile_mesh(const Mesh& m, size_t first, size_t last) {
-    GLuint list = glGenLists(1);
-    glNewList(list, GL_COMPILE);
+template <typename T>
+void upload(GLenum target, GLuint buffer, const std::vector<T>& data) {
+    glBindBuffer(target, buffer);
+    glBufferData(target, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(), GL_STATIC_DRAW);
+    glBindBuffer(target, 0);
+}
+
+// The triangles of groups [first, last), from the entry's buffers; no binding is left behind
+// (glPushAttrib does not save the client state or the buffer bindings).
+void draw_groups(const Mesh& m, const GLuint (&buffers)[3], size_t first, size_t last) {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, m.positions.data());
-    glNormalPointer(GL_FLOAT, 0, m.normals.data());
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+    glVertexPointer(3, GL_FLOAT, 0, nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[1]);
+    glNormalPointer(GL_FLOAT, 0, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[2]);
     for (size_t i = first; i < last; ++i) {
         const MeshGroup& g = m.groups[i];
         glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.index_count), GL_UNSIGNED_INT,
-                       m.indices.data() + g.first_index);
+                       reinterpret_cast<const void*>(g.first_index * sizeof(uint32_t)));
     }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
-    glEndList();
-    return list;
 }
 
 void begin_viewport(const Viewport& vp, const std::optional<Viewport>& scissor) {
@@ -124,7 +127,10 @@ Renderer::Entry& Renderer::entry(const ModelChoice& m) {
 Renderer::Entry& Renderer::add_entry(const std::string& key, Mesh mesh) {
     auto e = std::make_unique<Entry>();
     e->mesh = std::move(mesh);
-    e->list_plain = compile_mesh(e->mesh, 0, e->mesh.groups.size());
+    glGenBuffers(3, e->buffers);
+    upload(GL_ARRAY_BUFFER, e->buffers[0], e->mesh.positions);
+    upload(GL_ARRAY_BUFFER, e->buffers[1], e->mesh.normals);
+    upload(GL_ELEMENT_ARRAY_BUFFER, e->buffers[2], e->mesh.indices);
     return *cache_.add(key, std::move(e), delete_lists);
 }
 
@@ -146,19 +152,12 @@ bool uses_obj_materials(const Scene& s) { return s.tutor == Tutor::LightPosition
 
 // What draw_model() draws: the whole model in the scene's material, or each group in its own
 // material, as glMaterialfv sets it, with the terms switched off zeroed as in the scene's.
-std::function<void()> model_drawing(const Scene& s, std::vector<GLuint>& group_lists, GLuint plain,
-                                    const Mesh& mesh) {
-    if (!uses_obj_materials(s)) return [plain] { glCallList(plain); };
-    if (group_lists.empty()) {
-        if (mesh.groups.size() == 1)
-            group_lists.push_back(plain);
-        else
-            for (size_t i = 0; i < mesh.groups.size(); ++i) group_lists.push_back(compile_mesh(mesh, i, i + 1));
-    }
-    return [&group_lists, &mesh, terms = s.terms] {
-        for (size_t i = 0; i < group_lists.size(); ++i) {
+std::function<void()> model_drawing(const Scene& s, const Mesh& mesh, const GLuint (&buffers)[3]) {
+    if (!uses_obj_materials(s)) return [&mesh, &buffers] { draw_groups(mesh, buffers, 0, mesh.groups.size()); };
+    return [&mesh, &buffers, terms = s.terms] {
+        for (size_t i = 0; i < mesh.groups.size(); ++i) {
             if (const auto& m = mesh.groups[i].material) apply_group_material(isolate_material(*m, terms));
-            glCallList(group_lists[i]);
+            draw_groups(mesh, buffers, i, i + 1);
         }
     };
 }
@@ -171,7 +170,7 @@ void Renderer::draw_screen_view(const Scene& s, const Viewport& vp) {
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     begin_viewport(vp, scissor_);
     ExecuteOptions eo;
-    eo.draw_model = model_drawing(s, e.group_lists, e.list_plain, e.mesh);
+    eo.draw_model = model_drawing(s, e.mesh, e.buffers);
     if (s.shading != Shading::FixedFunction) eo.phong_program = phong_program();
     if (s.shader.active()) eo.student_program = student_program(s.shader).program;
     execute(screen_calls(s, vp), eo);
@@ -222,7 +221,7 @@ void Renderer::draw_world_view(const Scene& s, const Viewport& vp, const WorldCa
     ExecuteOptions eo;
     eo.skip_projection = true;
     eo.modelview_base = cam.view() * glm::inverse(view_matrix(s.camera));
-    if (show_model) eo.draw_model = model_drawing(s, e.group_lists, e.list_plain, e.mesh);
+    if (show_model) eo.draw_model = model_drawing(s, e.mesh, e.buffers);
     if (ws.shading == Shading::Phong) eo.phong_program = phong_program();
     if (ws.shader.active()) eo.student_program = student_program(ws.shader).program;
     execute(screen_calls(ws, vp), eo);

@@ -18,7 +18,7 @@
 
 namespace gt {
 
-// Builds and caches GPU-side geometry (display lists) per model; one per GL context.
+// Builds and caches GPU-side geometry (buffer objects) per model; one per GL context.
 class Renderer {
 public:
     Renderer();
@@ -87,7 +87,7 @@ private:
     std::string phong_log_;
     std::string phong_vs_, phong_fs_;
     struct Entry;
-    static void delete_lists(const std::unique_ptr<Entry>& e);  // an entry's display lists
+    static void delete_lists(const std::unique_ptr<Entry>& e);  // an entry's buffer objects
     MeshCache<std::unique_ptr<Entry>> cache_;
     Entry& entry(const ModelChoice& m);
     Entry& add_entry(const std::string& key, Mesh mesh);
