@@ -21,7 +21,7 @@ struct ExecuteOptions {
     std::optional<glm::mat4> modelview_base;
     bool skip_projection = false;
     bool skip_setup = false;  // glClearColor etc.
-    // What draw_model() draws (the renderer's display list); nothing when unset.
+    // What draw_model() draws (the renderer's model buffers); nothing when unset.
     std::function<void()> draw_model;
     // The per-pixel Phong program (0: not available, so its calls fall back to fixed function).
     unsigned phong_program = 0;
