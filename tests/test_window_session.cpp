@@ -10,8 +10,11 @@
 #include <filesystem>
 #include <optional>
 
+#include <imgui.h>
+
 #include "core/state/state_json.h"
 #include "running_tutor.h"
+#include "ui/theme.h"
 
 using namespace gt;
 using namespace gt::test;
@@ -41,12 +44,16 @@ std::string drag_shininess(RunningTutor& t, int pixels) {
     // number on its "dragging" background), let go only once the value has moved.
     t.xdo("mousedown 1");
     const json rect = sp["rect"];
+    // The number's dragging background (the theme's; an old colour here waited out the whole
+    // deadline at every drag).
+    const unsigned bg = ui::code_palette(false).number_active_bg;
+    const int br = bg >> IM_COL32_R_SHIFT & 0xff, bgr = bg >> IM_COL32_G_SHIFT & 0xff, bb = bg >> IM_COL32_B_SHIFT & 0xff;
     t.screenshot_when("pressed", [&](const Image& img) {
         int n = 0;
         for (int yy = rect[1].get<int>(); yy < rect[1].get<int>() + rect[3].get<int>() && yy < img.height; ++yy)
             for (int xx = rect[0].get<int>(); xx < rect[0].get<int>() + rect[2].get<int>() && xx < img.width; ++xx) {
                 const uint8_t* p = img.at(xx, yy);
-                n += std::abs(p[0] - 40) + std::abs(p[1] - 110) + std::abs(p[2] - 190) <= 6;
+                n += std::abs(p[0] - br) + std::abs(p[1] - bgr) + std::abs(p[2] - bb) <= 6;
             }
         return n > 20;
     });
