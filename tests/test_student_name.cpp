@@ -140,3 +140,29 @@ TEST(StudentName, ASessionsNameIsCheckedAsAnAnswersFiles) {
         EXPECT_NE(std::string(e.what()).find("control character"), std::string::npos) << e.what();
     }
 }
+
+// The page offers a saved answers file as a download (AppOptions::file_written, which the page
+// sets to its Blob download): the dialog's Save calls it with the file it wrote.
+TEST(StudentName, SavedAnswersAreOfferedAsADownloadOnThePage) {
+    std::vector<std::string> offered;
+    ui::AppOptions o;
+    o.lesson = LessonOpen{name_test_lesson(), 2};
+    o.file_written = [&](const std::string& path) { offered.push_back(path); };
+    Session ses;
+    ses.student = "Ada";  // asked before: the dialog goes straight to the path
+    o.session = ses;
+    UiHarness ui(1280, 800, o);
+    ui::TutorApp& app = ui.app();
+    app.lesson_panel().open(name_test_lesson(), 2);
+    ui.frames(2);
+    app.files().open_dialog(app, ui::FileDialog::SaveAnswers);
+    ui.frames(3);
+    ASSERT_EQ(app.dialog_name(), "Save answers");
+    ui.key(kEnterKey);  // the proposed name, <lesson>-answers.json
+    ui.frames(3);
+    ASSERT_EQ(offered.size(), 1u) << app.status();
+    EXPECT_NE(offered[0].find("-answers.json"), std::string::npos) << offered[0];
+    ASSERT_TRUE(std::filesystem::exists(offered[0]));
+    EXPECT_EQ(load_answers(offered[0], name_test_lesson()).student, "Ada");
+    std::filesystem::remove(offered[0]);
+}

@@ -362,6 +362,9 @@ void FileDialogs::file_dialog(TutorApp& app) {
         case FileDialog::SaveLesson: ok = app.authoring_panel().save(path); break;
         default: break;
         }
+        // A student's answers and a lecturer's lesson are files to keep: the page offers them
+        // as downloads, as it does a session or an export.
+        if (ok && (kind == FileDialog::SaveAnswers || kind == FileDialog::SaveLesson) && file_written_) file_written_(path);
         if (ok)
             done = true;
         else

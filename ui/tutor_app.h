@@ -64,9 +64,9 @@ struct AppOptions {
     // (frame() returns false and the platform does not swap). Offscreen users (tests, the
     // benchmark) draw every frame unless they ask.
     bool skip_unchanged_frames = false;
-    // The web page's equivalents of what a desktop does with paths; unset on
-    // the desktop. file_written: a file the student saved (a session, an export, a PNG) was
-    // written, and the page offers it as a download. (Copy code needs no hook: it goes through
+    // The web page's equivalents of what a desktop does with paths; unset on the desktop.
+    // file_written: a file the student saved (a session, an export, a PNG, answers, a lesson)
+    // was written, and the page offers it as a download. (Copy code needs no hook: it goes through
     // ImGui's clipboard, which the page sets to the system's.)
     // open_file_picker: Ctrl+O and Open... show the browser's file chooser instead of asking
     // for a path (what is chosen arrives through drop_file).
