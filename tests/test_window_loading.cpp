@@ -58,6 +58,9 @@ void open_obj(RunningTutor& t, const std::string& path) {
     t.mouse(cx(item["rect"]), cy(item["rect"]));
     t.xdo("click 1");
     ASSERT_TRUE(t.wait_layout([](const json& j) { return j["dialog"] == "Open OBJ"; })) << t.layout()["dialog"];
+    // Typed only once the path field has the keyboard: on a busy machine the dialog can be up a
+    // frame before its field is focused, and the letters would be the window's shortcuts.
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["text_input"] == true; })) << t.layout().dump();
     t.xdo("type --delay 5 '" + path + "'");
     // Held until the dialog has taken it (ImGui 1.86 reads a key's state once per frame).
     ASSERT_TRUE(t.hold_key_until("Return", [&] { return t.layout()["dialog"] != "Open OBJ"; }));
