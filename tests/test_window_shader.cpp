@@ -90,7 +90,8 @@ TEST(WindowShader, ATypedErrorIsMarkedAtItsLineAndTheLastGoodShaderKeepsDrawing)
     const float line_h = before["code_font_px"].get<float>();
     t.mouse(ed[0].get<float>() + ed[2].get<float>() - 8, ed[1].get<float>() + 4 + 3.5f * line_h);
     t.xdo("click 1");
-    pause_ms(200);
+    // Typed once the editor has the keyboard (the click lands a frame later on a busy machine).
+    ASSERT_TRUE(t.wait_layout([](const json& j) { return j["text_input"] == true; })) << t.layout().dump();
     t.xdo("type --delay 40 ' oops;'");  // 'oops' undeclared, on line 4
     ASSERT_TRUE(t.wait_layout([](const json& j) {
         const json& d = j["shader_page"]["diagnostics"];
